@@ -1,0 +1,39 @@
+# Short verbs for wamp. `make run` and `make test` each set up .venv themselves.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+WAMP   := $(BIN)/wamp
+OUT    := out
+
+.PHONY: run test lint bench clean
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip
+
+$(VENV)/.installed: pyproject.toml | $(BIN)/python
+	$(BIN)/pip install -q -e .
+	touch $@
+
+$(VENV)/.installed-dev: pyproject.toml | $(BIN)/python
+	$(BIN)/pip install -q -e '.[dev]'
+	touch $@ $(VENV)/.installed
+
+run: $(VENV)/.installed
+	mkdir -p $(OUT)
+	$(WAMP) solve instances/example.yaml -o $(OUT)/example.plan.json --seed 0
+	$(WAMP) validate $(OUT)/example.plan.json --instance instances/example.yaml
+	$(WAMP) render $(OUT)/example.plan.json -o $(OUT)/example.png
+	@echo "plan: $(OUT)/example.plan.json  picture: $(OUT)/example.png"
+
+test: $(VENV)/.installed-dev
+	$(BIN)/python -m pytest
+
+lint: $(VENV)/.installed-dev
+	$(BIN)/ruff check wamp_cli tests scripts
+
+bench: $(VENV)/.installed
+	$(BIN)/python scripts/bench_application.py
+
+clean:
+	rm -rf $(VENV) $(OUT) .pytest_cache

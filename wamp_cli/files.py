@@ -1,0 +1,265 @@
+"""Reading instances and plans (YAML or JSON, a path or '-') and writing files atomically.
+
+Every failure becomes one `WampError` line that names the field path, the value and the rule.
+The YAML reader is the safe loader plus two guards: duplicate keys are errors, and a document
+whose aliases would expand to more than `MAX_NODES` nodes (a "YAML bomb") is refused.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ValidationError
+
+from .errors import InputError, InstanceError, PlanError
+from .model import Instance, Plan
+
+MAX_BYTES = 64 * 1024 * 1024
+MAX_NODES = 2_000_000
+
+
+def read_text(source: str | Path) -> tuple[str, str]:
+    """Return (text, display name) of a file, or of standard input for '-'."""
+    if str(source) == "-":
+        data = sys.stdin.buffer.read(MAX_BYTES + 1)
+        name = "<stdin>"
+    else:
+        path = Path(source)
+        name = str(path)
+        try:
+            if path.is_dir():
+                raise InputError(f"{name}: is a directory, expected a file")
+            with path.open("rb") as fh:
+                data = fh.read(MAX_BYTES + 1)
+        except FileNotFoundError:
+            raise InputError(f"{name}: no such file") from None
+        except PermissionError:
+            raise InputError(f"{name}: permission denied") from None
+        except OSError as exc:
+            raise InputError(f"{name}: cannot read ({exc.strerror})") from None
+    if len(data) > MAX_BYTES:
+        raise InputError(f"{name}: larger than {MAX_BYTES // (1024 * 1024)} MiB")
+    if b"\x00" in data:
+        raise InputError(f"{name}: binary data (a NUL byte), expected YAML or JSON text")
+    try:
+        return data.decode("utf-8"), name
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{name}: not UTF-8 text (bad byte at offset {exc.start})") from None
+
+
+def parse_document(text: str, name: str) -> Any:
+    """Parse YAML or JSON text into plain Python data."""
+    stripped = text.lstrip()
+    if not stripped:
+        raise InputError(f"{name}: empty file")
+    if name.endswith(".json") or stripped.startswith("{"):
+        try:
+            return json.loads(text, object_pairs_hook=_no_duplicate_pairs, parse_constant=_no_constant)
+        except json.JSONDecodeError as exc:
+            raise InputError(f"{name}: line {exc.lineno} column {exc.colno}: invalid JSON ({exc.msg})") from None
+        except ValueError as exc:
+            raise InputError(f"{name}: {exc}") from None
+    return _load_yaml(text, name)
+
+
+def _no_duplicate_pairs(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for k, v in pairs:
+        if k in out:
+            raise ValueError(f"duplicate key {k!r}; each key may appear once")
+        out[k] = v
+    return out
+
+
+def _no_constant(token: str) -> Any:
+    raise ValueError(f"{token} is not a finite number; JSON numbers must be finite")
+
+
+class _SafeLoader(yaml.SafeLoader):
+    """The safe loader, refusing duplicate mapping keys."""
+
+
+def _construct_mapping(loader: _SafeLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    loader.flatten_mapping(node)
+    out: dict[Any, Any] = {}
+    for key_node, value_node in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        try:
+            hash(key)
+        except TypeError:
+            raise yaml.constructor.ConstructorError(
+                None, None, "a mapping key must be a plain value", key_node.start_mark
+            ) from None
+        if key in out:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"duplicate key {key!r}; each key may appear once", key_node.start_mark
+            )
+        out[key] = loader.construct_object(value_node, deep=deep)
+    return out
+
+
+_SafeLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def _expanded_size(node: yaml.Node, memo: dict[int, int]) -> int:
+    """Nodes the document would have with every alias expanded (memoised, so bombs are cheap)."""
+    key = id(node)
+    if key in memo:
+        return memo[key]
+    memo[key] = 1  # guards against recursive aliases
+    total = 1
+    if isinstance(node, yaml.SequenceNode):
+        total += sum(_expanded_size(n, memo) for n in node.value)
+    elif isinstance(node, yaml.MappingNode):
+        total += sum(_expanded_size(k, memo) + _expanded_size(v, memo) for k, v in node.value)
+    memo[key] = min(total, MAX_NODES + 1)
+    return memo[key]
+
+
+def _load_yaml(text: str, name: str) -> Any:
+    loader = _SafeLoader(text)
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            raise InputError(f"{name}: empty document")
+        if _expanded_size(node, {}) > MAX_NODES:
+            raise InputError(
+                f"{name}: aliases expand to more than {MAX_NODES} nodes (a YAML bomb?); refused"
+            )
+        return loader.construct_document(node)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"line {mark.line + 1} column {mark.column + 1}: " if mark else ""
+        raise InputError(f"{name}: {where}invalid YAML ({exc.problem or exc.context})") from None
+    except yaml.YAMLError as exc:
+        raise InputError(f"{name}: invalid YAML ({exc})") from None
+    except RecursionError:
+        raise InputError(f"{name}: nested too deeply") from None
+    finally:
+        loader.dispose()
+
+
+def format_loc(loc: tuple[Any, ...]) -> str:
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        else:
+            out += ("." if out else "") + str(part)
+    return out
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def describe_validation_error(exc: ValidationError, prefix: str = "") -> str:
+    """One line for the first error of a pydantic ValidationError (plus a count of the rest)."""
+    errors = exc.errors(include_url=False)
+    first = errors[0]
+    loc = tuple(p for p in first["loc"] if not (isinstance(p, str) and p in {"line", "arc"}))
+    path = format_loc(loc)
+    msg = first["msg"]
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, ") :]
+    if first["type"] == "missing":
+        text = f"{path}: required field is missing"
+    elif first["type"] == "extra_forbidden":
+        text = f"{path}: unknown key (value {_short(first['input'])}); check the spelling"
+    elif first["type"] == "value_error":
+        # Our own rules already state the value in the message.
+        text = f"{path}: {msg}" if path else msg
+    else:
+        text = f"{path}: {msg} (got {_short(first['input'])})"
+    if prefix:
+        text = f"{prefix}.{text}" if path else f"{prefix}: {text}"
+    if len(errors) > 1:
+        text += f" [+{len(errors) - 1} more]"
+    return text
+
+
+def _validate(model: type[BaseModel], data: Any, name: str, error: type, what: str) -> Any:
+    if not isinstance(data, dict):
+        raise error(f"{name}: expected a mapping at the top level, got {type(data).__name__}")
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        raise error(f"{name}: {describe_validation_error(exc)}") from None
+    except RecursionError:
+        raise error(f"{name}: {what} nested too deeply") from None
+
+
+def instance_from_data(data: Any, name: str = "instance") -> Instance:
+    return _validate(Instance, data, name, InstanceError, "instance")
+
+
+def load_instance(source: str | Path) -> Instance:
+    """Read and validate an instance file ('-' for standard input)."""
+    text, name = read_text(source)
+    return instance_from_data(parse_document(text, name), name)
+
+
+def plan_from_data(data: Any, name: str = "plan") -> Plan:
+    if isinstance(data, dict) and "instance" in data:
+        # Name an invalid embedded instance as such: it is tampered, not merely a bad plan.
+        try:
+            Instance.model_validate(data["instance"])
+        except ValidationError as exc:
+            raise PlanError(f"{name}: {describe_validation_error(exc, prefix='instance')}") from None
+    return _validate(Plan, data, name, PlanError, "plan")
+
+
+def load_plan(source: str | Path) -> Plan:
+    text, name = read_text(source)
+    return plan_from_data(parse_document(text, name), name)
+
+
+def load_any(source: str | Path) -> Instance | Plan:
+    """An instance or a plan, told apart by the plan's `format` key."""
+    text, name = read_text(source)
+    data = parse_document(text, name)
+    if isinstance(data, dict) and "format" in data:
+        return plan_from_data(data, name)
+    return instance_from_data(data, name)
+
+
+def instance_to_data(instance: Instance) -> dict[str, Any]:
+    return instance.model_dump(mode="json", by_alias=True)
+
+
+def plan_to_json(plan: Plan) -> str:
+    return json.dumps(plan.model_dump(mode="json", by_alias=True), indent=1) + "\n"
+
+
+def write_text_atomic(target: str | Path, text: str) -> None:
+    """Write via a temporary file in the same folder and a rename: never a torn file.
+
+    '-' writes to standard output.
+    """
+    if str(target) == "-":
+        sys.stdout.write(text)
+        sys.stdout.flush()
+        return
+    path = Path(target)
+    folder = path.parent if str(path.parent) else Path(".")
+    folder.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise

@@ -1,0 +1,70 @@
+"""Heading arithmetic. Degrees at the file boundary, radians inside the geometry."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+TWO_PI = 2.0 * math.pi
+
+
+def norm_deg(a: float) -> float:
+    """A heading in degrees, normalised to [0, 360)."""
+    r = math.fmod(a, 360.0)
+    if r < 0:
+        r += 360.0
+    return 0.0 if r >= 360.0 else r
+
+
+def norm_rad(a: float | np.ndarray) -> float | np.ndarray:
+    """An angle in radians, normalised to [0, 2 pi)."""
+    r = np.mod(a, TWO_PI)
+    if isinstance(r, np.ndarray):
+        r[r >= TWO_PI] = 0.0
+        return r
+    return 0.0 if r >= TWO_PI else float(r)
+
+
+def range_width_deg(lo: float, hi: float) -> float:
+    """Width of the counter-clockwise heading range [lo, hi]; 360 means any heading."""
+    if hi - lo >= 360.0:
+        return 360.0
+    return math.fmod(math.fmod(hi - lo, 360.0) + 360.0, 360.0)
+
+
+def heading_offset_deg(heading: float, lo: float) -> float:
+    """How far counter-clockwise `heading` lies from `lo`, in [0, 360)."""
+    return norm_deg(heading - lo)
+
+
+def heading_in_range_deg(heading: float, lo: float, hi: float, tol: float = 0.0) -> bool:
+    """True when `heading` lies in the counter-clockwise range [lo, hi], within `tol` degrees."""
+    width = range_width_deg(lo, hi)
+    if width >= 360.0:
+        return True
+    off = heading_offset_deg(heading, lo)
+    if off <= width + tol:
+        return True
+    return off >= 360.0 - tol  # just clockwise of lo
+
+
+def heading_distance_to_range_deg(heading: float, lo: float, hi: float) -> float:
+    """Smallest rotation (degrees) that brings `heading` into the range [lo, hi]."""
+    width = range_width_deg(lo, hi)
+    if width >= 360.0:
+        return 0.0
+    off = heading_offset_deg(heading, lo)
+    if off <= width:
+        return 0.0
+    return min(off - width, 360.0 - off)
+
+
+def range_samples_deg(lo: float, hi: float, n: int) -> list[float]:
+    """n headings spread over the range [lo, hi] (its ends included when n >= 2), in [0, 360)."""
+    width = range_width_deg(lo, hi)
+    if width >= 360.0:
+        return [norm_deg(lo + 360.0 * k / n) for k in range(n)]
+    if width == 0.0 or n == 1:
+        return [norm_deg(lo + width / 2.0)] if n == 1 else [norm_deg(lo)]
+    return [norm_deg(lo + width * k / (n - 1)) for k in range(n)]
