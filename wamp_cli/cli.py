@@ -1,0 +1,135 @@
+"""The `wamp` command line (typer). Every `WampError` becomes one line on stderr and exit 2."""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from enum import StrEnum
+from pathlib import Path
+
+import typer
+
+from . import __version__
+from .errors import UsageError, WampError
+
+app = typer.Typer(
+    name="wamp",
+    help="Waypoint Allocation and Motion Planning for fixed-wing fleets.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+
+class OutFormat(StrEnum):
+    text = "text"
+    json = "json"
+
+
+class SchemaKind(StrEnum):
+    instance = "instance"
+    plan = "plan"
+
+
+@app.command()
+def validate(
+    plan: str = typer.Argument(..., help="Plan file (JSON), or - for standard input."),
+    instance: Path | None = typer.Option(None, "--instance", help="Also check the embedded instance equals this file."),
+    fmt: OutFormat = typer.Option(OutFormat.text, "--format", help="Report as text or JSON."),
+) -> None:
+    """Check a plan against every rule of the contract, trusting none of its numbers.
+
+    Exit 0 valid and complete, 1 violations or incomplete, 2 unreadable.
+    """
+    from .files import load_instance, load_plan
+    from .validate import instance_difference, validate_plan
+
+    p = load_plan(plan)
+    if instance is not None:
+        other = load_instance(instance)
+        diff = instance_difference(p.instance, other)
+        if diff:
+            raise WampError(f"{plan}: embedded instance differs from {instance}: {diff}")
+    violations = validate_plan(p)
+    valid = not violations
+    complete = p.status == "complete" and valid
+    if fmt is OutFormat.json:
+        doc = {
+            "valid": valid,
+            "complete": complete,
+            "status": p.status,
+            "violations": [v.to_dict() for v in violations],
+            "unassigned": [u.model_dump() for u in p.unassigned],
+        }
+        typer.echo(json.dumps(doc, indent=1))
+    else:
+        for v in violations:
+            typer.echo(str(v))
+        for u in p.unassigned:
+            typer.echo(f"unassigned {u.waypoint}: {u.reason or 'no reason given'}")
+        if valid:
+            typer.echo(f"valid: {p.status}, cost {p.cost:.6g}, makespan {p.makespan:.6g}, objective {p.objective:.6g}")
+        else:
+            typer.echo(f"invalid: {len(violations)} violation{'s' if len(violations) != 1 else ''}")
+    raise typer.Exit(0 if complete else 1)
+
+
+@app.command()
+def render(
+    file: str = typer.Argument(..., help="An instance (YAML/JSON) or a plan (JSON), or -."),
+    out: Path = typer.Option(..., "-o", "--out", help="Picture to write: .png or .svg."),
+) -> None:
+    """Draw an instance or a plan: cost heat map, keep-outs, waypoints, starts and paths."""
+    from .files import load_any
+    from .render import render as draw
+
+    if out.suffix.lower() not in {".png", ".svg"}:
+        raise UsageError(f"--out: {out.name!r} must end in .png or .svg")
+    draw(load_any(file), out)
+    typer.echo(f"wrote {out}", err=True)
+
+
+@app.command()
+def schema(kind: SchemaKind = typer.Argument(..., help="instance or plan")) -> None:
+    """Print the JSON Schema of the instance or the plan format."""
+    from .schema import json_schema
+
+    typer.echo(json.dumps(json_schema(kind.value), indent=2))
+
+
+def _mount_generate() -> None:
+    try:
+        from .generate.commands import app as generate_app
+    except ImportError:  # pragma: no cover - only while the package is being assembled
+        return
+    app.add_typer(generate_app, name="generate", help="Write instance sets (deterministic by seed).")
+
+
+_mount_generate()
+
+
+@app.callback(invoke_without_command=True)
+def _root(
+    version: bool = typer.Option(False, "--version", help="Print the version and exit."),
+) -> None:
+    if version:
+        typer.echo(__version__)
+        raise typer.Exit(0)
+
+
+def main() -> None:
+    """Entry point: run the app, turning our errors into one line and an exit code."""
+    try:
+        app()  # standalone: typer/click handle --help, usage errors (exit 2) and Exit
+    except WampError as exc:
+        typer.echo(f"error: {exc}", err=True)
+        sys.exit(exc.exit_code)
+    except KeyboardInterrupt:
+        typer.echo("interrupted", err=True)
+        sys.exit(130)
+    except Exception as exc:  # noqa: BLE001 - the last line of defence against tracebacks
+        if os.environ.get("WAMP_DEBUG"):
+            raise
+        typer.echo(f"internal error: {type(exc).__name__}: {exc} (a bug; WAMP_DEBUG=1 shows the traceback)", err=True)
+        sys.exit(3)
