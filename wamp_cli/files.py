@@ -7,8 +7,10 @@ whose aliases would expand to more than `MAX_NODES` nodes (a "YAML bomb") is ref
 
 from __future__ import annotations
 
+import difflib
 import json
 import os
+import re
 import sys
 import tempfile
 from pathlib import Path
@@ -65,6 +67,8 @@ def parse_document(text: str, name: str) -> Any:
             raise InputError(f"{name}: line {exc.lineno} column {exc.colno}: invalid JSON ({exc.msg})") from None
         except ValueError as exc:
             raise InputError(f"{name}: {exc}") from None
+        except RecursionError:
+            raise InputError(f"{name}: nested too deeply") from None
     return _load_yaml(text, name)
 
 
@@ -85,26 +89,46 @@ class _SafeLoader(yaml.SafeLoader):
     """The safe loader, refusing duplicate mapping keys."""
 
 
+def _construct_key(loader: _SafeLoader, key_node: yaml.Node, deep: bool) -> Any:
+    key = loader.construct_object(key_node, deep=deep)
+    try:
+        hash(key)
+    except TypeError:
+        raise yaml.constructor.ConstructorError(
+            None, None, "a mapping key must be a plain value", key_node.start_mark
+        ) from None
+    return key
+
+
 def _construct_mapping(loader: _SafeLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    # Only keys written in this mapping must be unique; keys merged in with `<<` are defaults
+    # that written keys override (among merged mappings the first wins).
+    own = [pair for pair in node.value if pair[0].tag != "tag:yaml.org,2002:merge"]
     loader.flatten_mapping(node)
     out: dict[Any, Any] = {}
-    for key_node, value_node in node.value:
-        key = loader.construct_object(key_node, deep=deep)
-        try:
-            hash(key)
-        except TypeError:
-            raise yaml.constructor.ConstructorError(
-                None, None, "a mapping key must be a plain value", key_node.start_mark
-            ) from None
-        if key in out:
+    for key_node, value_node in node.value[: len(node.value) - len(own)]:
+        key = _construct_key(loader, key_node, deep)
+        if key not in out:
+            out[key] = loader.construct_object(value_node, deep=deep)
+    written: set[Any] = set()
+    for key_node, value_node in own:
+        key = _construct_key(loader, key_node, deep)
+        if key in written:
             raise yaml.constructor.ConstructorError(
                 None, None, f"duplicate key {key!r}; each key may appear once", key_node.start_mark
             )
+        written.add(key)
         out[key] = loader.construct_object(value_node, deep=deep)
     return out
 
 
 _SafeLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+# PyYAML follows YAML 1.1, where 1e3 and 1.5e3 are strings; read them as numbers like JSON does.
+_SafeLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+.0123456789"),
+)
 
 
 def _expanded_size(node: yaml.Node, memo: dict[int, int]) -> int:
@@ -139,6 +163,8 @@ def _load_yaml(text: str, name: str) -> Any:
         raise InputError(f"{name}: {where}invalid YAML ({exc.problem or exc.context})") from None
     except yaml.YAMLError as exc:
         raise InputError(f"{name}: invalid YAML ({exc})") from None
+    except (ValueError, OverflowError) as exc:  # a scalar the constructor cannot build
+        raise InputError(f"{name}: invalid YAML value ({exc})") from None
     except RecursionError:
         raise InputError(f"{name}: nested too deeply") from None
     finally:
@@ -163,7 +189,8 @@ def _short(value: Any, limit: int = 60) -> str:
 def describe_validation_error(exc: ValidationError, prefix: str = "") -> str:
     """One line for the first error of a pydantic ValidationError (plus a count of the rest)."""
     errors = exc.errors(include_url=False)
-    first = errors[0]
+    # An unknown key is reported first: it is usually a typo that also explains a missing field.
+    first = next((e for e in errors if e["type"] == "extra_forbidden"), errors[0])
     loc = tuple(p for p in first["loc"] if not (isinstance(p, str) and p in {"line", "arc"}))
     path = format_loc(loc)
     msg = first["msg"]
@@ -172,7 +199,14 @@ def describe_validation_error(exc: ValidationError, prefix: str = "") -> str:
     if first["type"] == "missing":
         text = f"{path}: required field is missing"
     elif first["type"] == "extra_forbidden":
-        text = f"{path}: unknown key (value {_short(first['input'])}); check the spelling"
+        missing = [
+            str(e["loc"][-1])
+            for e in errors
+            if e["type"] == "missing" and tuple(e["loc"][:-1]) == tuple(first["loc"][:-1])
+        ]
+        close = difflib.get_close_matches(str(first["loc"][-1]), missing, n=1)
+        hint = f"did you mean {close[0]!r}?" if close else "check the spelling"
+        text = f"{path}: unknown key (value {_short(first['input'])}); {hint}"
     elif first["type"] == "value_error":
         # Our own rules already state the value in the message.
         text = f"{path}: {msg}" if path else msg

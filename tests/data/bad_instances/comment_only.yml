@@ -1,0 +1,1 @@
+# an instance will go here

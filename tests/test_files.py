@@ -1,0 +1,271 @@
+"""Loading instances and plans: the malformed-instance corpus, and the good paths."""
+
+from __future__ import annotations
+
+import io
+import json
+import re
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from wamp_cli.errors import InputError, InstanceError, PlanError
+from wamp_cli.files import (
+    MAX_NODES,
+    instance_from_data,
+    instance_to_data,
+    load_any,
+    load_instance,
+    parse_document,
+    plan_from_data,
+)
+from wamp_cli.model import PLAN_FORMAT, Instance, Plan
+
+BAD = Path(__file__).parent / "data" / "bad_instances"
+EXPECTED: dict[str, str] = yaml.safe_load((BAD / "expected.yaml").read_text(encoding="utf-8"))
+BAD_FILES = sorted(p.name for p in BAD.iterdir() if p.name != "expected.yaml")
+
+GOOD_YAML = """\
+name: good-2v-3w
+size: [200, 150]
+units: {distance: mi, time: h}
+vehicles:
+  - id: uav1
+    start: [10, 10]
+    heading: 45
+    speed: 120
+    turn_radius: 1.5
+  - id: uav2
+    start: [190.5, 0]
+    heading: 370
+    speed: 100.0
+    turn_radius: 2
+waypoints:
+  - id: w1
+    center: [50, 60]
+    radius: 2.0
+    window: [0, 4.0]
+    heading: [350, 10]
+    forbidden_vehicles: [uav2]
+  - id: w2
+    center: [200, 150]
+    radius: 0
+  - id: w3
+    center: [120, 30]
+    radius: 1
+    window: [1.5, null]
+relative:
+  - {from: w1, to: w2, min: 0.5, max: 1.0}
+  - {from: w3, to: w1, max: 2}
+cost:
+  base: 1.0
+  gaussians:
+    - {center: [100, 100], height: 20, sigma: [15, 10], correlation: 0.3}
+    - {center: [40, 40], height: 0, sigma: 5}
+keepouts:
+  - [[80, 80], [120, 80], [100, 120]]
+objective:
+  makespan_weight: 2.5
+"""
+
+
+def _write(tmp_path: Path, name: str, text: str | bytes) -> Path:
+    p = tmp_path / name
+    if isinstance(text, bytes):
+        p.write_bytes(text)
+    else:
+        p.write_text(text, encoding="utf-8")
+    return p
+
+
+class _Stdin:
+    def __init__(self, data: bytes):
+        self.buffer = io.BytesIO(data)
+
+
+# ----------------------------------------------------------------------------- the corpus
+
+
+def test_corpus_and_table_agree() -> None:
+    assert len(BAD_FILES) >= 40
+    assert set(EXPECTED) == set(BAD_FILES)
+    assert any(n.endswith(".json") for n in BAD_FILES)
+    assert any(n.endswith(".yaml") for n in BAD_FILES)
+
+
+@pytest.mark.parametrize("name", BAD_FILES)
+def test_bad_instance_rejected(name: str) -> None:
+    path = BAD / name
+    with pytest.raises((InstanceError, InputError), match=EXPECTED[name]) as info:
+        load_instance(path)
+    msg = str(info.value)
+    assert "\n" not in msg and "\r" not in msg
+    assert "Traceback" not in msg
+    assert msg.startswith(f"{path}: ")
+
+
+def test_error_line_names_the_file(tmp_path: Path) -> None:
+    p = _write(tmp_path, "my-fleet.yaml", GOOD_YAML.replace("speed: 120", "speed: -1"))
+    with pytest.raises(InstanceError) as info:
+        load_instance(p)
+    assert str(info.value) == (f"{p}: vehicles[0].speed: Input should be greater than 0 (got -1)")
+    q = _write(tmp_path, "broken.json", '{"size": [1, 2]')
+    with pytest.raises(InputError, match=re.escape(str(q)) + ": line 1 column 16"):
+        load_instance(q)
+
+
+def test_yaml_bomb_refused_fast() -> None:
+    t0 = time.perf_counter()
+    with pytest.raises(InputError, match=f"more than {MAX_NODES} nodes"):
+        load_instance(BAD / "yaml_bomb.yaml")
+    assert time.perf_counter() - t0 < 1.0
+
+
+def test_missing_file_and_directory(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match=r"nope\.yaml: no such file"):
+        load_instance(tmp_path / "nope.yaml")
+    with pytest.raises(InputError, match="is a directory"):
+        load_instance(tmp_path)
+
+
+def test_more_errors_are_counted() -> None:
+    data = yaml.safe_load(GOOD_YAML)
+    data["vehicles"][0]["speed"] = 0
+    data["vehicles"][1]["speed"] = 0
+    with pytest.raises(InstanceError, match=r"^x: vehicles\[0\]\.speed: .* \[\+\d+ more\]$"):
+        instance_from_data(data, "x")
+
+
+def test_non_mapping_data_rejected() -> None:
+    with pytest.raises(InstanceError, match="expected a mapping at the top level, got int"):
+        instance_from_data(3, "x")
+
+
+# ----------------------------------------------------------------------------- good paths
+
+
+def test_yaml_and_json_give_equal_models(tmp_path: Path) -> None:
+    data = yaml.safe_load(GOOD_YAML)
+    a = load_instance(_write(tmp_path, "a.yaml", GOOD_YAML))
+    b = load_instance(_write(tmp_path, "b.json", json.dumps(data)))
+    c = load_instance(_write(tmp_path, "c.yaml", json.dumps(data, indent=2)))  # JSON text, .yaml
+    assert isinstance(a, Instance)
+    assert a == b == c
+    assert a.vehicles[1].heading == 370.0
+    assert a.waypoints[2].t_end == float("inf")
+    assert a.relative[1].lo == float("-inf") and a.relative[1].hi == 2.0
+
+
+def test_defaults_filled_on_dump() -> None:
+    inst = instance_from_data(
+        {
+            "size": [10, 20],
+            "vehicles": [{"id": "v", "start": [0, 0], "heading": 0, "speed": 1, "turn_radius": 1}],
+            "waypoints": [{"id": "w", "center": [5, 5], "radius": 1}],
+            "cost": {"base": 2, "gaussians": [{"center": [1, 1], "height": 3, "sigma": 4}]},
+        }
+    )
+    d = instance_to_data(inst)
+    assert d["name"] is None and d["units"] is None
+    assert d["size"] == [10.0, 20.0]
+    w = d["waypoints"][0]
+    assert w["window"] == [0.0, None]
+    assert w["heading"] == [0.0, 360.0]
+    assert w["forbidden_vehicles"] == []
+    g = d["cost"]["gaussians"][0]
+    assert g["sigma"] == [4.0, 4.0]
+    assert g["correlation"] == 0.0
+    assert d["relative"] == [] and d["keepouts"] == []
+    assert d["objective"] == {"makespan_weight": 0.0}
+    # Aliases on output: the relative constraint's key is `from`, not `from_`.
+    inst2 = instance_from_data(
+        {
+            **d,
+            "waypoints": d["waypoints"] + [{"id": "u", "center": [1, 1], "radius": 0}],
+            "relative": [{"from": "w", "to": "u"}],
+        }
+    )
+    assert instance_to_data(inst2)["relative"] == [
+        {"from": "w", "to": "u", "min": None, "max": None}
+    ]
+
+
+def test_round_trip(tmp_path: Path) -> None:
+    inst = load_instance(_write(tmp_path, "a.yaml", GOOD_YAML))
+    data = instance_to_data(inst)
+    again = load_instance(_write(tmp_path, "dump.json", json.dumps(data)))
+    assert again == inst
+    again_yaml = load_instance(_write(tmp_path, "dump.yaml", yaml.safe_dump(data)))
+    assert again_yaml == inst
+    assert instance_to_data(again) == data
+
+
+def test_load_any_tells_plan_from_instance(tmp_path: Path) -> None:
+    inst = load_instance(_write(tmp_path, "a.yaml", GOOD_YAML))
+    plan = {
+        "format": PLAN_FORMAT,
+        "instance": instance_to_data(inst),
+        "status": "infeasible",
+        "objective": 0,
+        "cost": 0,
+        "makespan": 0,
+        "unassigned": ["w1", {"waypoint": "w2", "reason": "window"}, "w3"],
+        "vehicles": [{"id": v.id, "cost": 0, "makespan": 0} for v in inst.vehicles],
+    }
+    got = load_any(_write(tmp_path, "p.json", json.dumps(plan)))
+    assert isinstance(got, Plan)
+    assert got.instance == inst
+    assert [u.waypoint for u in got.unassigned] == ["w1", "w2", "w3"]
+    assert isinstance(load_any(_write(tmp_path, "i.yaml", GOOD_YAML)), Instance)
+    # A tampered embedded instance is named as such.
+    plan["instance"]["vehicles"][0]["speed"] = 0
+    with pytest.raises(PlanError, match=r"p2\.json: instance\.vehicles\[0\]\.speed"):
+        load_any(_write(tmp_path, "p2.json", json.dumps(plan)))
+    with pytest.raises(PlanError, match=r"instance\.vehicles\[0\]\.speed"):
+        plan_from_data(plan)
+
+
+def test_load_from_stdin(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    ref = load_instance(_write(tmp_path, "a.yaml", GOOD_YAML))
+    monkeypatch.setattr(sys, "stdin", _Stdin(GOOD_YAML.encode()))
+    assert load_instance("-") == ref
+    monkeypatch.setattr(sys, "stdin", _Stdin(json.dumps(yaml.safe_load(GOOD_YAML)).encode()))
+    assert load_instance("-") == ref
+    monkeypatch.setattr(sys, "stdin", _Stdin((BAD / "window_start_after_end.yaml").read_bytes()))
+    with pytest.raises(InstanceError, match=r"^<stdin>: waypoints\[0\]\.window: start 50"):
+        load_instance("-")
+    monkeypatch.setattr(sys, "stdin", _Stdin(b""))
+    with pytest.raises(InputError, match="^<stdin>: empty file$"):
+        load_instance("-")
+
+
+def test_yaml_exponent_numbers_are_numbers() -> None:
+    # PyYAML (YAML 1.1) would read these as strings; an instance must read them like JSON does.
+    d = parse_document("a: [1e3, 1.5e3, -2E-3, .5e1, 1.0e+3, 7, 0.25]\nb: 1e\n", "x.yaml")
+    assert d == {"a": [1000.0, 1500.0, -0.002, 5.0, 1000.0, 7, 0.25], "b": "1e"}
+    inst = instance_from_data(
+        parse_document(GOOD_YAML.replace("speed: 120", "speed: 1.2e2"), "x.yaml")
+    )
+    assert inst.vehicles[0].speed == 120.0
+
+
+def test_yaml_merge_keys_may_be_overridden() -> None:
+    text = """\
+size: [100, 100]
+defaults: &plane {heading: 0, speed: 10, turn_radius: 1}
+"""
+    body = """\
+vehicles:
+  - {<<: *plane, id: a, start: [1, 1]}
+  - {<<: *plane, id: b, start: [2, 2], speed: 12}
+cost: {base: 1}
+"""
+    d = parse_document(text + body, "m.yaml")
+    del d["defaults"]
+    inst = instance_from_data(d)
+    assert [v.speed for v in inst.vehicles] == [10.0, 12.0]
+    with pytest.raises(InputError, match="duplicate key 'speed'"):
+        parse_document("v: {<<: {a: 1}, speed: 1, speed: 2}\n", "m.yaml")
