@@ -32,6 +32,79 @@ class SchemaKind(StrEnum):
     plan = "plan"
 
 
+class Surrogate(StrEnum):
+    min = "min"
+    greedy = "greedy"
+    lp = "lp"
+
+
+class SequencerKind(StrEnum):
+    tabu = "tabu"
+    nn = "nn"
+
+
+class TimetableKind(StrEnum):
+    lp = "lp"
+    greedy = "greedy"
+
+
+@app.command()
+def solve(
+    instance: str = typer.Argument(..., help="Instance file (YAML or JSON), or - for standard input."),
+    out: str = typer.Option("-", "-o", "--out", help="Plan file to write (JSON); - for standard output."),
+    time_limit: float = typer.Option(10.0, "--time-limit", help="Seconds for the whole run."),
+    max_iterations: int | None = typer.Option(
+        None, "--max-iterations", help="Sequencer iteration budget; replaces every clock-based stop (deterministic)."
+    ),
+    surrogate: Surrogate = typer.Option(Surrogate.greedy, "--surrogate", help="Sequencer's estimate of a schedule's cost."),
+    seed: int = typer.Option(0, "--seed", help="Random seed."),
+    makespan_weight: float | None = typer.Option(
+        None, "--makespan-weight", help="Override the instance's objective.makespan_weight (the plan embeds it)."
+    ),
+    report: str | None = typer.Option(None, "--report", help="Also write the timing report (JSON) here."),
+    sequencer: SequencerKind = typer.Option(SequencerKind.tabu, "--sequencer", help="tabu search, or the nearest-neighbour baseline."),
+    timetable: TimetableKind = typer.Option(TimetableKind.lp, "--timetable", help="Final timetable: HiGHS LP or greedy."),
+    cell_size: float | None = typer.Option(None, "--cell-size", help="Grid cell size (default: the smallest turn radius)."),
+) -> None:
+    """Plan who visits what, when, and the route each vehicle flies.
+
+    Exit 0 complete, 1 partial or infeasible (the plan is still written), 2 bad input.
+    """
+    from .files import load_instance, plan_to_json, write_text_atomic
+    from .planner import SolveParams
+    from .planner import solve as run_solver
+
+    try:
+        params = SolveParams(
+            surrogate=surrogate.value,
+            sequencer=sequencer.value,
+            timetable=timetable.value,
+            seed=seed,
+            time_limit=time_limit,
+            max_iterations=max_iterations,
+            makespan_weight=makespan_weight,
+            cell_size=cell_size,
+        )
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+    inst = load_instance(instance)
+    plan = run_solver(inst, params)
+    for warning in (plan.stats or {}).get("stages", {}).get("precompute", {}).get("warnings", []):
+        typer.echo(f"warning: {warning}", err=True)
+    write_text_atomic(out, plan_to_json(plan))
+    if report:
+        write_text_atomic(report, json.dumps({"solver": plan.solver, "stats": plan.stats}, indent=1) + "\n")
+    n_un = len(plan.unassigned)
+    typer.echo(
+        f"{plan.status}: cost {plan.cost:.6g}, makespan {plan.makespan:.6g}, objective {plan.objective:.6g}, "
+        f"{n_un} unassigned, {plan.stats['seconds']:.2f} s",
+        err=True,
+    )
+    for u in plan.unassigned:
+        typer.echo(f"unassigned {u.reason}", err=True)
+    raise typer.Exit(0 if plan.status == "complete" else 1)
+
+
 @app.command()
 def validate(
     plan: str = typer.Argument(..., help="Plan file (JSON), or - for standard input."),

@@ -43,7 +43,9 @@ class Field:
         mean = 0.5 * (sx**2 + sy**2)
         half = np.sqrt(0.25 * (sx**2 - sy**2) ** 2 + (rho * sx * sy) ** 2)
         var_min = np.maximum(mean - half, 1e-300)
-        self.scale = float(np.sqrt(var_min.min())) if var_min.size else math.inf
+        self.sig_min = np.sqrt(var_min)  # per Gaussian, smallest principal standard deviation
+        self.sig_max = np.sqrt(mean + half)  # and largest
+        self.scale = float(self.sig_min.min()) if var_min.size else math.inf
 
     @property
     def uniform(self) -> bool:
@@ -65,23 +67,97 @@ class Field:
         return self.base + float(self.h.sum())
 
 
+# Beyond this squared Mahalanobis distance a Gaussian is below e^-50 of its height: ignored.
+Q_CUT = 100.0
+
+
+def _gauss_line_interval(field: Field, i: int, seg: Seg, length: float) -> tuple[float, float] | None:
+    """The arc-length interval of a line where Gaussian i is above its cut-off (q is quadratic in s)."""
+    ux, uy = math.cos(seg.theta), math.sin(seg.theta)
+    dx0, dy0 = seg.x - field.cx[i], seg.y - field.cy[i]
+    a, b, c = field.qa[i], field.qb[i], field.qc[i]
+    qa = a * ux * ux + b * ux * uy + c * uy * uy
+    qb = 2 * a * dx0 * ux + b * (dx0 * uy + dy0 * ux) + 2 * c * dy0 * uy
+    qc = a * dx0 * dx0 + b * dx0 * dy0 + c * dy0 * dy0 - Q_CUT
+    disc = qb * qb - 4 * qa * qc
+    if disc <= 0.0:
+        return None
+    sq = math.sqrt(disc)
+    lo, hi = max(0.0, (-qb - sq) / (2 * qa)), min(length, (-qb + sq) / (2 * qa))
+    return (lo, hi) if hi > lo else None
+
+
+def _gauss_arc_intervals(field: Field, i: int, seg: Seg, length: float) -> list[tuple[float, float]]:
+    """Arc-length intervals of an arc within the Euclidean reach of Gaussian i's cut-off."""
+    reach = math.sqrt(Q_CUT) * float(field.sig_max[i])
+    cx, cy = seg.center()
+    r = seg.radius
+    d = math.hypot(field.cx[i] - cx, field.cy[i] - cy)
+    if d < 1e-300:
+        return [(0.0, length)] if r <= reach else []
+    cosw = (r * r + d * d - reach * reach) / (2 * r * d)
+    if cosw >= 1.0:
+        return []
+    sweep = length / r
+    if cosw <= -1.0:
+        return [(0.0, length)]
+    w = math.acos(cosw)
+    phi0 = seg.theta - seg.k * math.pi / 2.0
+    psi_g = (seg.k * (math.atan2(field.cy[i] - cy, field.cx[i] - cx) - phi0)) % (2 * math.pi)
+    out = []
+    m = math.floor((-psi_g - w) / (2 * math.pi))
+    while psi_g - w + 2 * math.pi * m <= sweep:
+        lo = max(0.0, psi_g - w + 2 * math.pi * m)
+        hi = min(sweep, psi_g + w + 2 * math.pi * m)
+        if hi > lo:
+            if out and lo <= out[-1][1]:
+                out[-1] = (out[-1][0], hi)
+            else:
+                out.append((lo, hi))
+        m += 1
+    return [(lo * r, hi * r) for lo, hi in out]
+
+
+def _gl(fn, lo: float, hi: float, piece: float) -> float:
+    n = max(1, math.ceil((hi - lo) / piece))
+    h = (hi - lo) / n
+    mids = lo + (np.arange(n) + 0.5) * h
+    s = (mids[:, None] + 0.5 * h * GL_NODES[None, :]).ravel()
+    return float(0.5 * h * (fn(s).reshape(n, -1) @ GL_WEIGHTS).sum())
+
+
+def _one_gaussian(field: Field, i: int, seg: Seg, s: np.ndarray) -> np.ndarray:
+    x, y, _ = seg.at(s)
+    dx, dy = x - field.cx[i], y - field.cy[i]
+    q = field.qa[i] * dx * dx + field.qb[i] * dx * dy + field.qc[i] * dy * dy
+    return field.h[i] * np.exp(-0.5 * q)
+
+
 def segment_integral(field: Field, seg: Seg, upto: float | None = None) -> float:
-    """Line integral of the cost rate along `seg` from its start to arc length `upto`."""
+    """Line integral of the cost rate along `seg` from its start to arc length `upto`.
+
+    The base rate integrates exactly; each Gaussian by Gauss-Legendre on pieces a quarter of
+    its smallest standard deviation long, only where the segment comes within its cut-off, so
+    long segments and narrow Gaussians stay cheap and accurate.
+    """
     length = seg.length if upto is None else min(max(upto, 0.0), seg.length)
     if length <= 0.0:
         return 0.0
-    if field.uniform:
-        return field.base * length
-    piece = field.scale / 4.0
-    if seg.k:
-        piece = min(piece, seg.radius * math.pi / 8.0)
-    n = max(1, math.ceil(length / piece))
-    h = length / n
-    mids = (np.arange(n) + 0.5) * h
-    s = (mids[:, None] + 0.5 * h * GL_NODES[None, :]).ravel()
-    x, y, _ = seg.at(s)
-    vals = field.rate(x, y).reshape(n, -1)
-    return float(0.5 * h * (vals @ GL_WEIGHTS).sum())
+    total = field.base * length
+    for i in range(field.h.size):
+        if seg.k == 0:
+            iv = _gauss_line_interval(field, i, seg, length)
+            intervals = [iv] if iv else []
+        else:
+            intervals = _gauss_arc_intervals(field, i, seg, length)
+        if not intervals:
+            continue
+        piece = float(field.sig_min[i]) / 4.0
+        if seg.k:
+            piece = min(piece, seg.radius * math.pi / 8.0)
+        for lo, hi in intervals:
+            total += _gl(lambda s, i=i: _one_gaussian(field, i, seg, s), lo, hi, piece)
+    return total
 
 
 def path_integral(field: Field, segs: Sequence[Seg], upto: float | None = None) -> float:

@@ -1,0 +1,71 @@
+"""Benchmark: solve the application set (200 x 200 mi, 3 vehicles, 41 waypoints) per surrogate.
+
+Prints, per surrogate, the median and worst solve time (each instance's time is the median of
+--runs runs), the mean cost and objective, how many plans were complete and valid, the router's
+cache hit rate and how often feedback fired. Run by `make bench`.
+
+    python scripts/bench_application.py [--dir instances/application] [--runs 3] [--surrogates min greedy lp]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from pathlib import Path
+
+from wamp_cli.files import load_instance
+from wamp_cli.planner import SolveParams, solve
+from wamp_cli.validate import validate_plan
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--dir", default="instances/application")
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--surrogates", nargs="+", default=["min", "greedy", "lp"])
+    ap.add_argument("--time-limit", type=float, default=10.0)
+    args = ap.parse_args()
+
+    files = sorted(p for p in Path(args.dir).iterdir() if p.suffix in {".yaml", ".yml", ".json"} and not p.name.endswith(".plan.json"))
+    instances = [(p.stem, load_instance(p)) for p in files]
+    # Warm-up: imports and any one-time set-up, reported apart from solve times.
+    t0 = time.perf_counter()
+    solve(instances[0][1], SolveParams(max_iterations=5))
+    print(f"one-time warm-up (imports, first solve): {time.perf_counter() - t0:.2f} s")
+    print(f"{len(instances)} instances from {args.dir}, {args.runs} runs each, time limit {args.time_limit} s\n")
+    header = f"{'surrogate':9} {'median s':>9} {'worst s':>8} {'mean cost':>10} {'mean obj':>10} {'complete':>8} {'valid':>5} {'cache hit':>9} {'feedback':>8} {'stage medians (pre/seq/tt/route)':>34}"
+    print(header)
+    for surrogate in args.surrogates:
+        times, costs, objs = [], [], []
+        complete = valid = 0
+        legs = hits = replans = 0
+        stage = {k: [] for k in ("precompute", "sequencer", "timetable", "router")}
+        for _, inst in instances:
+            runs = []
+            for r in range(args.runs):
+                t = time.perf_counter()
+                plan = solve(inst, SolveParams(surrogate=surrogate, seed=r, time_limit=args.time_limit))
+                runs.append(time.perf_counter() - t)
+            times.append(statistics.median(runs))
+            costs.append(plan.cost)
+            objs.append(plan.objective)
+            complete += plan.status == "complete"
+            valid += not validate_plan(plan)
+            st = plan.stats["stages"]
+            legs += st["router"]["legs"]
+            hits += st["router"]["cache_hits"]
+            replans += st["feedback"]["replans"]
+            for k in stage:
+                stage[k].append(st[k]["seconds"])
+        hit_rate = hits / max(1, legs + hits)
+        meds = "/".join(f"{statistics.median(v):.2f}" for v in stage.values())
+        print(
+            f"{surrogate:9} {statistics.median(times):9.3f} {max(times):8.3f} {statistics.mean(costs):10.2f} "
+            f"{statistics.mean(objs):10.2f} {complete:>5}/{len(instances)} {valid:>3}/{len(instances)} "
+            f"{hit_rate:9.1%} {replans:8d} {meds:>34}"
+        )
+
+
+if __name__ == "__main__":
+    main()

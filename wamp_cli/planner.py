@@ -1,0 +1,292 @@
+"""The planner loop: precompute, sequence, timetable, route, and feed failures back.
+
+Paper, "Our Approach" (Figure 2) and "When Routing Fails": a leg the router cannot fly in time
+passes its true minimum duration back as a new bound; the timetable is solved again with it; if
+that makes the timetable infeasible, the sequencer restarts with the new separation. Waypoints
+that still cannot be planned end in `unassigned`, each with a reason a person can act on.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+from . import __version__
+from .assemble import FlownVehicle, assemble_plan
+from .diagnose import explain_unassigned
+from .model import Instance, Objective, Plan, Unassigned
+from .precompute import Estimates, PrecomputeParams, precompute
+from .router import LegCache, RouterParams, VehicleRoute, route_vehicle
+from .sequencer import SequencerParams, sequence
+from .stages import Assignment, Bounds, LPStatus, RouteFailure, Timetable
+from .timetable import solve_timetable
+from .validate import validate_plan
+
+SURROGATES = ("min", "greedy", "lp")
+
+
+@dataclass(frozen=True)
+class SolveParams:
+    """Options of `wamp solve`; each checks itself."""
+
+    surrogate: str = "greedy"
+    sequencer: str = "tabu"  # "tabu" or the "nn" baseline
+    timetable: str = "lp"  # "lp" or "greedy"
+    seed: int = 0
+    time_limit: float = 10.0
+    max_iterations: int | None = None
+    makespan_weight: float | None = None
+    cell_size: float | None = None
+    max_replans: int = 30
+    free_rate: str = "base"  # "base": waiting costs the base rate; "zero": the paper's free time
+
+    def __post_init__(self) -> None:
+        if self.surrogate not in SURROGATES:
+            raise ValueError(f"surrogate must be one of {', '.join(SURROGATES)}.")
+        if self.sequencer not in ("tabu", "nn"):
+            raise ValueError("sequencer must be tabu or nn.")
+        if self.timetable not in ("lp", "greedy"):
+            raise ValueError("timetable must be lp or greedy.")
+        if not (self.time_limit > 0 and math.isfinite(self.time_limit)):
+            raise ValueError("time_limit must be a positive number of seconds.")
+        if self.max_iterations is not None and self.max_iterations < 1:
+            raise ValueError("max_iterations must be positive.")
+        if self.makespan_weight is not None and not (self.makespan_weight >= 0 and math.isfinite(self.makespan_weight)):
+            raise ValueError("makespan_weight must be a finite number >= 0.")
+        if self.max_replans < 0:
+            raise ValueError("max_replans must be >= 0.")
+        if self.free_rate not in ("base", "zero"):
+            raise ValueError("free_rate must be base or zero.")
+
+
+@dataclass
+class _Stats:
+    """Per-stage seconds and counters, written under the plan's `stats`."""
+
+    started: float = field(default_factory=time.perf_counter)
+    seconds: dict[str, float] = field(default_factory=lambda: dict.fromkeys(("precompute", "sequencer", "timetable", "router", "assemble"), 0.0))
+    iterations: int = 0
+    evaluations: int = 0
+    sequencer_runs: int = 0
+    lp_solves: int = 0
+    legs: int = 0
+    cache_hits: int = 0
+    failures: int = 0
+    replans: int = 0
+    restarts: int = 0
+    dropped: int = 0
+    surrogate_objective: float | None = None
+    timetable_objective: float | None = None
+    precompute_info: dict[str, Any] = field(default_factory=dict)
+
+    def clock(self, stage: str, t0: float) -> None:
+        self.seconds[stage] += time.perf_counter() - t0
+
+    def as_dict(self) -> dict[str, Any]:
+        s = self.seconds
+        return {
+            "seconds": round(time.perf_counter() - self.started, 6),
+            "stages": {
+                "precompute": {"seconds": round(s["precompute"], 6), **self.precompute_info},
+                "sequencer": {
+                    "seconds": round(s["sequencer"], 6),
+                    "iterations": self.iterations,
+                    "evaluations": self.evaluations,
+                    "runs": self.sequencer_runs,
+                    "surrogate_objective": self.surrogate_objective,
+                },
+                "timetable": {
+                    "seconds": round(s["timetable"], 6),
+                    "lp_solves": self.lp_solves,
+                    "objective": self.timetable_objective,
+                },
+                "router": {
+                    "seconds": round(s["router"], 6),
+                    "legs": self.legs,
+                    "cache_hits": self.cache_hits,
+                    "failures": self.failures,
+                },
+                "feedback": {"replans": self.replans, "restarts": self.restarts, "dropped": self.dropped},
+                "assemble": {"seconds": round(s["assemble"], 6)},
+            },
+        }
+
+
+def _with_weight(instance: Instance, weight: float | None) -> Instance:
+    if weight is None or weight == instance.objective.makespan_weight:
+        return instance
+    return instance.model_copy(update={"objective": Objective(makespan_weight=weight)})
+
+
+def solve(instance: Instance, params: SolveParams | None = None, **kwargs: Any) -> Plan:
+    """Plan `instance`: who visits what, when, and the exact route each vehicle flies.
+
+    Keyword arguments are `SolveParams` fields (`solve(inst, surrogate="min", seed=3)`).
+    """
+    params = params or SolveParams(**kwargs)
+    return Planner(instance, params).run()
+
+
+class Planner:
+    """One solve: the stages tied together with their feedback."""
+
+    def __init__(self, instance: Instance, params: SolveParams):
+        self.params = params
+        self.instance = _with_weight(instance, params.makespan_weight)
+        self.stats = _Stats()
+        self.deterministic = params.max_iterations is not None
+        self.deadline = self.stats.started + params.time_limit
+        self.cache = LegCache()
+        self.free_rate = self.instance.cost.base if params.free_rate == "base" else 0.0
+        self.dropped: dict[int, str] = {}  # waypoint -> why the router gave it up
+
+    # -- stages ---------------------------------------------------------------------------
+
+    def _precompute(self) -> Estimates:
+        t0 = time.perf_counter()
+        est = precompute(self.instance, PrecomputeParams(cell_size=self.params.cell_size))
+        self.stats.clock("precompute", t0)
+        g = est.grid
+        self.stats.precompute_info = {"cells": g.n_cells, "cell_size": g.cell, "warnings": list(est.warnings)}
+        return est
+
+    def _sequence(self, est: Estimates, bounds: Bounds, initial: Assignment | None) -> Assignment:
+        p = self.params
+        remaining = max(0.05, self.deadline - time.perf_counter())
+        sp = SequencerParams(
+            surrogate=p.surrogate,
+            method=p.sequencer,
+            seed=p.seed + self.stats.sequencer_runs,
+            time_limit=min(remaining, p.time_limit),
+            max_iterations=p.max_iterations,
+            free_rate=self.free_rate,
+        )
+        t0 = time.perf_counter()
+        res = sequence(
+            self.instance, est, bounds, sp, initial=initial,
+            deadline=None if self.deterministic else self.deadline - 0.15 * p.time_limit,
+        )
+        self.stats.clock("sequencer", t0)
+        self.stats.sequencer_runs += 1
+        self.stats.iterations += res.iterations
+        self.stats.evaluations += res.evaluations
+        self.stats.surrogate_objective = res.objective if math.isfinite(res.objective) else None
+        return self._without_dropped(res.assignment)
+
+    def _without_dropped(self, asg: Assignment) -> Assignment:
+        if not self.dropped:
+            return asg
+        routes = tuple(tuple(j for j in r if j not in self.dropped) for r in asg.routes)
+        un = tuple(sorted(set(asg.unassigned) | set(self.dropped)))
+        return Assignment(routes, un)
+
+    def _timetable(self, est: Estimates, asg: Assignment, bounds: Bounds) -> Timetable:
+        t0 = time.perf_counter()
+        tt = solve_timetable(self.instance, est, asg, bounds, method=self.params.timetable, free_rate=self.free_rate)
+        self.stats.clock("timetable", t0)
+        self.stats.lp_solves += 1
+        if tt.status is LPStatus.OPTIMAL:
+            self.stats.timetable_objective = tt.objective
+        return tt
+
+    def _route(self, est: Estimates, asg: Assignment, tt: Timetable) -> list[VehicleRoute] | RouteFailure:
+        t0 = time.perf_counter()
+        out: list[VehicleRoute] = []
+        try:
+            for v, route in enumerate(asg.routes):
+                if not route:
+                    out.append(VehicleRoute(segs=(), visit_times=(), legs_routed=0, cache_hits=0))
+                    continue
+                res = route_vehicle(self.instance, est, v, route, tt.times[v], params=RouterParams(), cache=self.cache)
+                if isinstance(res, RouteFailure):
+                    self.stats.failures += 1
+                    return res
+                self.stats.legs += res.legs_routed
+                self.stats.cache_hits += res.cache_hits
+                out.append(res)
+            return out
+        finally:
+            self.stats.clock("router", t0)
+
+    # -- the loop -------------------------------------------------------------------------
+
+    def run(self) -> Plan:
+        est = self._precompute()
+        bounds = Bounds()
+        asg = self._sequence(est, bounds, None)
+        routed: list[VehicleRoute] | None = None
+        for _ in range(self.params.max_replans + 1):
+            tt = self._timetable(est, asg, bounds)
+            if tt.status is not LPStatus.OPTIMAL:
+                # Paper: the updated LP is infeasible, so the ordering is invalid: restart the sequencer.
+                self.stats.restarts += 1
+                asg = self._sequence(est, bounds, asg)
+                continue
+            res = self._route(est, asg, tt)
+            if not isinstance(res, RouteFailure):
+                routed = res
+                break
+            self.stats.replans += 1
+            if math.isfinite(res.min_duration):
+                bounds = bounds.with_bound(res.vehicle, res.node, res.waypoint, res.min_duration)
+            else:
+                bounds = bounds.with_bound(res.vehicle, res.node, res.waypoint, math.inf)
+        if routed is None:
+            routed, asg = self._route_dropping(est, asg, bounds)
+        return self._assemble(est, asg, routed)
+
+    def _route_dropping(self, est: Estimates, asg: Assignment, bounds: Bounds) -> tuple[list[VehicleRoute], Assignment]:
+        """Last resort once feedback is exhausted: give up the failing waypoints one at a time."""
+        while True:
+            tt = self._timetable(est, asg, bounds)
+            if tt.status is not LPStatus.OPTIMAL:
+                # Drop the last waypoint of the longest route until the timetable is feasible.
+                v = max(range(len(asg.routes)), key=lambda i: len(asg.routes[i]))
+                j = asg.routes[v][-1]
+                self.dropped[j] = "no timetable meets every constraint with the router's leg durations"
+            else:
+                res = self._route(est, asg, tt)
+                if not isinstance(res, RouteFailure):
+                    return res, asg
+                self.dropped[res.waypoint] = res.reason or "the router could not fly this leg in time"
+            self.stats.dropped += 1
+            asg = self._without_dropped(asg)
+
+    def _assemble(self, est: Estimates, asg: Assignment, routed: list[VehicleRoute]) -> Plan:
+        t0 = time.perf_counter()
+        inst = self.instance
+        flown = []
+        for route, vr in zip(asg.routes, routed, strict=True):
+            visits = tuple((inst.waypoints[j].id, float(t)) for j, t in zip(route, vr.visit_times, strict=True))
+            flown.append(FlownVehicle(tuple(vr.segs), visits))
+        unassigned_idx = sorted(set(range(len(inst.waypoints))) - {j for r in asg.routes for j in r})
+        reasons = explain_unassigned(inst, est, unassigned_idx, self.dropped)
+        unassigned = [Unassigned(waypoint=inst.waypoints[j].id, reason=reasons[j]) for j in unassigned_idx]
+        plan = assemble_plan(inst, flown, unassigned, stats=None, solver=self._solver_info())
+        violations = validate_plan(plan)
+        if violations:
+            # Never write an invalid plan: give up the offending vehicles' waypoints, say why.
+            bad = {int(v.where.split("[")[1].split("]")[0]) for v in violations if v.where.startswith("vehicles[")}
+            extra = []
+            for vi in sorted(bad):
+                for j in asg.routes[vi]:
+                    extra.append(Unassigned(waypoint=inst.waypoints[j].id, reason=f"internal: the routed path failed validation ({violations[0]})"))
+                flown[vi] = FlownVehicle()
+            plan = assemble_plan(inst, flown, unassigned + extra, solver=self._solver_info())
+            self.stats.dropped += len(extra)
+        self.stats.clock("assemble", t0)
+        return plan.model_copy(update={"stats": self.stats.as_dict()})
+
+    def _solver_info(self) -> dict[str, Any]:
+        p = self.params
+        return {
+            "version": __version__,
+            "surrogate": p.surrogate,
+            "sequencer": p.sequencer,
+            "timetable": p.timetable,
+            "seed": p.seed,
+            "time_limit": p.time_limit,
+            "max_iterations": p.max_iterations,
+        }
