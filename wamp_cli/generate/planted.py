@@ -28,7 +28,7 @@ import numpy as np
 from ..geometry.angles import heading_in_range_deg, norm_deg, norm_rad
 from ..geometry.costfield import Field, path_cost
 from ..geometry.keepout import point_in_triangle, segment_hits_triangle, segment_in_map
-from ..geometry.segments import PathGeom, Seg, to_model
+from ..geometry.segments import Seg, to_model
 from ..model import (
     CostField,
     Gaussian,
@@ -201,14 +201,12 @@ def planted(
         target_len = n * leg * float(rng.uniform(0.8, 1.2))
         segs = _fly(rng, v, target_len, (sx, sy), edge, away, seg_ok, free_point)
         paths.append(segs)
-        geom = PathGeom(segs)
         s0 = 0.05 * target_len
         width = (target_len - s0) / n
-        s = np.array([s0 + (j + float(rng.uniform(0.15, 0.85))) * width for j in range(n)])
-        xs, ys, ts = geom.at(s)
         for j in range(n):
-            drops.append(_Drop(i, float(s[j]), float(s[j]) / v.speed, float(xs[j]), float(ys[j]),
-                               norm_deg(math.degrees(float(ts[j])))))
+            s = s0 + (j + float(rng.uniform(0.15, 0.85))) * width
+            x, y, th = _pose_at(segs, s)
+            drops.append(_Drop(i, s, s / v.speed, x, y, norm_deg(math.degrees(th))))
 
     horizon = max((d.time for d in drops), default=1.0)
     w_scale = slack * horizon
@@ -330,10 +328,36 @@ def _fly(rng, v: Vehicle, target_len: float, size, edge: float, target_margin: f
         if not all(seg_ok(p) for p in pieces):
             continue
         segs.extend(pieces)
-        end = pieces[-1].end()
-        x, y, th = end.x, end.y, float(norm_rad(end.theta))
+        x, y, th = _seg_end(pieces[-1])
+        th = float(norm_rad(th))
         total += sum(p.length for p in pieces)
     return segs
+
+
+def _pose_at(segs: list[Seg], s: float) -> tuple[float, float, float]:
+    """Pose at arc length s, in scalar math (bit-for-bit the same on every run)."""
+    for seg in segs:
+        if s <= seg.length or seg is segs[-1]:
+            u = min(s, seg.length)
+            if seg.k == 0:
+                return (seg.x + u * math.cos(seg.theta), seg.y + u * math.sin(seg.theta),
+                        seg.theta)
+            cx, cy = seg.center()
+            phi = seg.theta - seg.k * math.pi / 2.0 + seg.k * u / seg.radius
+            return (cx + seg.radius * math.cos(phi), cy + seg.radius * math.sin(phi),
+                    seg.theta + seg.k * u / seg.radius)
+        s -= seg.length
+    raise ValueError("empty path")
+
+
+def _seg_end(seg: Seg) -> tuple[float, float, float]:
+    return _pose_at([seg], seg.length)
+
+
+def _sig(x: float) -> float:
+    """x to 10 significant digits: costs come from vectorised sums whose last bits may vary
+    from run to run (SIMD alignment); the contract's cost tolerance is 1e-3 relative."""
+    return float(f"{x:.10g}")
 
 
 def _turn_then_line(x, y, th, k, r, px, py) -> list[Seg] | None:
@@ -351,8 +375,8 @@ def _turn_then_line(x, y, th, k, r, px, py) -> list[Seg] | None:
     if sweep * r > 1e-9:
         arc = Seg(x, y, th, sweep * r, k, r)
         out.append(arc)
-        e = arc.end()
-        x, y, th = e.x, e.y, float(norm_rad(e.theta))
+        x, y, th = _seg_end(arc)
+        th = float(norm_rad(th))
     out.append(Seg(x, y, th, ell))
     return out
 
@@ -413,14 +437,14 @@ def _plan(inst: Instance, paths: list[list[Seg]], drops: list[_Drop],
         t_last = drops[mine[-1]].time
         vplans.append(VehiclePlan(
             id=v.id, visits=visits, path=tuple(to_model(s) for s in kept),
-            cost=path_cost(field, kept, v.speed, upto=s_last), makespan=t_last,
+            cost=_sig(path_cost(field, kept, v.speed, upto=s_last)), makespan=t_last,
         ))
-    cost = sum(vp.cost for vp in vplans)
+    cost = _sig(sum(vp.cost for vp in vplans))
     makespan = max(vp.makespan for vp in vplans)
     return Plan(
         instance=inst,
         status="complete",
-        objective=cost + inst.objective.makespan_weight * makespan,
+        objective=_sig(cost + inst.objective.makespan_weight * makespan),
         cost=cost,
         makespan=makespan,
         unassigned=(),

@@ -1,0 +1,722 @@
+name: eil101 (TSPLIB EUC_2D, start c1; coordinates shifted by [0, -1])
+size: [69.0, 78.0]
+units: null
+vehicles:
+- id: v1
+  start: [41.0, 48.0]
+  heading: 206.565051177078
+  speed: 1.0
+  turn_radius: 0.078
+waypoints:
+- id: c2
+  center: [35.0, 16.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c3
+  center: [55.0, 44.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c4
+  center: [55.0, 19.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c5
+  center: [15.0, 29.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c6
+  center: [25.0, 29.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c7
+  center: [20.0, 49.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c8
+  center: [10.0, 42.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c9
+  center: [55.0, 59.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c10
+  center: [30.0, 59.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c11
+  center: [20.0, 64.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c12
+  center: [50.0, 34.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c13
+  center: [30.0, 24.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c14
+  center: [15.0, 9.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c15
+  center: [30.0, 4.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c16
+  center: [10.0, 19.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c17
+  center: [5.0, 29.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c18
+  center: [20.0, 39.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c19
+  center: [15.0, 59.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c20
+  center: [45.0, 64.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c21
+  center: [45.0, 19.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c22
+  center: [45.0, 9.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c23
+  center: [55.0, 4.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c24
+  center: [65.0, 34.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c25
+  center: [65.0, 19.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c26
+  center: [45.0, 29.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c27
+  center: [35.0, 39.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c28
+  center: [41.0, 36.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c29
+  center: [64.0, 41.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c30
+  center: [40.0, 59.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c31
+  center: [31.0, 51.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c32
+  center: [35.0, 68.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c33
+  center: [53.0, 51.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c34
+  center: [65.0, 54.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c35
+  center: [63.0, 64.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c36
+  center: [2.0, 59.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c37
+  center: [20.0, 19.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c38
+  center: [5.0, 4.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c39
+  center: [60.0, 11.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c40
+  center: [40.0, 24.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c41
+  center: [42.0, 6.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c42
+  center: [24.0, 11.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c43
+  center: [23.0, 2.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c44
+  center: [11.0, 13.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c45
+  center: [6.0, 37.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c46
+  center: [2.0, 47.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c47
+  center: [8.0, 55.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c48
+  center: [13.0, 51.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c49
+  center: [6.0, 67.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c50
+  center: [47.0, 46.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c51
+  center: [49.0, 57.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c52
+  center: [27.0, 42.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c53
+  center: [37.0, 30.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c54
+  center: [57.0, 28.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c55
+  center: [63.0, 22.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c56
+  center: [53.0, 11.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c57
+  center: [32.0, 11.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c58
+  center: [36.0, 25.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c59
+  center: [21.0, 23.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c60
+  center: [17.0, 33.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c61
+  center: [12.0, 23.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c62
+  center: [24.0, 57.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c63
+  center: [27.0, 68.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c64
+  center: [15.0, 76.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c65
+  center: [62.0, 76.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c66
+  center: [49.0, 72.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c67
+  center: [67.0, 4.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c68
+  center: [56.0, 38.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c69
+  center: [37.0, 46.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c70
+  center: [37.0, 55.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c71
+  center: [57.0, 67.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c72
+  center: [47.0, 15.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c73
+  center: [44.0, 16.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c74
+  center: [46.0, 12.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c75
+  center: [49.0, 10.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c76
+  center: [49.0, 41.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c77
+  center: [53.0, 42.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c78
+  center: [61.0, 51.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c79
+  center: [57.0, 47.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c80
+  center: [56.0, 36.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c81
+  center: [55.0, 53.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c82
+  center: [15.0, 46.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c83
+  center: [14.0, 36.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c84
+  center: [11.0, 30.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c85
+  center: [16.0, 21.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c86
+  center: [4.0, 17.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c87
+  center: [28.0, 17.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c88
+  center: [26.0, 51.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c89
+  center: [26.0, 34.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c90
+  center: [31.0, 66.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c91
+  center: [15.0, 18.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c92
+  center: [22.0, 21.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c93
+  center: [18.0, 23.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c94
+  center: [26.0, 26.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c95
+  center: [25.0, 23.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c96
+  center: [22.0, 26.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c97
+  center: [25.0, 20.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c98
+  center: [19.0, 20.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c99
+  center: [20.0, 25.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c100
+  center: [18.0, 17.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: c101
+  center: [35.0, 34.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+- id: return
+  center: [41.0, 48.0]
+  radius: 0.0
+  window: [0.0, null]
+  heading: [0.0, 360.0]
+  forbidden_vehicles: []
+relative:
+- {from: c2, to: return, min: 0.0, max: null}
+- {from: c3, to: return, min: 0.0, max: null}
+- {from: c4, to: return, min: 0.0, max: null}
+- {from: c5, to: return, min: 0.0, max: null}
+- {from: c6, to: return, min: 0.0, max: null}
+- {from: c7, to: return, min: 0.0, max: null}
+- {from: c8, to: return, min: 0.0, max: null}
+- {from: c9, to: return, min: 0.0, max: null}
+- {from: c10, to: return, min: 0.0, max: null}
+- {from: c11, to: return, min: 0.0, max: null}
+- {from: c12, to: return, min: 0.0, max: null}
+- {from: c13, to: return, min: 0.0, max: null}
+- {from: c14, to: return, min: 0.0, max: null}
+- {from: c15, to: return, min: 0.0, max: null}
+- {from: c16, to: return, min: 0.0, max: null}
+- {from: c17, to: return, min: 0.0, max: null}
+- {from: c18, to: return, min: 0.0, max: null}
+- {from: c19, to: return, min: 0.0, max: null}
+- {from: c20, to: return, min: 0.0, max: null}
+- {from: c21, to: return, min: 0.0, max: null}
+- {from: c22, to: return, min: 0.0, max: null}
+- {from: c23, to: return, min: 0.0, max: null}
+- {from: c24, to: return, min: 0.0, max: null}
+- {from: c25, to: return, min: 0.0, max: null}
+- {from: c26, to: return, min: 0.0, max: null}
+- {from: c27, to: return, min: 0.0, max: null}
+- {from: c28, to: return, min: 0.0, max: null}
+- {from: c29, to: return, min: 0.0, max: null}
+- {from: c30, to: return, min: 0.0, max: null}
+- {from: c31, to: return, min: 0.0, max: null}
+- {from: c32, to: return, min: 0.0, max: null}
+- {from: c33, to: return, min: 0.0, max: null}
+- {from: c34, to: return, min: 0.0, max: null}
+- {from: c35, to: return, min: 0.0, max: null}
+- {from: c36, to: return, min: 0.0, max: null}
+- {from: c37, to: return, min: 0.0, max: null}
+- {from: c38, to: return, min: 0.0, max: null}
+- {from: c39, to: return, min: 0.0, max: null}
+- {from: c40, to: return, min: 0.0, max: null}
+- {from: c41, to: return, min: 0.0, max: null}
+- {from: c42, to: return, min: 0.0, max: null}
+- {from: c43, to: return, min: 0.0, max: null}
+- {from: c44, to: return, min: 0.0, max: null}
+- {from: c45, to: return, min: 0.0, max: null}
+- {from: c46, to: return, min: 0.0, max: null}
+- {from: c47, to: return, min: 0.0, max: null}
+- {from: c48, to: return, min: 0.0, max: null}
+- {from: c49, to: return, min: 0.0, max: null}
+- {from: c50, to: return, min: 0.0, max: null}
+- {from: c51, to: return, min: 0.0, max: null}
+- {from: c52, to: return, min: 0.0, max: null}
+- {from: c53, to: return, min: 0.0, max: null}
+- {from: c54, to: return, min: 0.0, max: null}
+- {from: c55, to: return, min: 0.0, max: null}
+- {from: c56, to: return, min: 0.0, max: null}
+- {from: c57, to: return, min: 0.0, max: null}
+- {from: c58, to: return, min: 0.0, max: null}
+- {from: c59, to: return, min: 0.0, max: null}
+- {from: c60, to: return, min: 0.0, max: null}
+- {from: c61, to: return, min: 0.0, max: null}
+- {from: c62, to: return, min: 0.0, max: null}
+- {from: c63, to: return, min: 0.0, max: null}
+- {from: c64, to: return, min: 0.0, max: null}
+- {from: c65, to: return, min: 0.0, max: null}
+- {from: c66, to: return, min: 0.0, max: null}
+- {from: c67, to: return, min: 0.0, max: null}
+- {from: c68, to: return, min: 0.0, max: null}
+- {from: c69, to: return, min: 0.0, max: null}
+- {from: c70, to: return, min: 0.0, max: null}
+- {from: c71, to: return, min: 0.0, max: null}
+- {from: c72, to: return, min: 0.0, max: null}
+- {from: c73, to: return, min: 0.0, max: null}
+- {from: c74, to: return, min: 0.0, max: null}
+- {from: c75, to: return, min: 0.0, max: null}
+- {from: c76, to: return, min: 0.0, max: null}
+- {from: c77, to: return, min: 0.0, max: null}
+- {from: c78, to: return, min: 0.0, max: null}
+- {from: c79, to: return, min: 0.0, max: null}
+- {from: c80, to: return, min: 0.0, max: null}
+- {from: c81, to: return, min: 0.0, max: null}
+- {from: c82, to: return, min: 0.0, max: null}
+- {from: c83, to: return, min: 0.0, max: null}
+- {from: c84, to: return, min: 0.0, max: null}
+- {from: c85, to: return, min: 0.0, max: null}
+- {from: c86, to: return, min: 0.0, max: null}
+- {from: c87, to: return, min: 0.0, max: null}
+- {from: c88, to: return, min: 0.0, max: null}
+- {from: c89, to: return, min: 0.0, max: null}
+- {from: c90, to: return, min: 0.0, max: null}
+- {from: c91, to: return, min: 0.0, max: null}
+- {from: c92, to: return, min: 0.0, max: null}
+- {from: c93, to: return, min: 0.0, max: null}
+- {from: c94, to: return, min: 0.0, max: null}
+- {from: c95, to: return, min: 0.0, max: null}
+- {from: c96, to: return, min: 0.0, max: null}
+- {from: c97, to: return, min: 0.0, max: null}
+- {from: c98, to: return, min: 0.0, max: null}
+- {from: c99, to: return, min: 0.0, max: null}
+- {from: c100, to: return, min: 0.0, max: null}
+- {from: c101, to: return, min: 0.0, max: null}
+cost:
+  base: 1.0
+  gaussians: []
+keepouts: []
+objective: {makespan_weight: 0.0}
