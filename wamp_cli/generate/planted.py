@@ -99,7 +99,8 @@ def planted(
     vehicles, waypoints: counts. seed: numpy seed (same seed, same output).
     size: map (x_max, y_max). slack: window widths scale with slack x the planted makespan.
     exact_fraction: share of relative constraints with min == max. keepouts, gaussians,
-    relative: how many of each. heading_ranges / forbidden: switch those features on or off;
+    relative: how many of each (a keep-out that finds no room away from the starts in 200
+    draws is left out, which only happens on small crowded maps). heading_ranges / forbidden: switch those features on or off;
     heading_fraction / forbidden_fraction: share of waypoints that get them.
     speed, turn_radius, radius: ranges drawn uniformly (vehicle speed and turn radius, waypoint
     radius). tight_fraction: share of windows that are tight (a few percent of the slack scale).
