@@ -1,0 +1,20 @@
+"""The router: flyable paths that meet the timetable (paper, "Routing" and "When Routing Fails").
+
+`route_vehicle` routes one vehicle leg by leg: time-constrained grid A* (`grid_astar`),
+smoothing (`smoothing`) with Dubins connections (`connect`), extension to the scheduled time
+(`extension`), and a cache of routed legs (`cache`).
+"""
+
+from .cache import LegCache
+from .params import RouterParams
+from .route import Routes, VehicleRoute, flown_vehicles, route_all, route_vehicle
+
+__all__ = [
+    "LegCache",
+    "RouterParams",
+    "Routes",
+    "VehicleRoute",
+    "flown_vehicles",
+    "route_all",
+    "route_vehicle",
+]

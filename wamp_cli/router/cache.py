@@ -1,0 +1,61 @@
+"""Routed legs, kept for re-use (paper, "When Routing Fails": "the router caches the route for
+each successful leg ... re-used from the cache").
+
+A leg is identified by (vehicle, start pose rounded, waypoint, start time, scheduled time); the
+value is the leg's pieces `(k, radius, length)`, re-flown from the exact start pose on a hit, or
+the failure it produced (so a failing leg is not searched again either). One cache serves one
+instance and one set of router parameters.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from ..geometry.segments import Pose
+from ._geom import Piece
+
+LegKey = tuple[int, float, float, float, int, float, float]
+
+
+@dataclass(frozen=True)
+class CachedLeg:
+    pieces: tuple[Piece, ...] | None  # None: the leg failed
+    min_length: float = math.inf  # for a failure: the honest minimum length found
+    reason: str = ""
+
+
+@dataclass
+class LegCache:
+    """Legs by (vehicle, start pose, waypoint, start time, scheduled time); counts hits."""
+
+    digits: int = 9
+    hits: int = 0
+    misses: int = 0
+    _legs: dict[LegKey, CachedLeg] = field(default_factory=dict)
+
+    def key(self, v: int, pose: Pose, j: int, t_start: float, t_end: float) -> LegKey:
+        d = self.digits
+        th = math.fmod(pose.theta, 2.0 * math.pi)
+        if th < 0:
+            th += 2.0 * math.pi
+        return (int(v), round(pose.x, d), round(pose.y, d), round(th, d), int(j),
+                round(float(t_start), d + 3), round(float(t_end), d + 3))
+
+    def get(self, key: LegKey) -> CachedLeg | None:
+        leg = self._legs.get(key)
+        if leg is None:
+            self.misses += 1
+        else:
+            self.hits += 1
+        return leg
+
+    def put(self, key: LegKey, leg: CachedLeg) -> None:
+        self._legs[key] = leg
+
+    def __len__(self) -> int:
+        return len(self._legs)
+
+    def clear(self) -> None:
+        self._legs.clear()
+        self.hits = self.misses = 0

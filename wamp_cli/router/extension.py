@@ -1,0 +1,229 @@
+"""Lengthening a leg to exactly speed x duration (paper, "Routing: Extending a Route").
+
+A leg that arrives early (length L below the required length L* = speed x D) is lengthened by
+E = L* - L, so the waypoint is reached exactly at its scheduled time; this is what lets exact
+relative constraints (min == max) hold. Two constructions, both keeping everything else of the
+path in place (the rest of the leg and the visit pose do not move):
+
+* Loops (E >= 2 pi r): n full circles of radius r' = E / (2 pi n) >= r, tangent to the path at
+  one of its poses, on either side; a full circle returns to the same pose, so it can be
+  inserted anywhere (segment ends, inside lines and arcs, the leg's start and its end pose).
+  n ranges over 1, 2, 4, ... up to the largest n with r' >= r (for very large E one multi-turn
+  arc of radius E / (2 pi N)), so every E >= 2 pi r is reachable continuously.
+* S-bumps (any E < 4 pi r): on a straight piece, arcs of radius r turning alpha one way,
+  2 alpha the other and alpha back replace a straight run of 4 r sin(alpha) and add
+  4 r (alpha - sin(alpha)), which grows continuously from 0 (alpha -> 0) to 4 pi r (alpha -> pi);
+  alpha is solved to machine precision. The bump may sit at the start, middle or end of the line,
+  on either side.
+
+Candidate places are ranked by an estimate of the extra cost (E x the mean cost rate on the
+loop's circle, or at the bump's apex); the cheapest one whose new arcs pass the exact keep-out
+and map tests is used. When E is below 2 pi r and no straight piece is long enough (or every
+bump hits something), the leg cannot be stretched: `extend` returns None and the router tries
+another candidate or asks for enough time to loop.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..geometry.costfield import Field
+from ..geometry.segments import Pose, Seg
+from ._geom import ChainGeom, Clearance, Piece, rechain
+
+TWO_PI = 2.0 * math.pi
+EXACT_RTOL = 1e-12  # a leg within this (relative) of its required length needs nothing
+MAX_SEPARATE_LOOPS = 64
+
+
+def alpha_minus_sin(a: float) -> float:
+    """a - sin(a), accurate for small a."""
+    if a < 0.1:
+        a2 = a * a
+        return a * a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0 * (1.0 - a2 / 72.0)))
+    return a - math.sin(a)
+
+
+def bump_extra(alpha: float, radius: float) -> float:
+    """Length an S-bump of turn alpha and radius adds over the straight run it replaces."""
+    return 4.0 * radius * alpha_minus_sin(alpha)
+
+
+def bump_alpha(extra: float, radius: float) -> float:
+    """The alpha in (0, pi) with bump_extra(alpha, radius) == extra (0 <= extra < 4 pi r)."""
+    q = extra / (4.0 * radius)
+    if q <= 0.0:
+        return 0.0
+    if q >= math.pi:
+        raise ValueError("an S-bump adds less than 4 pi r")
+    a = min((6.0 * q) ** (1.0 / 3.0), math.pi)
+    lo, hi = 0.0, math.pi
+    for _ in range(100):
+        f = alpha_minus_sin(a) - q
+        if f > 0:
+            hi = a
+        else:
+            lo = a
+        d = 2.0 * math.sin(0.5 * a) ** 2  # 1 - cos a
+        step = f / d if d > 0 else math.inf
+        nxt = a - step
+        if not (lo < nxt < hi):
+            nxt = 0.5 * (lo + hi)
+        if abs(nxt - a) <= 1e-16 * max(a, 1e-300):
+            a = nxt
+            break
+        a = nxt
+    return a
+
+
+def _circle_rate(fld: Field, cx: np.ndarray, cy: np.ndarray, r: np.ndarray, m: int = 8):
+    ang = np.arange(m) * (TWO_PI / m)
+    x = cx[..., None] + r[..., None] * np.cos(ang)
+    y = cy[..., None] + r[..., None] * np.sin(ang)
+    return fld.rate(x, y).mean(axis=-1)
+
+
+def _split(pieces: list[Piece], i: int, u: float, insert: list[Piece]) -> list[Piece]:
+    """Pieces with `insert` placed at arc length u inside piece i (u in [0, its length])."""
+    k, r, ln = pieces[i]
+    u = min(max(u, 0.0), ln)
+    out = list(pieces[:i])
+    if u > 0.0:
+        out.append((k, r, u))
+    out.extend(insert)
+    if ln - u > 0.0:
+        out.append((k, r, ln - u))
+    out.extend(pieces[i + 1 :])
+    return out
+
+
+def _loop_counts(extra: float, radius: float) -> list[int]:
+    n_max = int(math.floor(extra / (TWO_PI * radius) * (1.0 + 1e-12)))
+    if n_max < 1:
+        return []
+    ns = {1, n_max}
+    p = 2
+    while p < n_max:
+        ns.add(p)
+        p *= 2
+    return sorted(ns)
+
+
+def extend(
+    pieces: list[Piece],
+    start: Pose,
+    extra: float,
+    radius: float,
+    clearance: Clearance,
+    fld: Field,
+    *,
+    loops: bool = True,
+    bumps: bool = True,
+    max_tries: int = 40,
+) -> list[Piece] | None:
+    """Pieces of the leg lengthened by exactly `extra` (None when nothing fits)."""
+    segs = rechain(start, pieces)
+    pieces = [(s.k, s.radius, s.length) for s in segs]
+    length = sum(p[2] for p in pieces)
+    if extra <= EXACT_RTOL * max(length + extra, 1.0):
+        return pieces
+    options: list[tuple[float, object]] = []  # (estimated cost, () -> (pieces, new segs))
+    geom = ChainGeom(segs) if segs else None
+    if loops:
+        options += _loop_options(pieces, segs, geom, start, extra, radius, clearance, fld)
+    if bumps and extra < 2.0 * TWO_PI * radius * (1.0 - 1e-12):
+        options += _bump_options(pieces, segs, extra, radius, fld)
+    options.sort(key=lambda o: o[0])
+    want = length + extra
+    for _cost, make in options[:max_tries]:
+        new_pieces, new_segs = make()
+        if not clearance.segs_ok(new_segs):
+            continue
+        total = sum(p[2] for p in new_pieces)
+        if abs(total - want) <= 1e-9 * max(want, 1.0):
+            return new_pieces
+    return None
+
+
+def _loop_options(pieces, segs, geom, start: Pose, extra, radius, clearance, fld):
+    ns = _loop_counts(extra, radius)
+    if not ns:
+        return []
+    length = geom.length if geom is not None else 0.0
+    # Places: every piece boundary and evenly spaced points (always includes s = 0 and s = L).
+    m = int(min(48, math.ceil(length / radius) + 1)) if length > 0 else 1
+    s = np.unique(np.concatenate([geom.cum if geom is not None else [0.0],
+                                  np.linspace(0.0, length, m)]))
+    if geom is not None:
+        x, y, t = geom.at(s)
+    else:
+        x, y, t = np.array([start.x]), np.array([start.y]), np.array([start.theta])
+    out = []
+    for n in ns:
+        rr = extra / (TWO_PI * n)
+        if rr < radius * (1.0 - 1e-10):
+            continue
+        rr = max(rr, radius) if rr < radius else rr
+        for k in (1, -1):
+            cx = x - k * rr * np.sin(t)
+            cy = y + k * rr * np.cos(t)
+            inmap = clearance.circle_in_map(cx, cy, np.full_like(cx, rr))
+            rate = _circle_rate(fld, cx, cy, np.full_like(cx, rr))
+            loop_len = TWO_PI * rr
+            ins = [(k, rr, loop_len)] * n if n <= MAX_SEPARATE_LOOPS else [(k, rr, extra)]
+            for q in np.flatnonzero(inmap):
+
+                def make(q=int(q), ins=ins, k=k, rr=rr, loop_len=loop_len):
+                    circle = Seg(float(x[q]), float(y[q]), float(t[q]), loop_len, k, rr)
+                    return _insert_at(pieces, geom, float(s[q]), ins), [circle]
+
+                out.append((float(rate[q]) * extra, make))
+    return out
+
+
+def _insert_at(pieces, geom, s: float, ins: list[Piece]) -> list[Piece]:
+    if geom is None or not pieces:
+        return list(ins) + list(pieces)
+    i = int(geom.index(np.array([s]))[0])
+    u = s - float(geom.cum[i])
+    return _split(list(pieces), i, u, ins)
+
+
+def _bump_options(pieces, segs, extra, radius, fld):
+    alpha = bump_alpha(extra, radius)
+    if not alpha > 0.0:
+        return []
+    run = 4.0 * radius * math.sin(alpha)
+    out = []
+    for i, seg in enumerate(segs):
+        if seg.k != 0 or seg.length < run * (1.0 + 1e-9):
+            continue
+        room = seg.length - run
+        places = [0.0] if room <= 1e-9 * seg.length else [0.0, 0.5 * room, room]
+        for u in places:
+            bx = seg.x + u * math.cos(seg.theta)
+            by = seg.y + u * math.sin(seg.theta)
+            for k in (1, -1):
+                arcs = [(k, radius, radius * alpha), (-k, radius, 2.0 * radius * alpha),
+                        (k, radius, radius * alpha)]
+                # Apex: 2r sin(a) ahead, 2r(1 - cos a) to the side.
+                fwd, side = 2.0 * radius * math.sin(alpha), 2.0 * radius * (1.0 - math.cos(alpha))
+                ax = bx + fwd * math.cos(seg.theta) - k * side * math.sin(seg.theta)
+                ay = by + fwd * math.sin(seg.theta) + k * side * math.cos(seg.theta)
+                rate = float(fld.rate(np.array([ax]), np.array([ay]))[0])
+
+                def make(i=i, u=u, arcs=arcs, bx=bx, by=by, th=seg.theta, ln=seg.length):
+                    new_pieces = list(pieces[:i])
+                    if u > 0.0:
+                        new_pieces.append((0, 0.0, u))
+                    new_pieces += arcs
+                    tail = ln - u - run
+                    if tail > 0.0:
+                        new_pieces.append((0, 0.0, tail))
+                    new_pieces += list(pieces[i + 1 :])
+                    return new_pieces, rechain(Pose(bx, by, th), arcs)
+
+                out.append((rate * extra, make))
+    return out

@@ -1,0 +1,228 @@
+"""Time-constrained A* on the 8-connected grid (paper, "Routing: Finding a Path").
+
+The search minimises the grid cost (edge cost = length x mean of the two cells' rates) from the
+cell holding the leg's start to any of the waypoint's goal cells. Blocked cells are impassable
+(the start cell may be left and goal cells entered even when blocked), and a diagonal step needs
+both cells it cuts past to be free. A label whose length so far plus the shortest remaining grid
+length (`dist_to`, from the pre-computation) exceeds the leg's length budget is pruned, as in the
+paper. The heuristic is the pre-computed cheapest cost-to-go (`cost_to`), which is exact without
+the budget, so the unconstrained search only expands the cells on the cheapest path.
+
+With a finite budget the search keeps, per cell, every label that is shorter than all the labels
+already expanded there (they come out of the heap in cost order, so that is exactly Pareto
+dominance on (cost, length)); the first goal label popped is then the cheapest grid path within
+the budget. A cap on expansions bounds the work; `descend` gives the fallback: the fastest grid
+path, found by following `dist_to` downhill.
+
+Lengths are plain distances (per unit speed); a vehicle with speed v turns them into times.
+"""
+
+from __future__ import annotations
+
+import enum
+import heapq
+import math
+from collections.abc import Collection, Sequence
+from dataclasses import dataclass
+from itertools import count
+
+import numpy as np
+
+from ..precompute import Grid
+
+SQRT2 = math.sqrt(2.0)
+
+
+class AStarStatus(enum.Enum):
+    FOUND = "found"
+    START_IS_GOAL = "start-is-goal"
+    BAD_START = "bad-start"  # the start index is not a cell of the grid
+    NO_GOAL = "no-goal"  # the waypoint has no goal cells
+    NO_PATH = "no-path"  # everything reachable was pruned or expanded
+    LIMIT = "limit"  # the expansion cap was reached
+
+
+@dataclass(frozen=True)
+class GridPath:
+    status: AStarStatus
+    cells: tuple[int, ...] = ()
+    length: float = math.inf  # grid length of the path
+    cost: float = math.inf  # grid cost integral
+    expanded: int = 0
+
+    @property
+    def found(self) -> bool:
+        return self.status in (AStarStatus.FOUND, AStarStatus.START_IS_GOAL)
+
+
+class GridSearch:
+    """Searches on one grid; holds the grid's per-cell data as Python lists for speed."""
+
+    def __init__(self, grid: Grid):
+        self.grid = grid
+        self.nx, self.ny, self.cell = grid.nx, grid.ny, float(grid.cell)
+        self.n = grid.nx * grid.ny
+        self.rate: list[float] = np.asarray(grid.cost, dtype=float).ravel().tolist()
+        self.blocked: list[bool] = np.asarray(grid.blocked, dtype=bool).ravel().tolist()
+        c, d = self.cell, self.cell * SQRT2
+        # (dx, dy, length); the first four are the straight moves.
+        self.moves = ((1, 0, c), (-1, 0, c), (0, 1, c), (0, -1, c),
+                      (1, 1, d), (-1, 1, d), (1, -1, d), (-1, -1, d))
+
+    def neighbours(self, a: int, passable) -> list[tuple[int, float]]:
+        """Cells reachable in one step from `a`, with the step's length (no corner cutting)."""
+        nx = self.nx
+        iy, ix = divmod(a, nx)
+        blocked = self.blocked
+        out = []
+        for dx, dy, ln in self.moves:
+            jx, jy = ix + dx, iy + dy
+            if not (0 <= jx < nx and 0 <= jy < self.ny):
+                continue
+            b = jy * nx + jx
+            if not passable(b):
+                continue
+            if dx and dy and (blocked[iy * nx + jx] or blocked[jy * nx + ix]):
+                continue
+            out.append((b, ln))
+        return out
+
+    def edge_cost(self, a: int, b: int, length: float) -> float:
+        return length * 0.5 * (self.rate[a] + self.rate[b])
+
+    def astar(
+        self,
+        start: int,
+        goals: Collection[int],
+        h_cost: Sequence[float],
+        h_len: Sequence[float] | None = None,
+        budget: float = math.inf,
+        max_expansions: int | None = None,
+    ) -> GridPath:
+        """Cheapest grid path from `start` to a goal cell with length <= `budget`.
+
+        h_cost: admissible cost-to-go per cell (the pre-computed cheapest cost), inf where a goal
+        cannot be reached. h_len: shortest remaining length per cell (for the budget pruning).
+        """
+        if not (0 <= start < self.n):
+            return GridPath(AStarStatus.BAD_START)
+        goal_set = goals if isinstance(goals, (set, frozenset)) else set(int(g) for g in goals)
+        if not goal_set:
+            return GridPath(AStarStatus.NO_GOAL)
+        if start in goal_set:
+            return GridPath(AStarStatus.START_IS_GOAL, (start,), 0.0, 0.0, 0)
+        constrained = math.isfinite(budget) and h_len is not None
+        blocked = self.blocked
+        rate = self.rate
+
+        def passable(c: int) -> bool:
+            return not blocked[c] or c in goal_set
+
+        cap = max_expansions if max_expansions is not None else 4 * self.n
+        inf = math.inf
+        # Labels: parents[i] = index of the parent label, cells[i] = its cell.
+        lab_cell: list[int] = [start]
+        lab_parent: list[int] = [-1]
+        best_len: dict[int, float] = {}  # cell -> shortest expanded length (closed when unconstrained)
+        h0 = h_cost[start]
+        h0 = 0.0 if not math.isfinite(h0) else float(h0)
+        tie = count()
+        heap: list[tuple[float, float, int, float, float, int, int]] = [
+            (h0, h0, next(tie), 0.0, 0.0, start, 0)
+        ]
+        expanded = 0
+        nx, ny = self.nx, self.ny
+        moves = self.moves
+        while heap:
+            _f, _h, _c, g, gl, a, lab = heapq.heappop(heap)
+            if constrained:
+                if gl >= best_len.get(a, inf):
+                    continue
+            elif a in best_len:
+                continue
+            best_len[a] = gl
+            if a in goal_set:
+                path = []
+                i = lab
+                while i >= 0:
+                    path.append(lab_cell[i])
+                    i = lab_parent[i]
+                path.reverse()
+                return GridPath(AStarStatus.FOUND, tuple(path), gl, g, expanded)
+            expanded += 1
+            if expanded > cap:
+                return GridPath(AStarStatus.LIMIT, expanded=expanded)
+            iy, ix = divmod(a, nx)
+            ra = rate[a]
+            for dx, dy, ln in moves:
+                jx, jy = ix + dx, iy + dy
+                if jx < 0 or jx >= nx or jy < 0 or jy >= ny:
+                    continue
+                b = jy * nx + jx
+                if blocked[b] and b not in goal_set:
+                    continue
+                if dx and dy and (blocked[iy * nx + jx] or blocked[jy * nx + ix]):
+                    continue
+                nl = gl + ln
+                if constrained:
+                    if nl + h_len[b] > budget or nl >= best_len.get(b, inf):
+                        continue
+                elif b in best_len:
+                    continue
+                hb = h_cost[b]
+                if hb == inf:
+                    continue
+                ng = g + ln * 0.5 * (ra + rate[b])
+                lab_cell.append(b)
+                lab_parent.append(lab)
+                heapq.heappush(heap, (ng + hb, hb, next(tie), ng, nl, b, len(lab_cell) - 1))
+        return GridPath(AStarStatus.NO_PATH, expanded=expanded)
+
+    def descend(self, start: int, goals: Collection[int], to_go: Sequence[float],
+                by_cost: bool = False) -> GridPath:
+        """Follow a cost-to-go map downhill (`dist_to`: the fastest grid path) to a goal cell.
+
+        At each cell the step minimising step value + to_go of the next cell is taken (for an
+        exact Dijkstra map that is a shortest path); the step value is the step's length, or its
+        grid cost with `by_cost` (for `cost_to`: the cheapest path). Returns NO_PATH when no
+        step leads anywhere finite.
+        """
+        if not (0 <= start < self.n):
+            return GridPath(AStarStatus.BAD_START)
+        goal_set = goals if isinstance(goals, (set, frozenset)) else set(int(g) for g in goals)
+        if not goal_set:
+            return GridPath(AStarStatus.NO_GOAL)
+        if start in goal_set:
+            return GridPath(AStarStatus.START_IS_GOAL, (start,), 0.0, 0.0, 0)
+        blocked = self.blocked
+
+        def passable(c: int) -> bool:
+            return not blocked[c] or c in goal_set
+
+        path = [start]
+        seen = {start}
+        length = cost = 0.0
+        a = start
+        for _ in range(self.n):
+            best = None
+            best_v = math.inf
+            for b, ln in self.neighbours(a, passable):
+                step = self.edge_cost(a, b, ln) if by_cost else ln
+                v = step + float(to_go[b])
+                if v < best_v and b not in seen:
+                    best, best_v = b, v
+            if best is None:
+                return GridPath(AStarStatus.NO_PATH, expanded=len(path))
+            length += self._len(a, best)
+            cost += self.edge_cost(a, best, self._len(a, best))
+            a = best
+            path.append(a)
+            seen.add(a)
+            if a in goal_set:
+                return GridPath(AStarStatus.FOUND, tuple(path), length, cost, len(path))
+        return GridPath(AStarStatus.NO_PATH, expanded=len(path))
+
+    def _len(self, a: int, b: int) -> float:
+        ay, ax = divmod(a, self.nx)
+        by, bx = divmod(b, self.nx)
+        return self.cell * (SQRT2 if (ax != bx and ay != by) else 1.0)

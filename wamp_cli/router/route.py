@@ -1,0 +1,405 @@
+"""The router: one vehicle at a time, one leg at a time (paper, "Routing").
+
+Each leg runs the paper's three phases: a grid path (time-constrained A*), smoothing with Dubins
+connections at both ends, and extension to the scheduled time. When a leg cannot be flown in
+time, a `RouteFailure` carries its honest minimum duration back to the timetable (paper, "When
+Routing Fails"); see `route_vehicle` for the order in which alternatives are tried.
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..assemble import FlownVehicle
+from ..geometry.costfield import Field
+from ..geometry.segments import Pose, Seg
+from ..model import Instance
+from ..precompute import Estimates
+from ..stages import Assignment, RouteFailure, Timetable
+from ._geom import Clearance, Piece, end_pose, rechain
+from .cache import CachedLeg, LegCache
+from .connect import LEN_RTOL, CandidateSet, Egress, LegGoal
+from .extension import TWO_PI, extend
+from .grid_astar import GridSearch
+from .params import RouterParams
+from .smoothing import SmoothContext, Smoothed, smooth
+
+
+@dataclass(frozen=True)
+class VehicleRoute:
+    """A vehicle's flown path; visit k happens at visit_times[k] (arc length speed x time).
+
+    legs_routed: legs of the route (all of them, cache hits included); cache_hits: those re-used.
+    """
+
+    segs: tuple[Seg, ...]
+    visit_times: tuple[float, ...]
+    legs_routed: int
+    cache_hits: int
+
+
+@dataclass(frozen=True)
+class Routes:
+    """Every vehicle's route, in instance order."""
+
+    vehicles: tuple[VehicleRoute, ...]
+
+    @property
+    def legs(self) -> int:
+        return sum(r.legs_routed for r in self.vehicles)
+
+    @property
+    def cache_hits(self) -> int:
+        return sum(r.cache_hits for r in self.vehicles)
+
+
+# ---------------------------------------------------------------------- per-object memos
+
+_MEMO: dict[tuple[str, int], tuple[weakref.ref, object]] = {}
+
+
+def _memo(kind: str, obj: object, make):
+    """A value derived from `obj`, kept while `obj` lives (objects here are not hashable)."""
+    key = (kind, id(obj))
+    hit = _MEMO.get(key)
+    if hit is not None and hit[0]() is obj:
+        return hit[1]
+    val = make()
+    if len(_MEMO) > 256:
+        for k in [k for k, (ref, _) in _MEMO.items() if ref() is None]:
+            del _MEMO[k]
+        if len(_MEMO) > 256:
+            _MEMO.clear()
+    _MEMO[key] = (weakref.ref(obj), val)
+    return val
+
+
+class _Rows:
+    """dist_to / cost_to rows of one Estimates as Python lists (fast element access)."""
+
+    def __init__(self, est: Estimates):
+        self.est = est
+        self.dist: dict[int, list[float]] = {}
+        self.cost: dict[int, list[float]] = {}
+        self.goals: dict[int, frozenset[int]] = {}
+
+    def d(self, j: int) -> list[float]:
+        if j not in self.dist:
+            self.dist[j] = np.asarray(self.est.dist_to[j], dtype=float).tolist()
+        return self.dist[j]
+
+    def c(self, j: int) -> list[float]:
+        if j not in self.cost:
+            self.cost[j] = np.asarray(self.est.cost_to[j], dtype=float).tolist()
+        return self.cost[j]
+
+    def g(self, j: int) -> frozenset[int]:
+        if j not in self.goals:
+            self.goals[j] = frozenset(int(c) for c in np.asarray(self.est.goal_cells[j]).ravel())
+        return self.goals[j]
+
+
+@dataclass
+class _LegOk:
+    pieces: list[Piece]
+
+
+@dataclass
+class _LegFail:
+    min_length: float
+    reason: str
+
+
+class _VehicleRouter:
+    def __init__(self, instance: Instance, est: Estimates, v: int, params: RouterParams):
+        self.inst, self.est, self.v, self.p = instance, est, v, params
+        veh = instance.vehicles[v]
+        self.speed = float(veh.speed)
+        self.r = float(veh.turn_radius)
+        self.start = Pose(float(veh.start[0]), float(veh.start[1]), math.radians(veh.heading))
+        self.field = _memo("field", instance, lambda: Field(instance.cost))
+        self.search = _memo("search", est.grid, lambda: GridSearch(est.grid))
+        self.rows = _memo("rows", est, lambda: _Rows(est))
+        self.blocked = _memo("blocked", est.grid,
+                             lambda: np.asarray(est.grid.blocked, dtype=bool).ravel())
+        margin = params.margin * max(instance.size)
+        self.clearance = _memo(f"clr{margin!r}", instance, lambda: Clearance(instance, margin))
+        self.pos_tol = instance.pos_tol
+        self.tw = params.time_weight * float(instance.cost.base)
+        self.cap = int(params.max_expansions * est.grid.nx * est.grid.ny)
+        self._smoothed: dict[tuple, Smoothed] = {}
+
+    # ------------------------------------------------------------------ pieces of a leg
+
+    def goal(self, j: int) -> LegGoal:
+        w = self.inst.waypoints[j]
+        return LegGoal(j, float(w.center[0]), float(w.center[1]), float(w.radius),
+                       float(w.heading[0]), float(w.heading[1]))
+
+    def egress(self, j: int, nxt: int | None, next_need: float = math.inf) -> Egress | None:
+        """Points of the cheapest grid path from waypoint j towards the next waypoint."""
+        if nxt is None:
+            return None
+        e = self._egress(j, nxt)
+        if e is None:
+            return None
+        wn = self.inst.waypoints[nxt]
+        return Egress(e.x, e.y, e.theta, e.rem_cost, e.rem_len, float(wn.center[0]),
+                      float(wn.center[1]), float(wn.radius), next_need)
+
+    def _egress(self, j: int, nxt: int) -> Egress | None:
+        g = self.est.grid
+        w, wn = self.inst.waypoints[j], self.inst.waypoints[nxt]
+        cost_n, dist_n = self.rows.c(nxt), self.rows.d(nxt)
+        c0 = g.cell_of(float(w.center[0]), float(w.center[1]))
+        path = self.search.descend(c0, self.rows.g(nxt), cost_n, by_cost=True)
+        if not path.found or len(path.cells) < 2:
+            th = math.atan2(wn.center[1] - w.center[1], wn.center[0] - w.center[0])
+            one = np.array
+            return Egress(one([float(wn.center[0])]), one([float(wn.center[1])]), one([th]),
+                          one([0.0]), one([0.0]))
+        cells = np.asarray(path.cells, dtype=np.int64)
+        xs, ys = g.center(cells)
+        xs, ys = xs.astype(float), ys.astype(float)
+        xs[0], ys[0] = float(w.center[0]), float(w.center[1])
+        cum = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(xs), np.diff(ys)))])
+        want = np.asarray(self.p.connect, dtype=float) * self.r
+        idx = np.unique(np.minimum(np.searchsorted(cum, want), len(cells) - 1))
+        idx = idx[idx > 0]
+        if idx.size == 0:
+            idx = np.array([len(cells) - 1])
+        ahead = np.minimum(idx + 2, len(cells) - 1)
+        back = np.maximum(ahead - 4, 0)
+        th = np.arctan2(ys[ahead] - ys[back], xs[ahead] - xs[back])
+        rem_c = np.array([cost_n[int(c)] for c in cells[idx]])
+        rem_l = np.array([dist_n[int(c)] for c in cells[idx]])
+        ok = np.isfinite(rem_c) & np.isfinite(rem_l)
+        if not ok.any():
+            return None
+        return Egress(xs[idx][ok], ys[idx][ok], th[ok], rem_c[ok], rem_l[ok])
+
+    def smoothed(self, ctx: SmoothContext, start: Pose, cells: tuple[int, ...]) -> Smoothed:
+        key = (start.x, start.y, cells, id(ctx.clearance))
+        s = self._smoothed.get(key)
+        if s is None:
+            s = smooth(ctx, (start.x, start.y), cells)
+            self._smoothed[key] = s
+        return s
+
+    def candidates(self, start: Pose, goal: LegGoal, smoothed: list[Smoothed],
+                   egress: Egress | None, clr: Clearance) -> CandidateSet:
+        p = self.p
+        return CandidateSet(
+            fld=self.field, clearance=clr, start=start, goal=goal, radius=self.r,
+            smoothed=smoothed, egress=egress, connect=p.connect, n_headings=p.headings,
+            n_targets=p.targets, time_weight=self.tw, next_weight=p.next_weight,
+            pos_tol=self.pos_tol, max_checks=p.max_checks,
+        )
+
+    def try_pool(self, cs: CandidateSet, start: Pose, need: float, clr: Clearance,
+                 limit: int | None = None) -> list[Piece] | None:
+        """The best candidate of the pool that is clear and can be stretched to `need`."""
+        for b in cs.by_score(need, limit):
+            extra = need - b.length
+            if extra <= 0.0:
+                return b.pieces
+            ext = extend(b.pieces, start, extra, self.r, clr, self.field)
+            if ext is not None:
+                return ext
+        return None
+
+    # ------------------------------------------------------------------ one leg
+
+    def leg(self, start: Pose, need: float, j: int, nxt: int | None,
+            next_need: float = math.inf, verify: bool = True) -> _LegOk | _LegFail:
+        """Route one leg from `start` to waypoint j with length exactly `need`.
+
+        nxt, next_need: the next waypoint and the next leg's required length (to choose the
+        arrival pose so that the next leg is cheap and can be flown in time).
+        """
+        p = self.p
+        goal = self.goal(j)
+        clr = self.clearance.relaxed_for(start.x, start.y)
+        ctx = SmoothContext(self.est.grid, self.blocked, self.field, clr, self.r, self.tw)
+        egress = self.egress(j, nxt, next_need)
+        grid = self.est.grid
+        start_cell = grid.cell_of(start.x, start.y)
+        goals = self.rows.g(j)
+        dist_j, cost_j = self.rows.d(j), self.rows.c(j)
+        pools: list[CandidateSet] = []
+        seen: set[tuple[int, ...]] = set()
+
+        def pool_for(cells: tuple[int, ...] | None) -> CandidateSet:
+            sm = [self.smoothed(ctx, start, cells)] if cells else []
+            cs = self.candidates(start, goal, sm, egress, clr)
+            pools.append(cs)
+            return cs
+
+        # 1. Time-constrained A* with the leg's length budget; tighter budgets if smoothing
+        #    made the leg late.
+        budget = need
+        for _round in range(1 + p.tighten):
+            gp = self.search.astar(start_cell, goals, cost_j, dist_j, budget, self.cap)
+            if not gp.found or gp.cells in seen:
+                break
+            seen.add(gp.cells)
+            cs = pool_for(gp.cells)
+            got = self.try_pool(cs, start, need, clr)
+            if got is not None:
+                return _LegOk(got)
+            shortest = cs.shortest_clear()
+            if shortest is None or shortest.length <= need * (1.0 + LEN_RTOL):
+                break  # not late (the extension failed): a faster path will not help
+            over = shortest.length - need
+            budget = min(budget, gp.length) - over - 0.5 * grid.cell
+            if not budget > dist_j[start_cell]:
+                break
+        # 2. The fastest grid path (following dist_to downhill) and direct Dubins curves; these
+        #    do not depend on the schedule, which keeps the reported minimum honest.
+        fp = self.search.descend(start_cell, goals, dist_j)
+        cells = fp.cells if fp.found and fp.cells not in seen else None
+        fast = pool_for(cells)
+        got = self.try_pool(fast, start, need, clr)
+        if got is None:
+            got = self.try_pool(fast, start, need, clr, limit=8 * p.max_checks)
+        if got is not None:
+            return _LegOk(got)
+        return self.failure(start, need, j, nxt, next_need, pools, clr, verify)
+
+    def failure(self, start, need, j, nxt, next_need, pools, clr, verify) -> _LegFail:
+        """The smallest length above `need` at which some found candidate flies (verified)."""
+        loop = TWO_PI * self.r
+        options: list[float] = []
+        early = False
+        for cs in pools:
+            tried_loops = 0
+            for b in cs.by_length():
+                if b.length > need * (1.0 + LEN_RTOL):
+                    options.append(b.length)
+                    break
+                early = True
+                if tried_loops < 3:
+                    tried_loops += 1
+                    if extend(b.pieces, start, loop, self.r, clr, self.field) is not None:
+                        options.append(b.length + loop)
+        options = sorted(set(x for x in options if x > need))
+        if not options:
+            return _LegFail(math.inf, "no flyable leg found: every candidate hits a keep-out or "
+                            "leaves the map")
+        reason = (
+            f"arrives early by less than a loop (2 pi r = {loop:.6g}) and no S-bump fits; "
+            "asks for enough time to fly a loop"
+            if early and options[0] > need
+            else "the fastest flyable leg found is longer than the schedule allows"
+        )
+        if not verify or not self.p.verify:
+            return _LegFail(options[0], reason)
+        for length in options[:3]:
+            res = self.leg(start, length, j, nxt, next_need, verify=False)
+            if isinstance(res, _LegOk):
+                return _LegFail(length, reason)
+        return _LegFail(options[0], reason + " (not verified)")
+
+
+def _prep_times(times: Sequence[float]) -> list[float]:
+    return [float(t) for t in times]
+
+
+def route_vehicle(
+    instance: Instance,
+    estimates: Estimates,
+    v: int,
+    route: Sequence[int],
+    times: Sequence[float],
+    *,
+    params: RouterParams = RouterParams(),
+    cache: LegCache | None = None,
+    next_hint: bool = True,
+) -> VehicleRoute | RouteFailure:
+    """Fly vehicle v through waypoints `route`, reaching route[k] exactly at times[k].
+
+    Per leg (from the previous leg's end pose, or the vehicle's start):
+    1. A* on the grid, pruned by the leg's length budget speed x duration, smoothed and joined
+       with Dubins curves; the best clear candidate that fits is stretched to the exact length.
+       If smoothing made the leg late, A* is re-run with a budget tightened by the overshoot.
+    2. Otherwise the fastest grid path (dist_to downhill) and direct Dubins curves are tried.
+    3. Otherwise a `RouteFailure` is returned with the smallest duration above the scheduled
+       one at which a found candidate flies (its own length, or its length plus a loop when it
+       arrived early and could not be stretched), re-routed once to make sure it is honest.
+    next_hint: score the heading at each waypoint with the next leg's egress too.
+    """
+    if len(route) != len(times):
+        raise ValueError(f"route has {len(route)} waypoints but times has {len(times)}")
+    router = _VehicleRouter(instance, estimates, v, params)
+    times_f = _prep_times(times)
+    pose = router.start
+    segs: list[Seg] = []
+    cum = 0.0
+    t_prev = 0.0
+    hits = 0
+    V = len(instance.vehicles)
+    for k, j in enumerate(route):
+        j = int(j)
+        nxt = int(route[k + 1]) if (next_hint and k + 1 < len(route)) else None
+        need = router.speed * times_f[k] - cum
+        next_need = router.speed * (times_f[k + 1] - times_f[k]) if nxt is not None else math.inf
+        key = cache.key(v, pose, j, t_prev, times_f[k]) if cache is not None else None
+        cached = cache.get(key) if cache is not None else None
+        if cached is not None:
+            hits += 1
+            if cached.pieces is None:
+                res: _LegOk | _LegFail = _LegFail(cached.min_length, cached.reason)
+            else:
+                res = _LegOk(list(cached.pieces))
+        else:
+            res = router.leg(pose, need, j, nxt, next_need)
+            if cache is not None:
+                cache.put(key, CachedLeg(tuple(res.pieces), ) if isinstance(res, _LegOk)
+                          else CachedLeg(None, res.min_length, res.reason))
+        if isinstance(res, _LegFail):
+            node = v if k == 0 else V + int(route[k - 1])
+            return RouteFailure(
+                vehicle=v, leg=k, node=node, waypoint=j,
+                min_duration=res.min_length / router.speed, reason=res.reason,
+            )
+        leg_segs = rechain(pose, res.pieces)
+        segs.extend(leg_segs)
+        cum += sum(s.length for s in leg_segs)
+        pose = end_pose(pose, leg_segs)
+        t_prev = times_f[k]
+    return VehicleRoute(tuple(segs), tuple(times_f), len(route), hits)
+
+
+def route_all(
+    instance: Instance,
+    estimates: Estimates,
+    assignment: Assignment,
+    timetable: Timetable,
+    *,
+    params: RouterParams = RouterParams(),
+    cache: LegCache | None = None,
+) -> Routes | RouteFailure:
+    """Route every vehicle of an assignment on its timetable; the first failure is returned."""
+    out = []
+    for v, route in enumerate(assignment.routes):
+        times = timetable.times[v] if v < len(timetable.times) else ()
+        res = route_vehicle(instance, estimates, v, route, times, params=params, cache=cache)
+        if isinstance(res, RouteFailure):
+            return res
+        out.append(res)
+    return Routes(tuple(out))
+
+
+def flown_vehicles(instance: Instance, assignment: Assignment, routes: Routes) -> list[FlownVehicle]:
+    """The routes as `assemble.FlownVehicle`s (visits as waypoint ids and times)."""
+    out = []
+    for route, vr in zip(assignment.routes, routes.vehicles, strict=True):
+        visits = tuple((instance.waypoints[j].id, t) for j, t in zip(route, vr.visit_times,
+                                                                   strict=True))
+        out.append(FlownVehicle(vr.segs, visits) if visits else FlownVehicle())
+    return out
