@@ -126,28 +126,31 @@ def estimates_for(inst: Instance) -> pre.Estimates:
     return mini_estimates(inst)
 
 
-def plan_from_route(inst: Instance, v: int, route, times, vr):
-    """Assemble a plan in which only vehicle v flies (the rest unassigned)."""
+def plan_for(inst: Instance, flights: dict[int, tuple]) -> object:
+    """A plan in which vehicle v flies flights[v] = (route, times, VehicleRoute); every other
+    waypoint is unassigned."""
     from wamp_cli.model import Unassigned
 
     flown = []
-    for i, _ in enumerate(inst.vehicles):
-        if i == v:
+    done: set[int] = set()
+    for v in range(len(inst.vehicles)):
+        if v in flights:
+            route, times, vr = flights[v]
             visits = tuple((inst.waypoints[j].id, float(t)) for j, t in zip(route, times, strict=True))
             flown.append(FlownVehicle(tuple(vr.segs), visits))
+            done |= set(int(j) for j in route)
         else:
             flown.append(FlownVehicle())
-    done = set(route)
-    un = [Unassigned(waypoint=w.id) for j, w in enumerate(inst.waypoints) if j not in done] \
-        if _has_unassigned_model() else []
+    un = [Unassigned(waypoint=w.id) for j, w in enumerate(inst.waypoints) if j not in done]
     return assemble_plan(inst, flown, un)
-
-
-def _has_unassigned_model() -> bool:
-    from wamp_cli import model
-
-    return hasattr(model, "Unassigned")
 
 
 def violations(plan) -> list[str]:
     return [str(v) for v in validate_plan(plan)]
+
+
+def planted_schedule(plan, inst: Instance, v: int) -> tuple[list[int], list[float]]:
+    """Route order and visit times of vehicle v in a planted plan."""
+    widx = inst.waypoint_index()
+    vp = plan.vehicles[v]
+    return [widx[x.waypoint] for x in vp.visits], [float(x.time) for x in vp.visits]

@@ -113,22 +113,41 @@ def heading_samples(goal: LegGoal, n: int) -> np.ndarray:
     return np.radians(goal.lo + width * np.arange(n) / (n - 1))
 
 
-def target_points(goal: LegGoal, ux: float, uy: float, n: int,
+def target_points(goal: LegGoal, ax: float, ay: float, n: int,
                   towards: tuple[float, float] | None = None) -> np.ndarray:
-    """The centre, then points towards the approach direction (ux, uy), inside the circle, and
-    (when `towards` is given: the next waypoint's centre) as many towards the next leg."""
+    """Points inside the waypoint circle to aim at.
+
+    The centre, then points towards the approach point (ax, ay) (0.5 and 0.9 of the radius, then
+    rotated ones), and, when the next waypoint's centre `towards` is known, points of the chord
+    that the line from the approach point to it cuts through the circle (shrunk to 0.9 r): the
+    arrival points that are on the way.
+    """
     pts = [(goal.cx, goal.cy)]
-    if goal.radius > 0.0 and n > 1:
+    R = goal.radius
+    if R > 0.0 and n > 1:
         spec = [(0.5, 0.0), (0.9, 0.0), (0.9, 0.5), (0.9, -0.5), (0.6, 0.9), (0.6, -0.9)]
-        dirs = [(ux, uy)]
+        ux, uy = ax - goal.cx, ay - goal.cy
+        base = math.atan2(uy, ux) if (ux or uy) else 0.0
+        for rho, rot in spec[: n - 1]:
+            a = base + rot
+            pts.append((goal.cx + rho * R * math.cos(a), goal.cy + rho * R * math.sin(a)))
         if towards is not None:
-            dirs.append((towards[0] - goal.cx, towards[1] - goal.cy))
-        for dx, dy in dirs:
-            base = math.atan2(dy, dx) if (dx or dy) else 0.0
-            for rho, rot in spec[: n - 1]:
-                a = base + rot
-                pts.append((goal.cx + rho * goal.radius * math.cos(a),
-                            goal.cy + rho * goal.radius * math.sin(a)))
+            dx, dy = towards[0] - ax, towards[1] - ay
+            ll = math.hypot(dx, dy)
+            if ll > 0.0:
+                dx, dy = dx / ll, dy / ll
+                # Closest point of the line to the centre, and the chord's half length.
+                u = (goal.cx - ax) * dx + (goal.cy - ay) * dy
+                px, py = ax + u * dx, ay + u * dy
+                off = math.hypot(px - goal.cx, py - goal.cy)
+                rr = 0.9 * R
+                if off < rr:
+                    half = math.sqrt(rr * rr - off * off)
+                    for f in (0.0, -0.6, 0.6)[: max(1, n - 1)]:
+                        pts.append((px + f * half * dx, py + f * half * dy))
+                else:
+                    pts.append((goal.cx + rr * (px - goal.cx) / off,
+                                goal.cy + rr * (py - goal.cy) / off))
     return np.array(pts, dtype=float)
 
 
@@ -188,11 +207,12 @@ class CandidateSet:
         self._length: list[np.ndarray] = []
         self._build: list = []  # per block: function(index) -> list[Piece] | None
         self._memo: dict[tuple[int, int], Built | None] = {}
-        self._direct()
-        for s in self.smoothed:
-            if s.length > 0.0:
-                self._via(s)
-        self._stay()
+        with np.errstate(invalid="ignore"):  # inf lengths of absent words give inf - inf
+            self._direct()
+            for s in self.smoothed:
+                if s.length > 0.0:
+                    self._via(s)
+            self._stay()
         if self._score:
             self.score = np.concatenate(self._score)
             self.length = np.concatenate(self._length)
@@ -233,17 +253,22 @@ class CandidateSet:
 
     def _headings_for(self, fx: np.ndarray, fy: np.ndarray, fth: np.ndarray,
                       tx: np.ndarray, ty: np.ndarray) -> np.ndarray:
-        """Headings per (from-point, target): shape fx.shape + (targets, nh + 3)."""
+        """Headings per (from-point, target): shape fx.shape + (targets, nh + 4)."""
         base = heading_samples(self.goal, self.nh)
         fx, fy, fth = fx[..., None], fy[..., None], fth[..., None]
         straight = np.arctan2(ty - fy, tx - fx)
         own = np.broadcast_to(fth, straight.shape)
+        tow = self._towards()
         if self.egress is not None and len(self.egress.x):
             nxt = np.arctan2(self.egress.y[0] - ty, self.egress.x[0] - tx)
             nxt = np.broadcast_to(nxt, straight.shape)
         else:
             nxt = straight
-        nat = np.stack([straight, own, nxt], axis=-1)
+        if tow is not None:
+            way = np.broadcast_to(np.arctan2(tow[1] - fy, tow[0] - fx), straight.shape)
+        else:
+            way = own
+        nat = np.stack([straight, own, nxt, way], axis=-1)
         nat = clamp_heading(nat, self.goal)
         shape = straight.shape + (len(base),)
         return np.concatenate([np.broadcast_to(base, shape), nat], axis=-1)
@@ -257,8 +282,7 @@ class CandidateSet:
 
     def _direct(self) -> None:
         p, g = self.start, self.goal
-        ux, uy = p.x - g.cx, p.y - g.cy
-        T = target_points(g, ux, uy, self.nt, self._towards())
+        T = target_points(g, p.x, p.y, self.nt, self._towards())
         tx, ty = T[:, 0], T[:, 1]
         H = self._headings_for(np.array(p.x), np.array(p.y), np.array(p.theta), tx, ty)  # (t, h)
         X, Y = tx[:, None], ty[:, None]
@@ -305,7 +329,7 @@ class CandidateSet:
         d = np.hypot(s.sample_xy[:, 0] - g.cx, s.sample_xy[:, 1] - g.cy)
         outside = np.flatnonzero(d >= max(g.radius, 1e-12))
         ax, ay = (s.sample_xy[outside[-1]] if outside.size else (p.x, p.y))
-        T = target_points(g, ax - g.cx, ay - g.cy, self.nt, self._towards())
+        T = target_points(g, float(ax), float(ay), self.nt, self._towards())
         tx, ty = T[:, 0], T[:, 1]
         H = self._headings_for(xe, ye, te, tx, ty)  # (ne, t, h)
         X = np.broadcast_to(tx[None, :, None], H.shape)

@@ -36,6 +36,7 @@ class RouterParams:
     max_checks: int = 24
     max_expansions: float = 3.0
     tighten: int = 2
+    repairs: int = 3
     verify: bool = True
 
     def __post_init__(self) -> None:
@@ -59,3 +60,5 @@ class RouterParams:
             raise ValueError("max_expansions must be a positive multiple of the cell count.")
         if self.tighten < 0:
             raise ValueError("tighten must be >= 0.")
+        if self.repairs < 0:
+            raise ValueError("repairs must be >= 0.")

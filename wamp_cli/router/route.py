@@ -337,42 +337,101 @@ def route_vehicle(
         raise ValueError(f"route has {len(route)} waypoints but times has {len(times)}")
     router = _VehicleRouter(instance, estimates, v, params)
     times_f = _prep_times(times)
-    pose = router.start
-    segs: list[Seg] = []
-    cum = 0.0
-    t_prev = 0.0
-    hits = 0
+    n = len(route)
     V = len(instance.vehicles)
-    for k, j in enumerate(route):
-        j = int(j)
-        nxt = int(route[k + 1]) if (next_hint and k + 1 < len(route)) else None
+    # Per routed leg: (start pose, length flown before it, its pieces, its segments).
+    legs: list[tuple[Pose, float, list[Piece], list[Seg]]] = []
+    hits = 0
+    repairs = params.repairs
+
+    def state(k: int) -> tuple[Pose, float, float]:
+        if k == 0:
+            return router.start, 0.0, 0.0
+        pose, cum, _pieces, segs = legs[k - 1]
+        return end_pose(pose, segs), cum + sum(sg.length for sg in segs), times_f[k - 1]
+
+    def next_of(k: int) -> tuple[int | None, float]:
+        if not (next_hint and k + 1 < n):
+            return None, math.inf
+        return int(route[k + 1]), router.speed * (times_f[k + 1] - times_f[k])
+
+    def fly(k: int, next_cut: float = 0.0, use_cache: bool = True) -> _LegOk | _LegFail:
+        nonlocal hits
+        pose, cum, t_prev = state(k)
+        j = int(route[k])
+        nxt, next_need = next_of(k)
         need = router.speed * times_f[k] - cum
-        next_need = router.speed * (times_f[k + 1] - times_f[k]) if nxt is not None else math.inf
         key = cache.key(v, pose, j, t_prev, times_f[k]) if cache is not None else None
-        cached = cache.get(key) if cache is not None else None
-        if cached is not None:
-            hits += 1
-            if cached.pieces is None:
-                res: _LegOk | _LegFail = _LegFail(cached.min_length, cached.reason)
-            else:
-                res = _LegOk(list(cached.pieces))
-        else:
-            res = router.leg(pose, need, j, nxt, next_need)
-            if cache is not None:
-                cache.put(key, CachedLeg(tuple(res.pieces), ) if isinstance(res, _LegOk)
-                          else CachedLeg(None, res.min_length, res.reason))
-        if isinstance(res, _LegFail):
-            node = v if k == 0 else V + int(route[k - 1])
-            return RouteFailure(
-                vehicle=v, leg=k, node=node, waypoint=j,
-                min_duration=res.min_length / router.speed, reason=res.reason,
-            )
-        leg_segs = rechain(pose, res.pieces)
-        segs.extend(leg_segs)
-        cum += sum(s.length for s in leg_segs)
-        pose = end_pose(pose, leg_segs)
-        t_prev = times_f[k]
-    return VehicleRoute(tuple(segs), tuple(times_f), len(route), hits)
+        if use_cache and cache is not None:
+            cached = cache.get(key)
+            if cached is not None:
+                hits += 1
+                if cached.pieces is None:
+                    return _LegFail(cached.min_length, cached.reason)
+                return _LegOk(list(cached.pieces))
+        res = router.leg(pose, need, j, nxt, next_need - next_cut)
+        if cache is not None and use_cache:
+            cache.put(key, CachedLeg(tuple(res.pieces)) if isinstance(res, _LegOk)
+                      else CachedLeg(None, res.min_length, res.reason))
+        return res
+
+    def keep(k: int, res: _LegOk) -> None:
+        pose, cum, _t = state(k)
+        segs = rechain(pose, res.pieces)
+        del legs[k:]
+        legs.append((pose, cum, res.pieces, segs))
+
+    k = 0
+    while k < n:
+        res = fly(k)
+        if isinstance(res, _LegOk):
+            keep(k, res)
+            k += 1
+            continue
+        # Late leg: re-route the leg before it so that it arrives further on (paper, "When Routing
+        # Fails", done locally first), a few times; otherwise report the original failure.
+        first = res
+        if k > 0 and repairs > 0 and math.isfinite(res.min_length):
+            saved = list(legs)
+            _pose, cum_k, _t = state(k)
+            deficit = res.min_length - (router.speed * times_f[k] - cum_k)
+            cut = 0.0
+            fixed = False
+            for _attempt in range(repairs):
+                if not deficit > 0.0:
+                    break
+                cut += deficit + 0.05 * router.r
+                prev = fly(k - 1, next_cut=cut, use_cache=False)
+                if not isinstance(prev, _LegOk):
+                    break
+                keep(k - 1, prev)
+                again = fly(k, use_cache=False)
+                if isinstance(again, _LegOk):
+                    keep(k, again)
+                    fixed = True
+                    break
+                _pose, cum_k, _t = state(k)
+                new_deficit = again.min_length - (router.speed * times_f[k] - cum_k)
+                if not new_deficit < deficit:
+                    break
+                deficit = new_deficit
+            if fixed:
+                if cache is not None:
+                    for i in (k - 1, k):
+                        pose_i, _c, pieces_i, _s = legs[i]
+                        _p, _cc, t_prev_i = state(i)
+                        cache.put(cache.key(v, pose_i, int(route[i]), t_prev_i, times_f[i]),
+                                  CachedLeg(tuple(pieces_i)))
+                k += 1
+                continue
+            legs[:] = saved
+        node = v if k == 0 else V + int(route[k - 1])
+        return RouteFailure(
+            vehicle=v, leg=k, node=node, waypoint=int(route[k]),
+            min_duration=first.min_length / router.speed, reason=first.reason,
+        )
+    segs_all = [sg for leg in legs for sg in leg[3]]
+    return VehicleRoute(tuple(segs_all), tuple(times_f), n, hits)
 
 
 def route_all(

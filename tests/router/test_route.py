@@ -1,0 +1,187 @@
+"""route_vehicle end to end: plans pass the validator; failures report honest minima."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from _router_support import estimates_for, plan_for, planted_schedule, violations
+
+from wamp_cli.generate.planted import planted
+from wamp_cli.model import CostField, Gaussian, Instance, Relative, Vehicle, Waypoint
+from wamp_cli.router import LegCache, RouterParams, VehicleRoute, route_vehicle
+from wamp_cli.stages import RouteFailure
+
+
+def hand_instance() -> Instance:
+    """Keep-outs between the stops, heading ranges (one wrapping through 0, one a single
+    heading), radius-0 waypoints, an exact relative constraint between two vehicles."""
+    return Instance(
+        size=(80.0, 60.0),
+        vehicles=(
+            Vehicle(id="a", start=(5.0, 5.0), heading=90.0, speed=100.0, turn_radius=1.0),
+            Vehicle(id="b", start=(75.0, 55.0), heading=200.0, speed=120.0, turn_radius=1.3),
+        ),
+        waypoints=(
+            Waypoint(id="w0", center=(30.0, 10.0), radius=1.5, heading=(350.0, 10.0)),
+            Waypoint(id="w1", center=(55.0, 30.0), radius=0.0),
+            Waypoint(id="w2", center=(20.0, 45.0), radius=2.0, heading=(90.0, 90.0)),
+            Waypoint(id="w3", center=(60.0, 10.0), radius=0.0, heading=(180.0, 270.0)),
+            Waypoint(id="w4", center=(40.0, 50.0), radius=1.0, heading=(300.0, 30.0)),
+        ),
+        relative=(Relative(**{"from": "w1", "to": "w3", "min": 0.25, "max": 0.25}),),
+        cost=CostField(base=1.0, gaussians=(
+            Gaussian(center=(40.0, 30.0), height=15.0, sigma=(8.0, 5.0), correlation=0.3),
+        )),
+        keepouts=(
+            ((15.0, 15.0), (25.0, 15.0), (20.0, 30.0)),
+            ((45.0, 20.0), (50.0, 40.0), (42.0, 38.0)),
+        ),
+    )
+
+
+@pytest.fixture(scope="module")
+def hand():
+    inst = hand_instance()
+    return inst, estimates_for(inst)
+
+
+def test_hand_instance_validates(hand):
+    inst, est = hand
+    # a: w0, w1, w2; b: w4, w3. t(w3) - t(w1) = 0.25 exactly.
+    ra, ta = [0, 1, 2], [0.45, 0.95, 1.6]
+    rb, tb = [4, 3], [0.6, 0.95 + 0.25]
+    va = route_vehicle(inst, est, 0, ra, ta)
+    vb = route_vehicle(inst, est, 1, rb, tb)
+    assert isinstance(va, VehicleRoute), va
+    assert isinstance(vb, VehicleRoute), vb
+    plan = plan_for(inst, {0: (ra, ta, va), 1: (rb, tb, vb)})
+    assert violations(plan) == []
+    assert plan.status == "complete"
+
+
+def test_equal_times_at_overlapping_waypoints():
+    inst = Instance(
+        size=(50.0, 50.0),
+        vehicles=(Vehicle(id="a", start=(5.0, 25.0), heading=0.0, speed=50.0, turn_radius=1.0),),
+        waypoints=(
+            Waypoint(id="p", center=(30.0, 25.0), radius=2.0),
+            Waypoint(id="q", center=(31.0, 25.0), radius=2.0),
+        ),
+        cost=CostField(base=1.0),
+    )
+    est = estimates_for(inst)
+    route, times = [0, 1], [0.6, 0.6]
+    vr = route_vehicle(inst, est, 0, route, times)
+    assert isinstance(vr, VehicleRoute), vr
+    assert violations(plan_for(inst, {0: (route, times, vr)})) == []
+
+
+def grant(times: list[float], k: int, min_duration: float) -> list[float]:
+    """The schedule with leg k given min_duration and every later visit shifted with it."""
+    prev = times[k - 1] if k else 0.0
+    shift = prev + min_duration - times[k]
+    return times[:k] + [t + shift for t in times[k:]]
+
+
+def route_granting(inst, est, v, route, times, max_rounds=30):
+    """Route, granting each failure's min_duration, until success, with a leg cache as the
+    planner does. Checks that every granted leg then flies (the feedback loop converges)."""
+    cache = LegCache()
+    for _ in range(max_rounds):
+        res = route_vehicle(inst, est, v, route, times, cache=cache)
+        if isinstance(res, VehicleRoute):
+            return res, times
+        assert isinstance(res, RouteFailure)
+        assert res.vehicle == v and res.waypoint == route[res.leg]
+        assert math.isfinite(res.min_duration), res
+        prev = times[res.leg - 1] if res.leg else 0.0
+        assert res.min_duration > times[res.leg] - prev  # progress
+        times = grant(times, res.leg, res.min_duration)
+        again = route_vehicle(inst, est, v, route, times, cache=cache)
+        assert isinstance(again, VehicleRoute) or again.leg > res.leg, (res, again)
+    raise AssertionError("did not converge")
+
+
+@pytest.fixture(scope="module")
+def planted_worlds():
+    out = []
+    for seed in (0, 3, 21):
+        inst, plan = planted(3, 20, seed, size=(120.0, 120.0), keepouts=3, exact_fraction=0.5)
+        out.append((inst, plan, estimates_for(inst)))
+    return out
+
+
+def test_planted_schedules_validate(planted_worlds):
+    complete = 0
+    for inst, plan, est in planted_worlds:
+        flights = {}
+        for v in range(len(inst.vehicles)):
+            route, times = planted_schedule(plan, inst, v)
+            res = route_vehicle(inst, est, v, route, times)
+            if isinstance(res, RouteFailure):
+                # The planted schedule was too tight from our poses: grant and go on.
+                res, times = route_granting(inst, est, v, route, times)
+            flights[v] = (route, times, res)
+        p = plan_for(inst, flights)
+        bad = [x for x in violations(p) if "[window]" not in x and "[relative]" not in x]
+        assert bad == []
+        if not violations(p):
+            complete += 1
+    assert complete >= 1
+
+
+def test_too_tight_schedule_fails_honestly(planted_worlds):
+    inst, plan, est = planted_worlds[0]
+    for v in range(len(inst.vehicles)):
+        route, times = planted_schedule(plan, inst, v)
+        tight = [0.85 * t for t in times]
+        res = route_vehicle(inst, est, v, route, tight)
+        assert isinstance(res, RouteFailure)
+        assert res.node == (v if res.leg == 0 else len(inst.vehicles) + route[res.leg - 1])
+        vr, times2 = route_granting(inst, est, v, route, tight)
+        p = plan_for(inst, {v: (route, times2, vr)})
+        assert [x for x in violations(p) if "[window]" not in x and "[relative]" not in x] == []
+
+
+def test_unflyable_leg_reports_inf():
+    inst = Instance(
+        size=(50.0, 50.0),
+        vehicles=(Vehicle(id="a", start=(5.0, 25.0), heading=0.0, speed=50.0, turn_radius=1.0),),
+        waypoints=(Waypoint(id="p", center=(30.0, 25.0), radius=0.5),),
+        cost=CostField(base=1.0),
+        keepouts=(((25.0, 20.0), (35.0, 20.0), (30.0, 32.0)),),  # the waypoint is inside it
+    )
+    res = route_vehicle(inst, estimates_for(inst), 0, [0], [5.0])
+    assert isinstance(res, RouteFailure)
+    assert res.min_duration == math.inf and res.leg == 0 and res.node == 0
+
+
+def test_cache_reuses_legs(hand):
+    inst, est = hand
+    cache = LegCache()
+    route, times = [0, 1, 2], [0.45, 0.95, 1.6]
+    a = route_vehicle(inst, est, 0, route, times, cache=cache)
+    b = route_vehicle(inst, est, 0, route, times, cache=cache)
+    assert isinstance(a, VehicleRoute) and isinstance(b, VehicleRoute)
+    assert a.cache_hits == 0 and b.cache_hits == 3 and b.legs_routed == 3
+    assert a.segs == b.segs
+    # A changed last time re-routes only the last leg.
+    c = route_vehicle(inst, est, 0, route, [0.45, 0.95, 1.7], cache=cache)
+    assert isinstance(c, VehicleRoute) and c.cache_hits == 2
+
+
+def test_empty_route(hand):
+    inst, est = hand
+    vr = route_vehicle(inst, est, 0, [], [])
+    assert isinstance(vr, VehicleRoute) and vr.segs == () and vr.legs_routed == 0
+
+
+@pytest.mark.parametrize("bad", [
+    {"connect": ()}, {"connect": (0.0,)}, {"headings": 0}, {"targets": 0},
+    {"time_weight": -1.0}, {"next_weight": math.nan}, {"margin": 0.5}, {"max_checks": 0},
+    {"max_expansions": 0.0}, {"tighten": -1}, {"repairs": -1},
+])
+def test_params_check_themselves(bad):
+    with pytest.raises(ValueError):
+        RouterParams(**bad)
