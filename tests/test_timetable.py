@@ -1,0 +1,349 @@
+"""Timetable LP and greedy technique (paper, "Generating a Timetable", Theorems 2 and 3)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from wamp_cli.model import Instance
+from wamp_cli.precompute import Estimates, Grid
+from wamp_cli.stages import Assignment, Bounds, LPStatus
+from wamp_cli.timetable import _STN, solve_timetable
+
+
+def make_instance(n_v: int, windows, relative=(), makespan_weight: float = 0.0) -> Instance:
+    """Vehicles and waypoints whose geometry is irrelevant: the estimates are made by hand."""
+    return Instance.model_validate(
+        {
+            "size": [100, 100],
+            "vehicles": [
+                {"id": f"v{i}", "start": [1, 1], "heading": 0, "speed": 1.0, "turn_radius": 1}
+                for i in range(n_v)
+            ],
+            "waypoints": [
+                {"id": f"w{j}", "center": [50, 50], "radius": 1, "window": list(win)}
+                for j, win in enumerate(windows)
+            ],
+            "relative": [
+                {"from": f"w{a}", "to": f"w{b}", **({"min": lo} if lo is not None else {}),
+                 **({"max": hi} if hi is not None else {})}
+                for a, b, lo, hi in relative
+            ],  # fmt: skip
+            "cost": {"base": 1.0},
+            "objective": {"makespan_weight": makespan_weight},
+        }
+    )
+
+
+def make_estimates(n_v: int, n_w: int, legs: dict, default=(1.0, 1.0, 1.0, 1.0)) -> Estimates:
+    """Estimates with speed 1 from {(node, waypoint): (t_min, c_fast, t_cheap, c_cheap)}."""
+    k = n_v + n_w
+    arrays = [np.empty((k, n_w)) for _ in range(4)]
+    for n in range(k):
+        for j in range(n_w):
+            vals = legs.get((n, j), default)
+            for a, v in zip(arrays, vals, strict=True):
+                a[n, j] = v
+    grid = Grid(cell=1.0, nx=1, ny=1, cost=np.ones((1, 1)), blocked=np.zeros((1, 1), bool))
+    return Estimates(
+        grid=grid,
+        speeds=np.ones(n_v),
+        n_vehicles=n_v,
+        n_waypoints=n_w,
+        fast_len=arrays[0],
+        fast_int=arrays[1],
+        cheap_len=arrays[2],
+        cheap_int=arrays[3],
+        dist_to=np.zeros((n_w, 1)),
+        cost_to=np.zeros((n_w, 1)),
+        goal_cells=tuple(np.zeros(1, dtype=np.int64) for _ in range(n_w)),
+    )
+
+
+def fast_cost(est: Estimates, asg: Assignment) -> float:
+    return sum(
+        est.leg(v, asg.node_before(v, k, est.n_vehicles), j).c_fast
+        for v, route in enumerate(asg.routes)
+        for k, j in enumerate(route)
+    )
+
+
+def check_feasible(inst: Instance, est: Estimates, asg: Assignment, tt, bounds=Bounds(), tol=1e-6):
+    """Every window, relative constraint and leg minimum duration holds."""
+    assert tt.status is LPStatus.OPTIMAL
+    at = {}
+    for v, (route, times) in enumerate(zip(asg.routes, tt.times, strict=True)):
+        assert len(route) == len(times)
+        prev = 0.0
+        for k, (j, t) in enumerate(zip(route, times, strict=True)):
+            n = asg.node_before(v, k, est.n_vehicles)
+            e = est.leg(v, n, j)
+            assert t - prev >= bounds.get(v, n, j, e.t_min) - tol
+            w = inst.waypoints[j]
+            assert w.t_start - tol <= t <= w.t_end + tol
+            at[j] = t
+            prev = t
+    index = inst.waypoint_index()
+    for r in inst.relative:
+        a, b = index[r.from_], index[r.to]
+        if a in at and b in at:
+            assert r.lo - tol <= at[b] - at[a] <= r.hi + tol
+
+
+# ----------------------------------------------------------------------------- Theorem 3
+
+
+def theorem3(eps_extra: dict | None = None):
+    """The paper's three-vehicle instance: w0=w1, w1=w2, w2=w3, w3=w2', w4=w3'."""
+    n_v, n_w = 3, 5
+    wp = n_v  # node index of waypoint 0
+    legs = {
+        (0, 0): (2.0, 40.0, 7.0, 10.0),  # v1 -> w1: at least 2, 6 per minute
+        (1, 1): (1.0, 10.0, 7.0, 10.0),  # v2 -> w2: one minute, nothing to gain
+        (2, 2): (1.0, 10.0, 7.0, 10.0),  # v3 -> w3
+        (wp + 1, 3): (1.0, 40.0, 7.0, 10.0),  # w2 -> w2': at least 1, 5 per minute
+        (wp + 2, 4): (1.0, 40.0, 7.0, 10.0),  # w3 -> w3'
+    }
+    relative = [
+        (1, 0, 1.0, 1.0),  # v2 at w2 exactly one minute before v1 at w1
+        (2, 0, 1.0, 1.0),
+        (0, 3, 0.0, None),  # w2' any time after w1
+        (0, 4, 0.0, None),
+    ]
+    inst = make_instance(n_v, [(0, 7)] * n_w, relative)
+    est = make_estimates(n_v, n_w, legs, default=(50.0, 50.0, 50.0, 50.0))
+    asg = Assignment(routes=((0,), (1, 3), (2, 4)))
+    return inst, est, asg
+
+
+def test_theorem3_lp_beats_greedy():
+    inst, est, asg = theorem3()
+    base = fast_cost(est, asg)
+    lp = solve_timetable(inst, est, asg, method="lp")
+    gr = solve_timetable(inst, est, asg, method="greedy")
+    check_feasible(inst, est, asg, lp)
+    check_feasible(inst, est, asg, gr)
+    assert lp.objective - base == pytest.approx(-50.0, abs=1e-6)
+    assert -31.0 <= gr.objective - base <= -30.0 + 1e-6
+    # The optimum of the proof: w1 at 2, w2 and w3 at 1, w2' and w3' at 7.
+    assert lp.times[0] == pytest.approx((2.0,), abs=1e-6)
+    assert lp.times[1] == pytest.approx((1.0, 7.0), abs=1e-6)
+    assert lp.times[2] == pytest.approx((1.0, 7.0), abs=1e-6)
+    # Greedy: w1 as late as possible (7), so w2', w3' gain nothing.
+    assert gr.times[0][0] == pytest.approx(7.0, abs=1e-6)
+
+
+# ----------------------------------------------------------------------------- Theorem 2
+
+
+def random_case(rng: np.random.Generator, relative: bool):
+    n_v = int(rng.integers(1, 4))
+    n_w = int(rng.integers(2, 9))
+    perm = rng.permutation(n_w)
+    cuts = np.sort(rng.choice(np.arange(1, n_w), size=min(n_v - 1, n_w - 1), replace=False))
+    routes = [tuple(int(j) for j in part) for part in np.split(perm, cuts)]
+    routes += [()] * (n_v - len(routes))
+    asg = Assignment(routes=tuple(routes))
+    legs = {}
+    for v, route in enumerate(asg.routes):
+        for k, j in enumerate(route):
+            n = asg.node_before(v, k, n_v)
+            t_min = float(rng.uniform(0.5, 3.0))
+            t_cheap = t_min + float(rng.uniform(0.0, 4.0))
+            c_cheap = float(rng.uniform(1.0, 10.0))
+            c_fast = c_cheap + float(rng.uniform(0.0, 10.0))
+            legs[(n, j)] = (t_min, c_fast, t_cheap, c_cheap)
+    windows = []
+    for _ in range(n_w):
+        s = float(rng.uniform(0.0, 8.0)) if rng.random() < 0.5 else 0.0
+        e = s + float(rng.uniform(2.0, 15.0)) if rng.random() < 0.8 else None
+        windows.append((s, e))
+    rel = []
+    if relative:
+        for _ in range(int(rng.integers(1, 4))):
+            a, b = rng.choice(n_w, size=2, replace=False)
+            lo = float(rng.uniform(-3, 3))
+            rel.append((int(a), int(b), lo, lo + float(rng.uniform(0, 6))))
+    inst = make_instance(n_v, windows, rel)
+    return inst, make_estimates(n_v, n_w, legs), asg
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_theorem2_greedy_is_optimal_without_relative_constraints(seed):
+    inst, est, asg = random_case(np.random.default_rng(seed), relative=False)
+    lp = solve_timetable(inst, est, asg, method="lp")
+    gr = solve_timetable(inst, est, asg, method="greedy")
+    assert lp.status is gr.status
+    if lp.status is LPStatus.OPTIMAL:
+        check_feasible(inst, est, asg, lp)
+        check_feasible(inst, est, asg, gr)
+        assert gr.objective == pytest.approx(lp.objective, rel=1e-7, abs=1e-6)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_lp_never_worse_than_greedy(seed):
+    inst, est, asg = random_case(np.random.default_rng(1000 + seed), relative=True)
+    for rate in (0.0, 0.7):
+        lp = solve_timetable(inst, est, asg, method="lp", free_rate=rate)
+        gr = solve_timetable(inst, est, asg, method="greedy", free_rate=rate)
+        assert lp.status is gr.status  # both decide feasibility exactly
+        if lp.status is LPStatus.OPTIMAL:
+            check_feasible(inst, est, asg, lp)
+            check_feasible(inst, est, asg, gr)
+            assert lp.objective <= gr.objective + 1e-6
+
+
+def test_objective_is_cost_at_of_durations():
+    inst, est, asg = random_case(np.random.default_rng(7), relative=False)
+    for rate in (0.0, 2.0):
+        tt = solve_timetable(inst, est, asg, free_rate=rate)
+        if tt.status is not LPStatus.OPTIMAL:
+            continue
+        total, makespan = 0.0, 0.0
+        for v, (route, times) in enumerate(zip(asg.routes, tt.times, strict=True)):
+            prev = 0.0
+            for k, (j, t) in enumerate(zip(route, times, strict=True)):
+                total += est.leg(v, asg.node_before(v, k, est.n_vehicles), j).cost_at(t - prev, rate)
+                prev = t
+            makespan = max(makespan, prev)
+        assert tt.objective == pytest.approx(total, rel=1e-9)
+
+
+# ----------------------------------------------------------------------------- the rest
+
+
+def one_leg(t_min=1.0, c_fast=5.0, t_cheap=5.0, c_cheap=1.0, window=(0, None), weight=0.0):
+    inst = make_instance(1, [window], makespan_weight=weight)
+    est = make_estimates(1, 1, {(0, 0): (t_min, c_fast, t_cheap, c_cheap)})
+    return inst, est, Assignment(routes=((0,),))
+
+
+@pytest.mark.parametrize("method", ["lp", "greedy"])
+def test_windows_respected(method):
+    inst, est, asg = one_leg(window=(0, 3.0))
+    tt = solve_timetable(inst, est, asg, method=method)
+    assert tt.times == ((pytest.approx(3.0),),)  # as much of the cheap path as fits
+    assert tt.objective == pytest.approx(5.0 - 1.0 * 2.0)
+    inst, est, asg = one_leg(window=(8.0, 10.0))
+    tt = solve_timetable(inst, est, asg, method=method)
+    assert tt.times[0][0] == pytest.approx(8.0)  # waits for the window: free time
+    assert tt.objective == pytest.approx(1.0)
+    tt = solve_timetable(inst, est, asg, method=method, free_rate=0.5)
+    assert tt.objective == pytest.approx(1.0 + 0.5 * 3.0)
+
+
+@pytest.mark.parametrize("method", ["lp", "greedy"])
+def test_infeasible_window(method):
+    inst, est, asg = one_leg(t_min=4.0, window=(0, 3.0))
+    tt = solve_timetable(inst, est, asg, method=method)
+    assert tt.status is LPStatus.INFEASIBLE
+    assert tt.times == ()
+
+
+@pytest.mark.parametrize("method", ["lp", "greedy"])
+def test_infeasible_relative(method):
+    # t1 - t0 >= 2 and t0 - t1 >= 1 contradict each other.
+    inst = make_instance(2, [(0, None), (0, None)], [(0, 1, 2.0, None), (1, 0, 1.0, None)])
+    est = make_estimates(2, 2, {})
+    asg = Assignment(routes=((0,), (1,)))
+    assert solve_timetable(inst, est, asg, method=method).status is LPStatus.INFEASIBLE
+    # One of them alone is fine, and binds across the vehicles.
+    inst = make_instance(2, [(0, None), (0, None)], [(0, 1, 2.0, None)])
+    tt = solve_timetable(inst, est, asg, method=method)
+    check_feasible(inst, est, asg, tt)
+    assert tt.times[1][0] - tt.times[0][0] >= 2.0 - 1e-9
+
+
+@pytest.mark.parametrize("method", ["lp", "greedy"])
+def test_unreachable_leg_is_infeasible(method):
+    inst, est, asg = one_leg(t_min=math.inf, t_cheap=math.inf)
+    tt = solve_timetable(inst, est, asg, method=method)
+    assert tt.status is LPStatus.INFEASIBLE
+    assert "cannot reach" in tt.message
+
+
+@pytest.mark.parametrize("method", ["lp", "greedy"])
+def test_bound_raises_minimum_duration(method):
+    # Slope 0 on the first leg: both methods give it its minimum duration.
+    inst = make_instance(1, [(0, None), (0, None)])
+    est = make_estimates(1, 2, {(0, 0): (1.0, 3.0, 4.0, 3.0), (1, 1): (2.0, 9.0, 6.0, 1.0)})
+    asg = Assignment(routes=((0, 1),))
+    before = solve_timetable(inst, est, asg, method=method)
+    assert before.times[0] == pytest.approx((1.0, 7.0))
+    bounds = Bounds().with_bound(0, 0, 0, 2.5)
+    after = solve_timetable(inst, est, asg, bounds, method=method)
+    check_feasible(inst, est, asg, after, bounds)
+    assert after.times[0] == pytest.approx((2.5, 8.5))
+    # A bound past the cheapest duration: the excess is free time, the cost stays the cheapest.
+    bounds = Bounds().with_bound(0, 1, 1, 10.0)
+    tt = solve_timetable(inst, est, asg, bounds, method=method)
+    assert tt.times[0] == pytest.approx((1.0, 11.0))
+    assert tt.objective == pytest.approx(3.0 + 1.0)
+
+
+def test_makespan_weight_pulls_times_earlier():
+    inst, est, asg = one_leg()  # slope 1 per unit of time, from t=1 to t=5
+    assert solve_timetable(inst, est, asg).times[0][0] == pytest.approx(5.0)
+    tt = solve_timetable(inst, est, asg, makespan_weight=2.0)
+    assert tt.times[0][0] == pytest.approx(1.0)
+    assert tt.objective == pytest.approx(5.0 + 2.0 * 1.0)
+    inst, est, asg = one_leg(weight=2.0)  # the instance's weight is the default
+    assert solve_timetable(inst, est, asg).times[0][0] == pytest.approx(1.0)
+    tt = solve_timetable(inst, est, asg, makespan_weight=0.5)
+    assert tt.times[0][0] == pytest.approx(5.0)
+    assert tt.objective == pytest.approx(1.0 + 0.5 * 5.0)
+
+
+def test_steep_leg_does_not_swamp_the_others():
+    # One leg with an enormous slope over a tiny span; the other leg must still get its time.
+    inst = make_instance(2, [(0, None), (0, None)])
+    est = make_estimates(2, 2, {(0, 0): (1.0, 1e6, 1.0 + 1e-9, 1.0), (1, 1): (1.0, 5.0, 3.0, 1.0)})
+    asg = Assignment(routes=((0,), (1,)))
+    for method in ("lp", "greedy"):
+        tt = solve_timetable(inst, est, asg, method=method)
+        assert tt.times[1][0] == pytest.approx(3.0)
+        assert tt.times[0][0] == pytest.approx(1.0 + 1e-9, abs=1e-7)
+
+
+def test_makespan_is_the_latest_vehicle():
+    inst = make_instance(2, [(0, None), (0, None)], makespan_weight=1.0)
+    est = make_estimates(2, 2, {(0, 0): (1.0, 2.0, 1.0, 2.0), (1, 1): (3.0, 4.0, 3.0, 4.0)})
+    tt = solve_timetable(inst, est, Assignment(routes=((0,), (1,))))
+    assert tt.objective == pytest.approx(2.0 + 4.0 + 3.0)
+
+
+@pytest.mark.parametrize("method", ["lp", "greedy"])
+def test_no_legs(method):
+    inst = make_instance(2, [(0, None)])
+    est = make_estimates(2, 1, {})
+    tt = solve_timetable(inst, est, Assignment(routes=((), ()), unassigned=(0,)), method=method)
+    assert tt.status is LPStatus.OPTIMAL
+    assert tt.times == ((), ())
+    assert tt.objective == 0.0
+
+
+def test_bad_arguments():
+    inst, est, asg = one_leg()
+    with pytest.raises(ValueError):
+        solve_timetable(inst, est, asg, method="simplex")
+    with pytest.raises(ValueError):
+        solve_timetable(inst, est, asg, free_rate=-1.0)
+
+
+def test_stn():
+    stn = _STN(3, 1e-12)
+    stn.add(1, 0, -2.0)  # t1 >= 2
+    stn.add(0, 2, 5.0)  # t2 <= 5
+    stn.add(2, 1, -1.0)  # t2 - t1 >= 1
+    assert stn.close()
+    assert stn.dist[1, 2] == pytest.approx(3.0)  # t2 - t1 <= 5 - 2
+    assert list(stn.earliest()) == pytest.approx([0.0, 2.0, 3.0])
+    assert not stn.tighten(2, 1, -3.5)  # t2 - t1 >= 3.5 cannot hold; unchanged
+    assert stn.tighten(2, 1, -3.0)
+    assert list(stn.earliest()) == pytest.approx([0.0, 2.0, 5.0])
+    bad = _STN(2, 1e-12)
+    bad.add(0, 1, 1.0)
+    bad.add(1, 0, -2.0)
+    assert not bad.close()

@@ -1,0 +1,368 @@
+"""Timetables: when each assigned waypoint should be achieved (paper, "Generating a Timetable").
+
+Two methods over the same model of a leg (a `LegEstimate`, Figure 1b of the paper):
+
+- ``"lp"``: the paper's linear program, solved with HiGHS (`scipy.optimize.linprog`). Each
+  leg i has a *reduction duration* ``dur_red_i`` between its fastest and its cheapest path's
+  durations, priced at minus its improvement slope, and a *free duration* ``dur_free_i >= 0``
+  beyond the cheapest path, priced at ``free_rate`` (0 in the paper: "additional time can be
+  added for free"; the planner may pass the base cost rate instead). Arrival times are the
+  running sums of the durations; windows and relative constraints bound them; a makespan
+  variable ``M >= t_last(v)`` carries the objective's makespan weight.
+- ``"greedy"``: the paper's greedy technique (optimal without relative constraints, Theorem 2,
+  but not in general, Theorem 3). Every leg starts at its minimum duration; in decreasing
+  order of improvement slope each leg is lengthened towards its cheapest duration as far as a
+  simple temporal network (STN) of all the constraints still allows; the earliest consistent
+  times are returned.
+
+Bounds fed back by the router ("When Routing Fails") raise a leg's minimum duration. When a
+bound exceeds the leg's cheapest duration, the excess is free time (the estimate's cost never
+falls below its cheapest path's), so the reported objective always equals
+``sum(LegEstimate.cost_at(duration, free_rate)) + makespan_weight * makespan``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.optimize import linprog
+
+from .model import Instance
+from .precompute import Estimates, LegEstimate
+from .stages import Assignment, Bounds, LPStatus, Timetable
+
+__all__ = ["solve_timetable"]
+
+# Tie-break towards earlier arrivals among equally cheap timetables: every unit of duration
+# costs this fraction of the smallest positive slope (or of max(1, free rate, makespan weight)). Far below any real price difference; the
+# reported objective is computed exactly from the durations, without it.
+_TIE_BREAK = 1e-7
+# Feasibility tolerance relative to the time scale (HiGHS and the STN).
+_REL_TOL = 1e-9
+
+
+@dataclass(frozen=True)
+class _Leg:
+    vehicle: int
+    index: int  # position in the vehicle's route
+    node: int  # from-node (docs/design.md)
+    waypoint: int
+    est: LegEstimate
+    t_bound: float  # minimum duration: max(estimate, router bound)
+    red_lo: float  # dur_red bounds
+    red_hi: float
+    free_lo: float  # dur_free lower bound (> 0 only when a bound passes the cheapest duration)
+
+    @property
+    def slope(self) -> float:
+        return self.est.slope
+
+
+def solve_timetable(
+    instance: Instance,
+    estimates: Estimates,
+    assignment: Assignment,
+    bounds: Bounds = Bounds(),
+    *,
+    method: str = "lp",
+    free_rate: float | None = None,
+    makespan_weight: float | None = None,
+) -> Timetable:
+    """Arrival times for `assignment` (paper, "Generating a Timetable").
+
+    `method` is ``"lp"`` (the paper's LP, HiGHS) or ``"greedy"`` (the greedy technique of
+    Theorem 2). `free_rate` prices time beyond a leg's cheapest duration (default 0, as in the
+    paper); `makespan_weight` defaults to the instance's. The result's `times` follow
+    `assignment.routes`; its `objective` is the estimated cost plus makespan_weight times the
+    makespan. Infeasibility is a status (`LPStatus.INFEASIBLE`), never an exception.
+    """
+    if method not in ("lp", "greedy"):
+        raise ValueError(f"unknown timetable method {method!r}; use 'lp' or 'greedy'")
+    rate = 0.0 if free_rate is None else float(free_rate)
+    weight = float(instance.objective.makespan_weight if makespan_weight is None else makespan_weight)
+    if not (rate >= 0.0 and math.isfinite(rate)):
+        raise ValueError(f"free_rate must be a finite number >= 0, not {free_rate!r}")
+    if not (weight >= 0.0 and math.isfinite(weight)):
+        raise ValueError(f"makespan_weight must be a finite number >= 0, not {makespan_weight!r}")
+
+    legs, problem = _legs(instance, estimates, assignment, bounds)
+    if problem:
+        return Timetable(LPStatus.INFEASIBLE, message=problem)
+    if not legs:
+        return Timetable(LPStatus.OPTIMAL, tuple(() for _ in assignment.routes), 0.0, "no legs")
+    if method == "lp":
+        return _solve_lp(instance, assignment, legs, rate, weight)
+    return _solve_greedy(instance, assignment, legs, rate, weight)
+
+
+# ----------------------------------------------------------------------------- legs
+
+
+def _legs(
+    instance: Instance, estimates: Estimates, assignment: Assignment, bounds: Bounds
+) -> tuple[list[_Leg], str]:
+    n_v = estimates.n_vehicles
+    seen: dict[int, int] = {}
+    legs: list[_Leg] = []
+    for v, route in enumerate(assignment.routes):
+        for k, j in enumerate(route):
+            if j in seen:
+                return [], f"waypoint {instance.waypoints[j].id!r} is assigned twice"
+            seen[j] = v
+            n = assignment.node_before(v, k, n_v)
+            e = estimates.leg(v, n, j)
+            t_bound = bounds.get(v, n, j, e.t_min)
+            if not (math.isfinite(e.t_min) and math.isfinite(t_bound)):
+                return [], (
+                    f"vehicle {instance.vehicles[v].id!r} cannot reach waypoint "
+                    f"{instance.waypoints[j].id!r} (leg {k})"
+                )
+            hi = max(e.t_min, e.t_cheap) if math.isfinite(e.t_cheap) else e.t_min
+            legs.append(
+                _Leg(
+                    vehicle=v,
+                    index=k,
+                    node=n,
+                    waypoint=j,
+                    est=e,
+                    t_bound=t_bound,
+                    red_lo=min(t_bound, hi),
+                    red_hi=hi,
+                    free_lo=max(0.0, t_bound - hi),
+                )
+            )
+    return legs, ""
+
+
+def _relative_pairs(instance: Instance, assignment: Assignment) -> list[tuple[int, int, float, float]]:
+    """Relative constraints whose both waypoints are assigned: (from, to, lo, hi)."""
+    assigned = {j for route in assignment.routes for j in route}
+    index = instance.waypoint_index()
+    out = []
+    for r in instance.relative:
+        a, b = index[r.from_], index[r.to]
+        if a in assigned and b in assigned:
+            out.append((a, b, r.lo, r.hi))
+    return out
+
+
+def _time_scale(instance: Instance, legs: Sequence[_Leg]) -> float:
+    scale = 1.0
+    for w in instance.waypoints:
+        for t in (w.t_start, w.t_end):
+            if math.isfinite(t):
+                scale = max(scale, abs(t))
+    total = sum(leg.t_bound + (leg.red_hi - leg.red_lo) for leg in legs)
+    return max(scale, total)
+
+
+def _report(
+    instance: Instance,
+    assignment: Assignment,
+    legs: Sequence[_Leg],
+    durations: np.ndarray,
+    rate: float,
+    weight: float,
+    message: str,
+) -> Timetable:
+    """Times from durations, and the estimated objective from `LegEstimate.cost_at`."""
+    times: list[list[float]] = [[] for _ in assignment.routes]
+    clock = [0.0] * len(assignment.routes)
+    cost = 0.0
+    for leg, d in zip(legs, durations, strict=True):
+        clock[leg.vehicle] += float(d)
+        times[leg.vehicle].append(clock[leg.vehicle])
+        cost += leg.est.cost_at(float(d), rate)
+    makespan = max((t[-1] for t in times if t), default=0.0)
+    return Timetable(
+        LPStatus.OPTIMAL,
+        tuple(tuple(t) for t in times),
+        cost + weight * makespan,
+        message,
+    )
+
+
+# ----------------------------------------------------------------------------- LP
+
+
+def _solve_lp(
+    instance: Instance, assignment: Assignment, legs: Sequence[_Leg], rate: float, weight: float
+) -> Timetable:
+    """The paper's LP: min sum(-slope*dur_red + free_rate*dur_free) + w*M, HiGHS."""
+    n_legs = len(legs)
+    use_m = weight > 0.0
+    n_var = 2 * n_legs + (1 if use_m else 0)  # [red_0, free_0, red_1, free_1, ..., M]
+    slopes = [leg.slope for leg in legs if leg.slope > 0.0]
+    tie = _TIE_BREAK * min([max(1.0, rate, weight)] + slopes)  # never outweighs a real slope
+
+    c = np.zeros(n_var)
+    lb = np.zeros(n_var)
+    ub = np.full(n_var, np.inf)
+    for i, leg in enumerate(legs):
+        c[2 * i] = -leg.slope + tie
+        c[2 * i + 1] = rate + tie
+        lb[2 * i], ub[2 * i] = leg.red_lo, leg.red_hi
+        lb[2 * i + 1] = leg.free_lo
+    if use_m:
+        c[-1] = weight
+        lb[-1] = 0.0
+
+    # Arrival time of waypoint j: the sum of both durations of every leg of its vehicle up to j.
+    row_of: dict[int, list[int]] = {}
+    by_vehicle: dict[int, list[int]] = {}
+    for i, leg in enumerate(legs):
+        prefix = by_vehicle.setdefault(leg.vehicle, [])
+        prefix.append(i)
+        row_of[leg.waypoint] = list(prefix)
+
+    rows: list[int] = []
+    cols: list[int] = []
+    vals: list[float] = []
+    b: list[float] = []
+
+    def add(terms: list[tuple[list[int], float]], rhs: float, extra: tuple[int, float] | None = None) -> None:
+        r = len(b)
+        for leg_ids, sign in terms:
+            for i in leg_ids:
+                rows.extend((r, r))
+                cols.extend((2 * i, 2 * i + 1))
+                vals.extend((sign, sign))
+        if extra is not None:
+            rows.append(r)
+            cols.append(extra[0])
+            vals.append(extra[1])
+        b.append(rhs)
+
+    for leg in legs:  # windows: -t_j <= -t_start, t_j <= t_end
+        w = instance.waypoints[leg.waypoint]
+        ids = row_of[leg.waypoint]
+        if w.t_start > 0.0:  # t_j >= 0 holds anyway
+            add([(ids, -1.0)], -w.t_start)
+        if math.isfinite(w.t_end):
+            add([(ids, 1.0)], w.t_end)
+    for a, bb, lo, hi in _relative_pairs(instance, assignment):  # lo <= t_b - t_a <= hi
+        ta, tb = row_of[a], row_of[bb]
+        if math.isfinite(hi):
+            add([(tb, 1.0), (ta, -1.0)], hi)
+        if math.isfinite(lo):
+            add([(tb, -1.0), (ta, 1.0)], -lo)
+    if use_m:  # t_last(v) - M <= 0
+        for ids in by_vehicle.values():
+            add([(ids, 1.0)], 0.0, (n_var - 1, -1.0))
+
+    a_ub = sp.csr_matrix((vals, (rows, cols)), shape=(len(b), n_var)) if b else None
+    tol = _REL_TOL * _time_scale(instance, legs)
+    try:
+        res = linprog(
+            c,
+            A_ub=a_ub,
+            b_ub=np.asarray(b) if b else None,
+            bounds=np.column_stack([lb, ub]),
+            method="highs",
+            options={
+                "primal_feasibility_tolerance": max(1e-10, min(1e-7, tol)),
+                "dual_feasibility_tolerance": 1e-9,
+            },
+        )
+    except (ValueError, RuntimeError) as exc:  # pragma: no cover - HiGHS rejects the model
+        return Timetable(LPStatus.ERROR, message=f"linprog failed: {exc}")
+    if res.status == 2:
+        return Timetable(LPStatus.INFEASIBLE, message=f"timetable LP infeasible: {res.message}")
+    if res.status != 0 or res.x is None:
+        return Timetable(LPStatus.ERROR, message=f"timetable LP: {res.message}")
+    x = res.x
+    red = np.clip(x[0 : 2 * n_legs : 2], [leg.red_lo for leg in legs], [leg.red_hi for leg in legs])
+    free = np.maximum(x[1 : 2 * n_legs : 2], [leg.free_lo for leg in legs])
+    return _report(instance, assignment, legs, red + free, rate, weight, "lp")
+
+
+# ----------------------------------------------------------------------------- greedy
+
+
+class _STN:
+    """A simple temporal network (Cervoni, Cesta and Oddi 1994), private to the timetable.
+
+    Time points 0..n-1, point 0 the origin (t = 0). A constraint t_b - t_a <= w is an edge
+    a -> b of weight w; `dist[a, b]` is the tightest implied bound on t_b - t_a (all-pairs
+    shortest paths, Floyd-Warshall); a negative cycle means the constraints are inconsistent.
+    """
+
+    def __init__(self, n: int, tol: float):
+        self.n = n
+        self.tol = tol
+        self.dist = np.full((n, n), np.inf)
+        np.fill_diagonal(self.dist, 0.0)
+
+    def add(self, a: int, b: int, w: float) -> None:
+        """Require t_b - t_a <= w (before `close`)."""
+        if w < self.dist[a, b]:
+            self.dist[a, b] = w
+
+    def close(self) -> bool:
+        """Floyd-Warshall; False when the network is inconsistent."""
+        d = self.dist
+        for k in range(self.n):
+            np.minimum(d, d[:, k, None] + d[None, k, :], out=d)
+        return self.consistent()
+
+    def consistent(self) -> bool:
+        return bool(np.all(np.diag(self.dist) >= -self.tol))
+
+    def tighten(self, a: int, b: int, w: float) -> bool:
+        """Add t_b - t_a <= w to a closed network in O(n^2).
+
+        Refused (False, network unchanged) when it would close a negative cycle, which for a
+        closed network happens exactly when dist[b, a] + w < 0.
+        """
+        if self.dist[b, a] + w < -self.tol:
+            return False
+        d = self.dist
+        np.minimum(d, d[:, a, None] + w + d[None, b, :], out=d)
+        return True
+
+    def earliest(self) -> np.ndarray:
+        """The earliest consistent time of every point: -dist[x, 0]."""
+        return -self.dist[:, 0]
+
+
+def _solve_greedy(
+    instance: Instance, assignment: Assignment, legs: Sequence[_Leg], rate: float, weight: float
+) -> Timetable:
+    """The paper's greedy technique over an STN of all the constraints (Theorem 2)."""
+    point = {leg.waypoint: i + 1 for i, leg in enumerate(legs)}  # waypoint -> STN time point
+    prev = [0 if leg.index == 0 else point[assignment.routes[leg.vehicle][leg.index - 1]] for leg in legs]
+    stn = _STN(len(legs) + 1, _REL_TOL * _time_scale(instance, legs))
+    dur = np.array([leg.red_lo + leg.free_lo for leg in legs])  # = the minimum duration
+    for i, leg in enumerate(legs):
+        p, q = prev[i], point[leg.waypoint]
+        stn.add(q, p, -dur[i])  # t_q - t_p >= dur_i
+        w = instance.waypoints[leg.waypoint]
+        stn.add(q, 0, -w.t_start)  # t_q >= t_start
+        if math.isfinite(w.t_end):
+            stn.add(0, q, w.t_end)  # t_q <= t_end
+    for a, b, lo, hi in _relative_pairs(instance, assignment):
+        if math.isfinite(hi):
+            stn.add(point[a], point[b], hi)
+        if math.isfinite(lo):
+            stn.add(point[b], point[a], -lo)
+    if not stn.close():
+        return Timetable(LPStatus.INFEASIBLE, message="timetable STN inconsistent")
+
+    order = sorted(range(len(legs)), key=lambda i: -legs[i].slope)
+    for i in order:
+        leg = legs[i]
+        if not leg.slope > 0.0:
+            break
+        p, q = prev[i], point[leg.waypoint]
+        # Lengthen towards the cheapest duration, as far as every other constraint allows:
+        # dist[p, q] is the largest t_q - t_p the network still admits.
+        room = min(leg.red_hi, float(stn.dist[p, q])) - dur[i]
+        if room > 0.0 and stn.tighten(q, p, -(dur[i] + room)):
+            dur[i] += room
+    times = stn.earliest()
+    durations = np.array([times[point[leg.waypoint]] - times[prev[i]] for i, leg in enumerate(legs)])
+    return _report(instance, assignment, legs, np.maximum(durations, dur), rate, weight, "greedy")
