@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
+from typing import Protocol
 
 import numpy as np
 
@@ -222,3 +223,48 @@ class Clearance:
 def wrap_pi(a: float) -> float:
     """Angle folded into [-pi, pi)."""
     return (a + math.pi) % TWO_PI - math.pi
+
+
+class RateField(Protocol):
+    """Anything with a vectorised cost rate: `geometry.costfield.Field` or `GridRate`."""
+
+    def rate(self, x, y) -> np.ndarray: ...
+
+    def max_rate(self) -> float: ...
+
+
+class GridRate:
+    """The cost rate for scoring: bilinear interpolation of the grid's cell costs.
+
+    The router only ranks candidates with it (the plan's cost is integrated exactly elsewhere);
+    cells are a turn radius wide, far below the Gaussians' length scales, and one gather is much
+    faster than evaluating every Gaussian at a handful of points.
+    """
+
+    def __init__(self, cost: np.ndarray, cell: float, base: float):
+        self.c = np.asarray(cost, dtype=float)
+        self.ny, self.nx = self.c.shape
+        self.cell = float(cell)
+        self.base = float(base)
+        self._max = float(self.c.max()) if self.c.size else self.base
+
+    def max_rate(self) -> float:
+        return self._max
+
+    def rate(self, x, y) -> np.ndarray:
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        fx = x / self.cell - 0.5
+        fy = y / self.cell - 0.5
+        if self.nx == 1 or self.ny == 1:
+            ix = np.clip(np.rint(fx), 0, self.nx - 1).astype(np.intp)
+            iy = np.clip(np.rint(fy), 0, self.ny - 1).astype(np.intp)
+            return self.c[iy, ix]
+        ix = np.clip(np.floor(fx), 0, self.nx - 2).astype(np.intp)
+        iy = np.clip(np.floor(fy), 0, self.ny - 2).astype(np.intp)
+        tx = np.clip(fx - ix, 0.0, 1.0)
+        ty = np.clip(fy - iy, 0.0, 1.0)
+        c = self.c
+        top = c[iy + 1, ix] * (1.0 - tx) + c[iy + 1, ix + 1] * tx
+        bot = c[iy, ix] * (1.0 - tx) + c[iy, ix + 1] * tx
+        return bot * (1.0 - ty) + top * ty

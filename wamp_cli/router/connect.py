@@ -31,10 +31,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..geometry.angles import heading_in_range_deg, range_width_deg
-from ..geometry.costfield import Field
 from ..geometry.dubins import WORD_TURNS, dubins_all_segments, dubins_shortest
 from ..geometry.segments import Pose, Seg
-from ._geom import Clearance, Piece, pieces_of, rechain
+from ._geom import Clearance, Piece, RateField, pieces_of, rechain
 from .smoothing import Smoothed
 
 LEN_RTOL = 1e-9  # a leg this much (relative) too long still lands within the position tolerance
@@ -151,7 +150,7 @@ def target_points(goal: LegGoal, ax: float, ay: float, n: int,
     return np.array(pts, dtype=float)
 
 
-def _approx_cost(fld: Field, length: np.ndarray, x0, y0, x1, y1) -> np.ndarray:
+def _approx_cost(fld: RateField, length: np.ndarray, x0, y0, x1, y1) -> np.ndarray:
     """Length x mean rate at the two ends and the chord midpoint."""
     r = fld.rate(x0, y0) + fld.rate(x1, y1) + fld.rate(0.5 * (x0 + x1), 0.5 * (y0 + y1))
     return length * (r / 3.0)
@@ -174,7 +173,7 @@ class CandidateSet:
     def __init__(
         self,
         *,
-        fld: Field,
+        fld: RateField,
         clearance: Clearance,
         start: Pose,
         goal: LegGoal,

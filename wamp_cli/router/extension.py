@@ -29,9 +29,8 @@ import math
 
 import numpy as np
 
-from ..geometry.costfield import Field
 from ..geometry.segments import Pose, Seg
-from ._geom import ChainGeom, Clearance, Piece, rechain
+from ._geom import ChainGeom, Clearance, Piece, RateField, rechain
 
 TWO_PI = 2.0 * math.pi
 EXACT_RTOL = 1e-12  # a leg within this (relative) of its required length needs nothing
@@ -78,7 +77,7 @@ def bump_alpha(extra: float, radius: float) -> float:
     return a
 
 
-def _circle_rate(fld: Field, cx: np.ndarray, cy: np.ndarray, r: np.ndarray, m: int = 8):
+def _circle_rate(fld: RateField, cx: np.ndarray, cy: np.ndarray, r: np.ndarray, m: int = 8):
     ang = np.arange(m) * (TWO_PI / m)
     x = cx[..., None] + r[..., None] * np.cos(ang)
     y = cy[..., None] + r[..., None] * np.sin(ang)
@@ -117,7 +116,7 @@ def extend(
     extra: float,
     radius: float,
     clearance: Clearance,
-    fld: Field,
+    fld: RateField,
     *,
     loops: bool = True,
     bumps: bool = True,

@@ -21,7 +21,7 @@ from ..geometry.segments import Pose, Seg
 from ..model import Instance
 from ..precompute import Estimates
 from ..stages import Assignment, RouteFailure, Timetable
-from ._geom import Clearance, Piece, end_pose, rechain
+from ._geom import Clearance, GridRate, Piece, end_pose, rechain
 from .cache import CachedLeg, LegCache
 from .connect import LEN_RTOL, CandidateSet, Egress, LegGoal
 from .extension import TWO_PI, extend
@@ -80,23 +80,17 @@ def _memo(kind: str, obj: object, make):
 
 
 class _Rows:
-    """dist_to / cost_to rows of one Estimates as Python lists (fast element access)."""
+    """dist_to / cost_to rows and goal sets of one Estimates."""
 
     def __init__(self, est: Estimates):
         self.est = est
-        self.dist: dict[int, list[float]] = {}
-        self.cost: dict[int, list[float]] = {}
         self.goals: dict[int, frozenset[int]] = {}
 
-    def d(self, j: int) -> list[float]:
-        if j not in self.dist:
-            self.dist[j] = np.asarray(self.est.dist_to[j], dtype=float).tolist()
-        return self.dist[j]
+    def d(self, j: int) -> np.ndarray:
+        return self.est.dist_to[j]
 
-    def c(self, j: int) -> list[float]:
-        if j not in self.cost:
-            self.cost[j] = np.asarray(self.est.cost_to[j], dtype=float).tolist()
-        return self.cost[j]
+    def c(self, j: int) -> np.ndarray:
+        return self.est.cost_to[j]
 
     def g(self, j: int) -> frozenset[int]:
         if j not in self.goals:
@@ -122,7 +116,9 @@ class _VehicleRouter:
         self.speed = float(veh.speed)
         self.r = float(veh.turn_radius)
         self.start = Pose(float(veh.start[0]), float(veh.start[1]), math.radians(veh.heading))
-        self.field = _memo("field", instance, lambda: Field(instance.cost))
+        self.exact_field = _memo("field", instance, lambda: Field(instance.cost))
+        self.field = _memo("rate", est.grid, lambda: GridRate(est.grid.cost, est.grid.cell,
+                                                                instance.cost.base))
         self.search = _memo("search", est.grid, lambda: GridSearch(est.grid))
         self.rows = _memo("rows", est, lambda: _Rows(est))
         self.blocked = _memo("blocked", est.grid,
@@ -168,7 +164,8 @@ class _VehicleRouter:
         xs, ys = xs.astype(float), ys.astype(float)
         xs[0], ys[0] = float(w.center[0]), float(w.center[1])
         cum = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(xs), np.diff(ys)))])
-        want = np.asarray(self.p.connect, dtype=float) * self.r
+        conn = sorted(self.p.connect)
+        want = np.asarray([conn[0], conn[len(conn) // 2], conn[-1]], dtype=float) * self.r
         idx = np.unique(np.minimum(np.searchsorted(cum, want), len(cells) - 1))
         idx = idx[idx > 0]
         if idx.size == 0:

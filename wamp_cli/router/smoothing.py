@@ -23,11 +23,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..geometry.costfield import Field
 from ..geometry.dubins import dubins_path
 from ..geometry.segments import Pose, Seg
 from ..precompute import Grid
-from ._geom import ChainGeom, Clearance, pieces_of, rechain, wrap_pi
+from ._geom import ChainGeom, Clearance, RateField, pieces_of, rechain, wrap_pi
 
 
 @dataclass
@@ -36,7 +35,7 @@ class SmoothContext:
 
     grid: Grid
     blocked: np.ndarray  # flat bool
-    field: Field
+    field: RateField  # cost rate used for scoring
     clearance: Clearance
     radius: float  # the vehicle's turn radius
     time_weight: float  # per unit length, in cost-rate units (params.time_weight x base)
@@ -78,7 +77,7 @@ def grid_polyline(grid: Grid, start_xy: tuple[float, float], cells: tuple[int, .
     return pts
 
 
-def _rates_on_line(fld: Field, p: np.ndarray, q: np.ndarray, h: float) -> tuple[float, float]:
+def _rates_on_line(fld: RateField, p: np.ndarray, q: np.ndarray, h: float) -> tuple[float, float]:
     """Sampled cost integral and length of the straight line p -> q (midpoint rule, step <= h)."""
     length = float(math.hypot(q[0] - p[0], q[1] - p[1]))
     if length == 0.0:
