@@ -185,3 +185,30 @@ def test_empty_route(hand):
 def test_params_check_themselves(bad):
     with pytest.raises(ValueError):
         RouterParams(**bad)
+
+
+def test_early_by_less_than_a_loop_asks_for_loop_time():
+    # The waypoint is a point straight to the left at 2r, to be reached heading back: the fastest
+    # leg is a half circle (no straight piece, so no S-bump fits). Given a little more time than
+    # that, the router asks for enough time to fly a loop, and that much time then works.
+    r, speed = 1.0, 10.0
+    inst = Instance(
+        size=(40.0, 40.0),
+        vehicles=(Vehicle(id="a", start=(20.0, 20.0), heading=0.0, speed=speed, turn_radius=r),),
+        waypoints=(Waypoint(id="p", center=(20.0, 22.0), radius=0.0, heading=(180.0, 180.0)),),
+        cost=CostField(base=1.0),
+    )
+    est = estimates_for(inst)
+    fastest = math.pi * r / speed
+    exact = route_vehicle(inst, est, 0, [0], [fastest])
+    assert isinstance(exact, VehicleRoute)
+    res = route_vehicle(inst, est, 0, [0], [fastest + 0.5 / speed])
+    if isinstance(res, VehicleRoute):  # some other flyable leg of exactly this length was found
+        assert violations(plan_for(inst, {0: ([0], [fastest + 0.5 / speed], res)})) == []
+        return
+    assert "loop" in res.reason
+    assert res.min_duration > fastest + 0.5 / speed
+    assert res.min_duration <= fastest + 2 * math.pi * r / speed * (1 + 1e-9)
+    ok = route_vehicle(inst, est, 0, [0], [res.min_duration])
+    assert isinstance(ok, VehicleRoute)
+    assert violations(plan_for(inst, {0: ([0], [res.min_duration], ok)})) == []
