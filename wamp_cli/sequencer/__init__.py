@@ -1,0 +1,106 @@
+"""The sequencer: who visits which waypoints, in what order (paper, "Sequencer").
+
+A tabu search after Lau, Sim and Teo (2003) over ordered partial assignments, each neighbour
+checked with a simple temporal network and ranked by a surrogate objective (`min`, `greedy` or
+`lp`); or the nearest-neighbour baseline. Modules: `state` (the search state), `problem` (the
+numeric view of the instance), `stn` (feasibility), `segments` (vectorised route pieces),
+`moves` (the neighbourhood), `surrogates`, `tabu` (the loop), `nn` (the baseline).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+from ..model import Instance
+from ..precompute import Estimates
+from ..stages import Assignment, Bounds
+from .moves import default_moves
+from .nn import nearest_neighbour
+from .problem import build_problem
+from .state import State
+from .surrogates import SURROGATES, Surrogate
+from .tabu import Stopping, TabuSearch, repair
+
+__all__ = ["SequencerParams", "SequencerResult", "sequence"]
+
+METHODS = ("tabu", "nn")
+
+
+@dataclass(frozen=True)
+class SequencerParams:
+    """Tunables of the sequencer; each value is checked on construction."""
+
+    surrogate: str = "greedy"  # "min" | "greedy" | "lp"
+    method: str = "tabu"  # "tabu" | "nn"
+    seed: int = 0
+    time_limit: float = 5.0  # seconds for this stage
+    max_iterations: int | None = None  # when set: deterministic, no clock-based stop
+    stall_seconds: float = 0.25  # paper: stop a quarter second after the last new incumbent
+    stall_iterations: int = 200  # the same, counted in iterations, with max_iterations
+    tabu_tenure: int = 7  # paper: "7 in our experiments"
+    free_rate: float = 0.0  # cost per unit of time beyond a leg's cheapest path (waiting)
+    strong_moves: bool = True  # 2-opt and or-opt besides the paper's five moves
+
+    def __post_init__(self) -> None:
+        if self.surrogate not in SURROGATES:
+            raise ValueError(f"surrogate must be one of {', '.join(SURROGATES)}.")
+        if self.method not in METHODS:
+            raise ValueError(f"method must be one of {', '.join(METHODS)}.")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int):
+            raise ValueError("seed must be an integer.")
+        if not (self.time_limit > 0):
+            raise ValueError("time_limit must be a positive number of seconds.")
+        if self.max_iterations is not None and (isinstance(self.max_iterations, bool) or self.max_iterations < 0):
+            raise ValueError("max_iterations must be a non-negative integer.")
+        if not (self.stall_seconds > 0):
+            raise ValueError("stall_seconds must be positive.")
+        if self.stall_iterations < 1:
+            raise ValueError("stall_iterations must be positive.")
+        if self.tabu_tenure < 1:
+            raise ValueError("tabu_tenure must be positive.")
+        if not (self.free_rate >= 0 and math.isfinite(self.free_rate)):
+            raise ValueError("free_rate must be a finite number >= 0.")
+
+
+@dataclass(frozen=True)
+class SequencerResult:
+    assignment: Assignment
+    objective: float  # surrogate value of the incumbent
+    iterations: int
+    evaluations: int  # neighbours evaluated
+    seconds: float
+
+
+def sequence(
+    instance: Instance,
+    estimates: Estimates,
+    bounds: Bounds = Bounds(),
+    params: SequencerParams = SequencerParams(),
+    *,
+    initial: Assignment | None = None,
+    deadline: float | None = None,
+) -> SequencerResult:
+    """Assign and order the waypoints (paper, "Sequencer").
+
+    `initial` seeds the search (repaired to be STN-consistent under `bounds`); otherwise the
+    search starts, as in the paper, with every waypoint in the holding list. `deadline` is an
+    absolute `time.perf_counter()` value; the stage stops by `min(start + time_limit, deadline)`,
+    unless `params.max_iterations` is set, when no clock is read at all.
+    """
+    t0 = time.perf_counter()
+    problem = build_problem(instance, estimates, bounds, free_rate=params.free_rate)
+    surrogate = Surrogate(params.surrogate, problem, instance=instance, estimates=estimates, bounds=bounds)
+    V, W = problem.n_vehicles, problem.n_waypoints
+    start = State.empty(V, W) if initial is None else repair(problem, State.from_assignment(initial, W))
+    if params.method == "nn":
+        state, steps, evals = nearest_neighbour(problem, start if initial is not None else None)
+        return SequencerResult(state.to_assignment(), surrogate.value(state), steps, evals, time.perf_counter() - t0)
+    end_time = t0 + params.time_limit
+    if deadline is not None:
+        end_time = min(end_time, deadline)
+    stopping = Stopping(end_time, params.stall_seconds, params.max_iterations, params.stall_iterations)
+    search = TabuSearch(problem, surrogate, default_moves(params.strong_moves), tenure=params.tabu_tenure, seed=params.seed)
+    out = search.run(start, stopping)
+    return SequencerResult(out.state.to_assignment(), out.value, out.iterations, out.evaluations, time.perf_counter() - t0)

@@ -1,0 +1,527 @@
+"""The neighbourhood: the paper's five moves, and two stronger ones for routes.
+
+Paper, "Sequencer": "The neighborhood of a state is given by five operators: relocate a waypoint
+by moving it from one vehicle to a specific location in the ordering for another vehicle,
+exchange two waypoints in the ordering on a single vehicle, unassign a waypoint by moving it
+from a vehicle's ordering to the holding list, assign a waypoint to a specific location in the
+ordering for a vehicle and exchange a waypoint on the holding list with an assigned waypoint on
+a vehicle." Lau, Sim and Teo (2003) also relocate within a route; the stronger moves are 2-opt
+(reverse a piece of a route) and or-opt (move a piece of two or three waypoints, possibly
+reversed), used when `SequencerParams.strong_moves` is set.
+
+Each move evaluates all its candidates at once (`candidates`) as grids over positions (see
+segments.py), returning `Batch`es: the `min` surrogate value of the neighbour each grid cell
+makes (the score the search ranks by), an exact window-feasibility mask (relative constraints
+are left to the lazy STN check), the waypoints each row and column moves (for the tabu list),
+and how to decode a cell into the arguments of `apply`, which builds that one neighbour as a
+`State`. What depends only on one route (its insertions, removals and reorderings) is cached on
+its `RouteTable`, so an iteration re-evaluates only the routes the last move changed. Positions
+are node positions in the route sequence `start, waypoints..., END`: the waypoint at route
+index k sits at position k + 1.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from .problem import Problem
+from .segments import Flags, Legs, RouteTable, Seg, chain, finish, single
+from .state import State
+
+Grid = tuple[np.ndarray, np.ndarray, np.ndarray]  # (cost, end, ok) of one route, same shape
+
+
+@dataclass
+class Batch:
+    """A grid of candidates of one move type: cell i is row i // n_cols, column i % n_cols."""
+
+    move: Move
+    value: np.ndarray  # (rows, cols) score of each neighbour
+    ok: np.ndarray  # (rows, cols) feasible (windows) and a valid move
+    decode: Callable[[int, int], tuple[int, ...]]  # (row, col) -> arguments of move.apply
+    moved_rows: np.ndarray  # (rows, q) waypoints a row moves, -1 padded
+    moved_cols: np.ndarray | None = None  # (cols, q) waypoints a column moves
+
+    def __len__(self) -> int:
+        return int(self.value.size)
+
+    def tabu(self, is_tabu: np.ndarray) -> np.ndarray:
+        """Cells that move a tabu waypoint (`is_tabu[-1]`, the padding, is False)."""
+        hit = is_tabu[self.moved_rows].any(axis=1)[:, None]
+        if self.moved_cols is not None:
+            hit = hit | is_tabu[self.moved_cols].any(axis=1)[None, :]
+        return np.broadcast_to(hit, self.value.shape)
+
+    def cell(self, i: int) -> tuple[int, int]:
+        return divmod(int(i), self.value.shape[1])
+
+    def arg(self, i: int) -> tuple[int, ...]:
+        return self.decode(*self.cell(i))
+
+    def moved(self, i: int) -> list[int]:
+        r, c = self.cell(i)
+        out = [int(x) for x in self.moved_rows[r] if x >= 0]
+        if self.moved_cols is not None:
+            out += [int(x) for x in self.moved_cols[c] if x >= 0]
+        return out
+
+
+class Neighbourhood:
+    """Route tables of one state, and how a changed route scores as a whole state."""
+
+    def __init__(self, problem: Problem, flags: Flags, state: State, table: Callable[[int, tuple[int, ...]], RouteTable]):
+        self.problem, self.flags, self.state = problem, flags, state
+        self.tables = [table(v, r) for v, r in enumerate(state.routes)]
+        self.cost = np.array([t.cost for t in self.tables])
+        self.end = np.array([t.end for t in self.tables])
+        self.total = float(self.cost.sum())
+        self.holding = np.array([h for h in state.holding if problem.possible[h]], dtype=np.intp)
+        V = problem.n_vehicles
+        self.mw = mw = problem.makespan_weight
+        if mw > 0.0:
+            ends = self.end
+            self.others1 = np.array([np.max(np.delete(ends, v), initial=0.0) for v in range(V)])
+            self.others2 = np.array([[np.max(np.delete(ends, [v, u]), initial=0.0) for u in range(V)] for v in range(V)])
+
+    def value_one(self, v: int, cost: np.ndarray, end: np.ndarray) -> np.ndarray:
+        """Surrogate of neighbours that change route v only."""
+        val = (self.total - self.cost[v]) + cost
+        if self.mw > 0.0:
+            val = val + self.mw * np.maximum(end, self.others1[v])
+        return val
+
+    def value_two(self, v: int, cv: np.ndarray, ev: np.ndarray, u: int, cu: np.ndarray, eu: np.ndarray) -> np.ndarray:
+        val = (self.total - self.cost[v] - self.cost[u]) + cv + cu
+        if self.mw > 0.0:
+            val = val + self.mw * np.maximum(np.maximum(ev, eu), self.others2[v, u])
+        return val
+
+    def batch(self, move: Move, v: int, grid: Grid, decode, rows: np.ndarray, cols: np.ndarray | None = None) -> Batch:
+        cost, end, ok = grid
+        return Batch(move, self.value_one(v, cost, end), ok, decode, rows, cols)
+
+
+# -- per-route evaluations (cached on the route table) ----------------------------------------
+
+
+def _cached(name: str):
+    def wrap(f):
+        def inner(t: RouteTable, *args):
+            key = (name, *args)
+            hit = t.cache.get(key)
+            if hit is None:
+                hit = t.cache[key] = f(t, *args)
+            return hit
+
+        return inner
+
+    return wrap
+
+
+def _grid(t: RouteTable, whole: Seg, shape: tuple[int, ...], valid: np.ndarray | None = None) -> Grid:
+    cost, end = finish(t.problem, t.flags, whole)
+    cost = np.broadcast_to(cost, shape)
+    end = np.broadcast_to(end, shape)
+    ok = np.isfinite(cost)
+    if valid is not None:
+        ok = ok & valid
+    return cost, end, ok
+
+
+def outside_legs(t: RouteTable, xs: np.ndarray) -> tuple[Legs, Legs]:
+    """Legs from every position of route t to each waypoint xs, and from xs back."""
+    p, u = t.problem, t.v
+    X = p.n_vehicles + xs
+    into, back = np.ix_(t.nodes, X), np.ix_(X, t.nodes)
+    return (
+        Legs(p.tmin[u][into], p.tcheap[u][into], p.ccheap[u][into]),
+        Legs(p.tmin[u][back], p.tcheap[u][back], p.ccheap[u][back]),
+    )
+
+
+@_cached("insertion")
+def insertion(t: RouteTable) -> tuple[np.ndarray, Grid]:
+    """Each allowed waypoint not on the route, inserted at each route index 0..m.
+
+    Returns `xs` and the route's (cost, end, ok), shape (len(xs), m + 1).
+    """
+    p, f, u, m = t.problem, t.flags, t.v, t.m
+    on = np.zeros(p.n_waypoints, dtype=bool)
+    on[list(t.route)] = True
+    xs = np.flatnonzero(p.allowed[u] & ~on)
+    q = np.arange(1, m + 2)
+    into, back = outside_legs(t, xs)
+    X = p.n_vehicles + xs
+    whole = chain(
+        f,
+        t.fwd(np.zeros_like(q), q - 1).row(),
+        into.map(lambda a: a[: m + 1].T),
+        single(f, p.s[X], p.e[X]).col(),
+        back.map(lambda a: a[:, 1 : m + 2]),
+        t.fwd(q, np.full_like(q, m + 1)).row(),
+    )
+    # A pinned waypoint (a final return) goes last; nothing goes after one.
+    pinned_x = p.pinned[xs][:, None]
+    last = (q == m + 1)[None, :]
+    valid = (~last & ~pinned_x) if t.pin else (~pinned_x | last)
+    return xs, _grid(t, whole, (len(xs), m + 1), valid)
+
+
+@_cached("removal")
+def removal(t: RouteTable) -> Grid:
+    """Remove the waypoint at each route index 0..m-1: (cost, end, ok), shape (m,)."""
+    k = np.arange(1, t.m + 1)
+    skip = t.legs.map(lambda a: np.diagonal(a, 2))
+    whole = chain(t.flags, t.fwd(np.zeros_like(k), k - 1), skip, t.fwd(k + 1, np.full_like(k, t.m + 1)))
+    return _grid(t, whole, (t.m,))
+
+
+@lru_cache(maxsize=256)
+def _upper(n: int, k: int) -> np.ndarray:
+    out = np.triu(np.ones((n, n), dtype=bool), k=k)
+    out.flags.writeable = False
+    return out
+
+
+@_cached("exchange")
+def exchange_grids(t: RouteTable) -> tuple[Grid | None, Grid | None]:
+    """Adjacent pairs (a, a+1) as a column; pairs a < b - 1 on the grid a, b = 1..mov."""
+    f, mov, end, L = t.flags, t.mov, t.m + 1, t.legs
+    adj = grid = None
+    if mov >= 2:
+        a = np.arange(1, mov)
+        d2 = L.map(lambda x: np.diagonal(x, 2))
+        whole = chain(
+            f,
+            t.fwd(np.zeros_like(a), a - 1), d2.map(lambda x: x[a - 1]), t.node(a + 1),
+            L.map(lambda x: np.diagonal(x, -1)[a]), t.node(a), d2.map(lambda x: x[a]),
+            t.fwd(a + 2, np.full_like(a, end)),
+        )
+        adj = _grid(t, whole.col(), (mov - 1, 1))
+    if mov >= 3:
+        ar = np.arange(1, mov + 1)
+        whole = chain(
+            f,
+            t.fwd(np.zeros_like(ar), ar - 1).col(),
+            L.map(lambda x: x[0:mov, 1 : mov + 1]),
+            t.node(ar).row(),
+            L.map(lambda x: x.T[2 : mov + 2, 1 : mov + 1]),
+            t.fwd(slice(2, mov + 2), slice(0, mov)),
+            L.map(lambda x: x.T[1 : mov + 1, 0:mov]),
+            t.node(ar).col(),
+            L.map(lambda x: x[1 : mov + 1, 2 : mov + 2]),
+            t.fwd(ar + 1, np.full_like(ar, end)).row(),
+        )
+        grid = _grid(t, whole, (mov, mov), _upper(mov, 2))
+    return adj, grid
+
+
+@_cached("2-opt")
+def two_opt_grid(t: RouteTable) -> Grid | None:
+    """Reverse positions a..b, b >= a + 2, on the grid a, b = 1..mov."""
+    f, mov, L = t.flags, t.mov, t.legs
+    if mov < 3:
+        return None
+    ar = np.arange(1, mov + 1)
+    whole = chain(
+        f,
+        t.fwd(np.zeros_like(ar), ar - 1).col(),
+        L.map(lambda x: x[0:mov, 1 : mov + 1]),
+        t.rev(slice(1, mov + 1), slice(1, mov + 1)),
+        L.map(lambda x: x[1 : mov + 1, 2 : mov + 2]),
+        t.fwd(ar + 1, np.full_like(ar, t.m + 1)).row(),
+    )
+    return _grid(t, whole, (mov, mov), _upper(mov, 2))
+
+
+@lru_cache(maxsize=1024)
+def _or_masks(mov: int, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """(valid, forward) on the grid of piece starts a = 1..mov-n+1 and gaps c = 0..mov."""
+    a = np.arange(1, mov - n + 2)[:, None]
+    c = np.arange(0, mov + 1)[None, :]
+    forward = c > a + n - 1
+    valid = forward | (c < a - 1)
+    if n == 1:
+        valid &= (c != a + 1) & (c != a - 2)  # those are adjacent exchanges
+    valid.flags.writeable = False
+    forward.flags.writeable = False
+    return valid, forward
+
+
+@_cached("or-opt")
+def or_opt_grid(t: RouteTable, n: int, flip: bool) -> Grid | None:
+    """Move the piece at positions a..a+n-1 (reversed if `flip`) to after gap position c."""
+    f, mov, end, L = t.flags, t.mov, t.m + 1, t.legs
+    na = mov - n + 1
+    if na < 1 or mov < n + 1:
+        return None
+    valid, forward = _or_masks(mov, n)
+    if not valid.any():
+        return None
+    a = np.arange(1, na + 1)
+    c = np.arange(0, mov + 1)
+    skip = L.map(lambda x: np.diagonal(x, n + 1)[a - 1][:, None])  # a-1 -> b+1
+    if flip:
+        piece = t.rev(a, a + n - 1).col()
+        into = L.map(lambda x: x.T[n : na + n, 0 : mov + 1])  # c -> last of the piece
+        out = L.map(lambda x: x[1 : na + 1, 1 : mov + 2])  # first of the piece -> c+1
+    else:
+        piece = t.fwd(a, a + n - 1).col()
+        into = L.map(lambda x: x.T[1 : na + 1, 0 : mov + 1])  # c -> a
+        out = L.map(lambda x: x[n : na + n, 1 : mov + 2])  # b -> c+1
+    later = chain(
+        f, t.fwd(np.zeros_like(a), a - 1).col(), skip, t.fwd(slice(1 + n, mov + 2), slice(0, mov + 1)),
+        into, piece, out, t.fwd(c + 1, np.full_like(c, end)).row(),
+    )
+    earlier = chain(
+        f, t.fwd(np.zeros_like(c), c).row(), into, piece, out,
+        t.fwd(slice(1, mov + 2), slice(0, na)).T, skip, t.fwd(a + n, np.full_like(a, end)).col(),
+    )
+    shape = (na, mov + 1)
+    cf, ef, okf = _grid(t, later, shape)
+    cb, eb, okb = _grid(t, earlier, shape)
+    return np.where(forward, cf, cb), np.where(forward, ef, eb), np.where(forward, okf, okb) & valid
+
+
+def _route_array(t: RouteTable) -> np.ndarray:
+    hit = t.cache.get("route")
+    if hit is None:
+        hit = t.cache["route"] = np.array(t.route, dtype=np.intp)
+    return hit
+
+
+# -- the moves ------------------------------------------------------------------------------
+
+
+class Move:
+    """One operator of the neighbourhood."""
+
+    name = "move"
+    gain = 0  # change in the number of assigned waypoints
+
+    def candidates(self, nb: Neighbourhood) -> list[Batch]:
+        raise NotImplementedError
+
+    def apply(self, state: State, args: tuple[int, ...]) -> State:
+        raise NotImplementedError
+
+
+class Assign(Move):
+    """Assign a holding-list waypoint to a position in a vehicle's route."""
+
+    name, gain = "assign", 1
+
+    def candidates(self, nb: Neighbourhood) -> list[Batch]:
+        if len(nb.holding) == 0:
+            return []
+        out = []
+        for u, t in enumerate(nb.tables):
+            xs, (cost, end, ok) = insertion(t)
+            rows = np.flatnonzero(np.isin(xs, nb.holding))
+            if len(rows) == 0:
+                continue
+            h = xs[rows]
+            out.append(nb.batch(self, u, (cost[rows], end[rows], ok[rows]), lambda r, c, h=h, u=u: (int(h[r]), u, c), h[:, None]))
+        return out
+
+    def apply(self, state: State, args: tuple[int, ...]) -> State:
+        h, u, k = args
+        r = state.routes[u]
+        return state.with_routes({u: r[:k] + (h,) + r[k:]}, state.holding_without(h))
+
+
+class Unassign(Move):
+    """Move an assigned waypoint back to the holding list."""
+
+    name, gain = "unassign", -1
+
+    def candidates(self, nb: Neighbourhood) -> list[Batch]:
+        out = []
+        for v, t in enumerate(nb.tables):
+            if t.m == 0:
+                continue
+            cost, end, ok = removal(t)
+            grid = (cost[:, None], end[:, None], ok[:, None])
+            out.append(nb.batch(self, v, grid, lambda r, c, v=v: (v, r), _route_array(t)[:, None]))
+        return out
+
+    def apply(self, state: State, args: tuple[int, ...]) -> State:
+        v, k = args
+        r = state.routes[v]
+        return state.with_routes({v: r[:k] + r[k + 1 :]}, state.holding_with(r[k]))
+
+
+class Relocate(Move):
+    """Move a waypoint from one vehicle's route to a position in another vehicle's route."""
+
+    name = "relocate"
+
+    def candidates(self, nb: Neighbourhood) -> list[Batch]:
+        p = nb.problem
+        if p.n_vehicles < 2:
+            return []
+        out = []
+        for v, t in enumerate(nb.tables):
+            if t.m == 0:
+                continue
+            rcost, rend, rok = removal(t)
+            route = _route_array(t)
+            for u, tu in enumerate(nb.tables):
+                if u == v:
+                    continue
+                xs, (icost, iend, iok) = insertion(tu)
+                if len(xs) == 0:
+                    continue
+                lookup = np.full(p.n_waypoints, -1, dtype=np.intp)
+                lookup[xs] = np.arange(len(xs))
+                rows = lookup[route]  # row of each of v's waypoints in u's table; -1: not allowed
+                ks = np.flatnonzero(rows >= 0)
+                if len(ks) == 0:
+                    continue
+                R = rows[ks]
+                value = nb.value_two(v, rcost[ks, None], rend[ks, None], u, icost[R], iend[R])
+                ok = rok[ks, None] & iok[R]
+                out.append(Batch(self, value, ok, lambda r, c, v=v, u=u, ks=ks: (v, int(ks[r]), u, c), route[ks][:, None]))
+        return out
+
+    def apply(self, state: State, args: tuple[int, ...]) -> State:
+        v, k, u, q = args
+        rv, ru = state.routes[v], state.routes[u]
+        return state.with_routes({v: rv[:k] + rv[k + 1 :], u: ru[:q] + (rv[k],) + ru[q:]})
+
+
+class Exchange(Move):
+    """Exchange two waypoints in the ordering of a single vehicle."""
+
+    name = "exchange"
+
+    def candidates(self, nb: Neighbourhood) -> list[Batch]:
+        out = []
+        for v, t in enumerate(nb.tables):
+            adj, grid = exchange_grids(t)
+            route = _route_array(t)
+            if adj is not None:
+                pairs = np.stack([route[: t.mov - 1], route[1 : t.mov]], axis=1)
+                out.append(nb.batch(self, v, adj, lambda r, c, v=v: (v, r, r + 1), pairs))
+            if grid is not None:
+                mv = route[: t.mov, None]
+                out.append(nb.batch(self, v, grid, lambda r, c, v=v: (v, r, c), mv, mv))
+        return out
+
+    def apply(self, state: State, args: tuple[int, ...]) -> State:
+        v, i, k = args
+        r = list(state.routes[v])
+        r[i], r[k] = r[k], r[i]
+        return state.with_routes({v: tuple(r)})
+
+
+class SwapHolding(Move):
+    """Exchange a holding-list waypoint with an assigned one (which goes to the holding list)."""
+
+    name = "swap-holding"
+
+    def candidates(self, nb: Neighbourhood) -> list[Batch]:
+        if len(nb.holding) == 0:
+            return []
+        p, f = nb.problem, nb.flags
+        out = []
+        for v, t in enumerate(nb.tables):
+            hs = nb.holding[p.allowed[v, nb.holding]]
+            m = t.m
+            if m == 0 or len(hs) == 0:
+                continue
+            k = np.arange(1, m + 1)
+            into, back = outside_legs(t, hs)
+            X = p.n_vehicles + hs
+            whole = chain(
+                f,
+                t.fwd(np.zeros_like(k), k - 1).row(),
+                into.map(lambda a, m=m: a[0:m].T),
+                single(f, p.s[X], p.e[X]).col(),
+                back.map(lambda a, m=m: a[:, 2 : m + 2]),
+                t.fwd(k + 1, np.full_like(k, m + 1)).row(),
+            )
+            # A pinned waypoint may only take the last place.
+            valid = ~p.pinned[hs][:, None] | (k == m)[None, :]
+            grid = _grid(t, whole, (len(hs), m), valid)
+            out.append(nb.batch(self, v, grid, lambda r, c, v=v, hs=hs: (int(hs[r]), v, c), hs[:, None], _route_array(t)[:, None]))
+        return out
+
+    def apply(self, state: State, args: tuple[int, ...]) -> State:
+        h, v, k = args
+        r = state.routes[v]
+        holding = tuple(x for x in state.holding if x != h) + (r[k],)
+        return state.with_routes({v: r[:k] + (h,) + r[k + 1 :]}, holding)
+
+
+class TwoOpt(Move):
+    """Reverse the piece of a route between two waypoints (a stronger move)."""
+
+    name = "2-opt"
+
+    def candidates(self, nb: Neighbourhood) -> list[Batch]:
+        out = []
+        for v, t in enumerate(nb.tables):
+            grid = two_opt_grid(t)
+            if grid is not None:
+                mv = _route_array(t)[: t.mov, None]
+                out.append(nb.batch(self, v, grid, lambda r, c, v=v: (v, r, c), mv, mv))
+        return out
+
+    def apply(self, state: State, args: tuple[int, ...]) -> State:
+        v, i, k = args
+        r = state.routes[v]
+        return state.with_routes({v: r[:i] + r[i : k + 1][::-1] + r[k + 1 :]})
+
+
+class OrOpt(Move):
+    """Move a piece of `length` consecutive waypoints elsewhere in the same route.
+
+    Length 1 is the paper's relocate within a route (Lau, Sim and Teo allow it); lengths 2 and 3,
+    optionally reversed, are or-opt, one of the stronger moves.
+    """
+
+    def __init__(self, lengths: Sequence[int] = (1,), reverse: bool = False):
+        self.lengths, self.reverse = tuple(lengths), reverse
+        self.name = "relocate-within" if self.lengths == (1,) else "or-opt"
+
+    def candidates(self, nb: Neighbourhood) -> list[Batch]:
+        out = []
+        width = max(self.lengths)
+        for v, t in enumerate(nb.tables):
+            route = _route_array(t)
+            for n in self.lengths:
+                na = t.mov - n + 1
+                if na < 1:
+                    continue
+                mv = np.full((na, width), -1, dtype=np.intp)
+                for i in range(n):
+                    mv[:, i] = route[i : i + na]
+                for flip in (False, True) if (self.reverse and n > 1) else (False,):
+                    grid = or_opt_grid(t, n, flip)
+                    if grid is not None:
+                        out.append(nb.batch(self, v, grid, lambda r, c, v=v, n=n, fl=int(flip): (v, r, n, c, fl), mv))
+        return out
+
+    def apply(self, state: State, args: tuple[int, ...]) -> State:
+        v, i, n, c, flip = args
+        r = state.routes[v]
+        piece = r[i : i + n]
+        if flip:
+            piece = piece[::-1]
+        rest = r[:i] + r[i + n :]
+        # Gap c follows position c (route index c - 1); after the piece it shifts left by n.
+        at = c - n if c > i + n - 1 else c
+        return state.with_routes({v: rest[:at] + piece + rest[at:]})
+
+
+def default_moves(strong: bool) -> list[Move]:
+    """The paper's five moves (relocate both across and within routes), plus 2-opt and or-opt."""
+    moves: list[Move] = [Assign(), Relocate(), OrOpt((1,)), Exchange(), SwapHolding(), Unassign()]
+    if strong:
+        moves += [TwoOpt(), OrOpt((2, 3), reverse=True)]
+    return moves

@@ -1,0 +1,228 @@
+"""The numeric view of an instance that the sequencer searches over.
+
+Paper, "Sequencer": the search only needs, per vehicle, the estimated minimum duration of every
+leg (for the STN), the cheapest path's duration and cost (the `min` surrogate) and the
+improvement slope (the `greedy` surrogate), plus windows, forbidden vehicles and relative
+constraints. `Problem` gathers them once into dense arrays indexed by node (docs/design.md:
+node v < V is vehicle v's start, node V + j is waypoint j), with one extra node `END` that every
+route ends in (a leg into it takes no time and costs nothing), so that every route is a sequence
+`start, waypoints..., END` and a move is a concatenation of pieces of such sequences.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from ..model import Instance
+from ..precompute import Estimates
+from ..stages import Bounds
+
+# Absolute slack on time comparisons, so that sums computed in different orders agree.
+TIME_TOL = 1e-9
+
+
+@dataclass(frozen=True)
+class Rel:
+    """A relative constraint between waypoint indices: lo <= t(b) - t(a) <= hi."""
+
+    a: int
+    b: int
+    lo: float
+    hi: float
+
+
+@dataclass(frozen=True, eq=False)
+class Problem:
+    """Dense per-vehicle leg tables, windows and constraints (see the module doc)."""
+
+    n_vehicles: int
+    n_waypoints: int
+    tmin: np.ndarray  # (V, N, N) minimum leg duration, router bounds applied; inf: unreachable
+    tcheap: np.ndarray  # (V, N, N) duration of the cheapest path (>= tmin)
+    ccheap: np.ndarray  # (V, N, N) cost of the cheapest path
+    cfast: np.ndarray  # (V, N, N) cost of the fastest path
+    tmin_est: np.ndarray  # (V, N, N) estimated fastest duration, without router bounds
+    tcheap_est: np.ndarray  # (V, N, N) estimated cheapest duration, without router bounds
+    slope: np.ndarray  # (V, N, N) improvement slope (cost saved per unit of extra time)
+    s: np.ndarray  # (N,) window start per node; 0 at vehicle starts, -inf at END
+    e: np.ndarray  # (N,) window end per node; 0 at vehicle starts, +inf at END
+    allowed: np.ndarray  # (V, W) vehicle may take the waypoint and can reach it within its window
+    possible: np.ndarray  # (W,) some vehicle is allowed
+    pinned: np.ndarray  # (W,) every other waypoint must come before it in time (a final "return")
+    relative: tuple[Rel, ...]
+    rel_of: tuple[tuple[int, ...], ...]  # per waypoint, indices into `relative`
+    makespan_weight: float
+    free_rate: float
+
+    @cached_property
+    def rel_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The relative constraints as arrays (a, b, lo, hi)."""
+        r = self.relative
+        return (
+            np.array([x.a for x in r], dtype=np.intp),
+            np.array([x.b for x in r], dtype=np.intp),
+            np.array([x.lo for x in r], dtype=float),
+            np.array([x.hi for x in r], dtype=float),
+        )
+
+    @property
+    def end_node(self) -> int:
+        return self.n_vehicles + self.n_waypoints
+
+    @property
+    def n_possible(self) -> int:
+        return int(self.possible.sum())
+
+    @property
+    def has_windows(self) -> bool:
+        """Some waypoint has a window that can bind (a start after 0 or a finite end)."""
+        V = self.n_vehicles
+        w_s, w_e = self.s[V : V + self.n_waypoints], self.e[V : V + self.n_waypoints]
+        return bool(np.any(w_s > 0.0) or np.any(np.isfinite(w_e)))
+
+    @property
+    def needs_end_time(self) -> bool:
+        """Route end times matter to the `min` surrogate: a makespan weight, or paid waiting."""
+        V = self.n_vehicles
+        waits = self.free_rate > 0.0 and bool(np.any(self.s[V : V + self.n_waypoints] > 0.0))
+        return self.makespan_weight > 0.0 or waits
+
+    def leg_cost(self, v: int, a: int, b: int, duration: float) -> float:
+        """Estimated cost of leg a -> b for vehicle v flown in `duration` (docs/design.md)."""
+        t0, t1 = self.tmin_est[v, a, b], self.tcheap_est[v, a, b]
+        d = max(duration, t0)
+        return float(
+            self.cfast[v, a, b]
+            - self.slope[v, a, b] * (min(d, t1) - t0)
+            + self.free_rate * max(0.0, d - t1)
+        )
+
+
+def build_problem(
+    instance: Instance,
+    estimates: Estimates,
+    bounds: Bounds = Bounds(),
+    *,
+    free_rate: float = 0.0,
+    makespan_weight: float | None = None,
+) -> Problem:
+    """Gather the sequencer's arrays from an instance, its estimates and the router's bounds."""
+    V, W = len(instance.vehicles), len(instance.waypoints)
+    if estimates.n_vehicles != V or estimates.n_waypoints != W:
+        raise ValueError(
+            f"estimates are for {estimates.n_vehicles} vehicles and {estimates.n_waypoints} "
+            f"waypoints, the instance has {V} and {W}"
+        )
+    N = V + W + 1
+    end = V + W
+    speeds = np.asarray(estimates.speeds, dtype=float)
+
+    def table(src: np.ndarray, end_value: float) -> np.ndarray:
+        out = np.full((V, N, N), np.inf)
+        src = np.asarray(src, dtype=float)
+        out[:, : V + W, V : V + W] = src[None, :, :] / speeds[:, None, None]
+        out[:, :, end] = end_value
+        out[:, end, :] = np.inf
+        return out
+
+    tmin_est = table(estimates.fast_len, 0.0)
+    tcheap_est = np.maximum(table(estimates.cheap_len, 0.0), tmin_est)
+    cfast = table(estimates.fast_int, 0.0)
+    ccheap = table(estimates.cheap_int, 0.0)
+    tmin = tmin_est.copy()
+    for (v, n, j), d in bounds.min_duration.items():
+        if 0 <= v < V and 0 <= n < V + W and 0 <= j < W:
+            tmin[v, n, V + j] = max(tmin[v, n, V + j], float(d))
+    tcheap = np.maximum(tcheap_est, tmin)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        span = tcheap_est - tmin_est
+        slope = np.where(
+            (span > 0.0) & np.isfinite(span), np.maximum(0.0, (cfast - ccheap) / span), 0.0
+        )
+    slope = np.where(np.isfinite(slope), slope, 0.0)
+
+    s = np.zeros(N)
+    e = np.zeros(N)
+    for j, w in enumerate(instance.waypoints):
+        s[V + j], e[V + j] = w.t_start, w.t_end
+    s[end], e[end] = -np.inf, np.inf
+
+    vindex = instance.vehicle_index()
+    allowed = np.ones((V, W), dtype=bool)
+    for j, w in enumerate(instance.waypoints):
+        for vid in w.forbidden_vehicles:
+            allowed[vindex[vid], j] = False
+    for v in range(V):
+        earliest = _earliest_from(tmin[v, : V + W, : V + W], v)
+        allowed[v] &= earliest[V:] <= e[V : V + W] + TIME_TOL
+    possible = allowed.any(axis=0)
+
+    windex = instance.waypoint_index()
+    rels = tuple(
+        Rel(windex[r.from_], windex[r.to], r.lo, r.hi)
+        for r in instance.relative
+    )
+    rel_of: list[list[int]] = [[] for _ in range(W)]
+    for i, r in enumerate(rels):
+        rel_of[r.a].append(i)
+        rel_of[r.b].append(i)
+    pinned = _pinned(W, rels, possible)
+    mw = instance.objective.makespan_weight if makespan_weight is None else makespan_weight
+    if not (free_rate >= 0.0 and math.isfinite(free_rate)):
+        raise ValueError("free_rate must be a finite number >= 0.")
+    return Problem(
+        n_vehicles=V,
+        n_waypoints=W,
+        tmin=tmin,
+        tcheap=tcheap,
+        ccheap=ccheap,
+        cfast=cfast,
+        tmin_est=tmin_est,
+        tcheap_est=tcheap_est,
+        slope=slope,
+        s=s,
+        e=e,
+        allowed=allowed,
+        possible=possible,
+        pinned=pinned,
+        relative=rels,
+        rel_of=tuple(tuple(x) for x in rel_of),
+        makespan_weight=float(mw),
+        free_rate=float(free_rate),
+    )
+
+
+def _earliest_from(t: np.ndarray, source: int) -> np.ndarray:
+    """Shortest durations from `source` over any chain of legs (a relaxation of every route)."""
+    d = t[source].copy()
+    d[source] = 0.0
+    for _ in range(len(d)):
+        nd = np.minimum(d, np.min(d[:, None] + t, axis=0))
+        if np.array_equal(nd, d):
+            break
+        d = nd
+    return d
+
+
+def _pinned(W: int, rels: tuple[Rel, ...], possible: np.ndarray) -> np.ndarray:
+    """Waypoints that every other possible waypoint must precede in time (lo >= 0 towards them).
+
+    On one vehicle such a waypoint can only be last, so the moves never place anything after it;
+    this keeps a TSP's final `return` from making most of the neighbourhood infeasible.
+    """
+    before: list[set[int]] = [set() for _ in range(W)]
+    for r in rels:
+        if r.lo >= 0.0:
+            before[r.b].add(r.a)
+        if r.hi <= 0.0:
+            before[r.a].add(r.b)
+    others = set(np.flatnonzero(possible).tolist())
+    out = np.zeros(W, dtype=bool)
+    for j in range(W):
+        if possible[j] and len(others) > 1 and others - {j} <= before[j]:
+            out[j] = True
+    return out

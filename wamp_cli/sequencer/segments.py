@@ -1,0 +1,239 @@
+"""Route segment summaries: every move's feasibility and `min` surrogate in a few array operations.
+
+Savelsbergh (1985), "Local search in routing problems with time windows", cited by the paper's
+Sequencer section: a route piece flown with minimum leg durations, waiting when early, is
+summarised by its duration `D`, the earliest time `A` it can reach its last node, the latest
+time `L` it may reach its first node, and whether it is feasible at all (`ok`); the summary of a
+concatenation follows from the summaries of its parts. Arriving at the first node at time
+`t <= L` reaches the last node at `max(t + D, A)`. The pair `(Dc, Ac)` does the same with the
+cheapest paths' durations (the `min` surrogate's clock) and `C` sums their costs.
+
+A move rewrites one or two routes as concatenations of pieces of current routes (forward or
+reversed) and single waypoints. A `RouteTable` holds the summaries of every forward and
+reversed piece of one route as (m+2) x (m+2) matrices over positions (`start, waypoints...,
+END`), and the route-ordered leg matrices, so a move type evaluates all its candidates as one
+grid of array operations on slices -- no per-candidate Python, few gathers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .problem import TIME_TOL, Problem
+
+
+@dataclass(frozen=True)
+class Flags:
+    """Which parts of the summaries the problem needs (TSP-like instances need only costs)."""
+
+    time: bool  # windows bind somewhere: track D, A, L and window feasibility
+    end: bool  # route end times matter to the surrogate: track Dc, Ac
+    finite: bool  # every leg is reachable: no need to mask unreachable ones
+
+    @classmethod
+    def of(cls, problem: Problem) -> Flags:
+        V, W = problem.n_vehicles, problem.n_waypoints
+        finite = bool(np.isfinite(problem.tmin[:, : V + W, V : V + W]).all())
+        return cls(time=problem.has_windows, end=problem.needs_end_time, finite=finite)
+
+
+_FIELDS = ("C", "ok", "D", "A", "L", "Dc", "Ac")
+
+
+class Seg:
+    """Summaries of route pieces, arrays of any broadcastable shape; untracked fields are None."""
+
+    __slots__ = _FIELDS
+
+    def __init__(self, C, ok, D=None, A=None, L=None, Dc=None, Ac=None):
+        self.C, self.ok, self.D, self.A, self.L, self.Dc, self.Ac = C, ok, D, A, L, Dc, Ac
+
+    def map(self, f) -> Seg:
+        return Seg(*(None if (x := getattr(self, k)) is None else f(np.asarray(x)) for k in _FIELDS))
+
+    @property
+    def T(self) -> Seg:
+        return self.map(lambda x: x.T)
+
+    def col(self) -> Seg:
+        """Vector pieces as a column (for grids whose rows index them)."""
+        return self.map(lambda x: x[:, None] if x.ndim == 1 else x)
+
+    def row(self) -> Seg:
+        return self.map(lambda x: x[None, :] if x.ndim == 1 else x)
+
+
+@dataclass(frozen=True)
+class Legs:
+    """Legs between consecutive pieces: minimum duration, cheapest duration, cheapest cost."""
+
+    t: np.ndarray
+    tc: np.ndarray
+    c: np.ndarray
+
+    def map(self, f) -> Legs:
+        return Legs(f(self.t), f(self.tc), f(self.c))
+
+    @property
+    def T(self) -> Legs:
+        return self.map(lambda x: x.T)
+
+
+def _range_max(x: np.ndarray) -> np.ndarray:
+    """R[i, j] = max(x[i..j]) for i <= j (entries with j < i are meaningless)."""
+    n = len(x)
+    m = np.where(np.arange(n)[None, :] >= np.arange(n)[:, None], x[None, :], -np.inf)
+    return np.maximum.accumulate(m, axis=1)
+
+
+def _range_min(x: np.ndarray) -> np.ndarray:
+    n = len(x)
+    m = np.where(np.arange(n)[None, :] >= np.arange(n)[:, None], x[None, :], np.inf)
+    return np.minimum.accumulate(m, axis=1)
+
+
+class RouteTable:
+    """Summaries of every piece of one route `start, waypoints..., END` (positions 0..m+1)."""
+
+    def __init__(self, problem: Problem, flags: Flags, v: int, route: tuple[int, ...]):
+        V = problem.n_vehicles
+        self.problem, self.flags, self.v, self.route = problem, flags, v, route
+        self.cache: dict = {}  # evaluations that depend on this route only (moves.py)
+        self.m = m = len(route)
+        self.M = M = m + 2
+        self.nodes = nodes = np.array([v, *(V + j for j in route), problem.end_node], dtype=np.intp)
+        # The last waypoint stays last when it is pinned (a final `return`).
+        self.pin = m > 0 and bool(problem.pinned[route[-1]])
+        self.mov = m - 1 if self.pin else m  # waypoints at positions 1..mov may move freely
+        ix = np.ix_(nodes, nodes)
+        self.legs = Legs(problem.tmin[v][ix], problem.tcheap[v][ix], problem.ccheap[v][ix])
+        Tm, Tc, Cc = self.legs.t, self.legs.tc, self.legs.c
+        zero = np.zeros(1)
+        fwd_t, fwd_c = np.diagonal(Tm, 1), np.diagonal(Cc, 1)
+        rev_t, rev_c = np.diagonal(Tm, -1), np.diagonal(Cc, -1)  # position k -> k-1
+        self.P = np.concatenate([zero, np.cumsum(fwd_t)])
+        self.Cp = np.concatenate([zero, np.cumsum(fwd_c)])
+        rfin = np.isfinite(rev_t)
+        self.rinf = np.concatenate([[0], np.cumsum(~rfin)])
+        self.Q = np.concatenate([zero, np.cumsum(np.where(rfin, rev_t, 0.0))])
+        self.Cq = np.concatenate([zero, np.cumsum(np.where(rfin, rev_c, 0.0))])
+        s, e = problem.s[nodes], problem.e[nodes]
+        self.s_pos, self.e_pos = s, e
+        lower = np.arange(M)[None, :] < np.arange(M)[:, None]
+        if flags.time:
+            P, Q = self.P, self.Q
+            self.A = _range_max(s - P) + P[None, :]
+            self.L = _range_min(e - P) + P[:, None]
+            self.ok = np.logical_and.accumulate((self.A <= e[None, :] + TIME_TOL) | lower, axis=1)
+            self.Ar = _range_max(s + Q) - Q[:, None]
+            self.Lr = _range_min(e + Q) - Q[None, :]
+            zr = (self.Ar <= e[:, None] + TIME_TOL) | lower.T
+            self.okr = np.logical_and.accumulate(zr[::-1], axis=0)[::-1]
+        if flags.end:
+            self.Pc = np.concatenate([zero, np.cumsum(np.diagonal(Tc, 1))])
+            self.Ac = _range_max(s - self.Pc) + self.Pc[None, :]
+            self.Qc = np.concatenate([zero, np.cumsum(np.where(rfin, np.diagonal(Tc, -1), 0.0))])
+            self.Acr = _range_max(s + self.Qc) - self.Qc[:, None]
+        whole = self.fwd(np.array([0]), np.array([M - 1]))
+        cost, end = finish(problem, flags, whole)
+        self.cost, self.end = float(cost[0]), float(end[0])
+
+    def fwd(self, i, j) -> Seg:
+        """Pieces i..j (positions, i <= j) flown forward; i, j index arrays or slices.
+
+        With two slices the result is the block of rows i, columns j.
+        """
+        f = self.flags
+        ii, jj = _orient(i, j)
+        seg = Seg(self.Cp[jj] - self.Cp[ii], True)
+        if f.time:
+            seg.ok = self.ok[i, j]
+            seg.D, seg.A, seg.L = self.P[jj] - self.P[ii], self.A[i, j], self.L[i, j]
+        if f.end:
+            seg.Dc, seg.Ac = self.Pc[jj] - self.Pc[ii], self.Ac[i, j]
+        return seg
+
+    def rev(self, i, j) -> Seg:
+        """Pieces i..j flown backwards (j first, i last)."""
+        f = self.flags
+        ii, jj = _orient(i, j)
+        ok = (self.rinf[jj] - self.rinf[ii]) == 0
+        seg = Seg(self.Cq[jj] - self.Cq[ii], ok)
+        if f.time:
+            seg.ok = ok & self.okr[i, j]
+            seg.D, seg.A, seg.L = self.Q[jj] - self.Q[ii], self.Ar[i, j], self.Lr[i, j]
+        if f.end:
+            seg.Dc, seg.Ac = self.Qc[jj] - self.Qc[ii], self.Acr[i, j]
+        return seg
+
+    def node(self, k) -> Seg:
+        """The single waypoints at positions k."""
+        return single(self.flags, self.s_pos[k], self.e_pos[k])
+
+
+def _both_slices(i, j) -> bool:
+    return isinstance(i, slice) and isinstance(j, slice)
+
+
+def _orient(i, j):
+    """Index the 1-D prefix arrays so that a block (two slices) comes out rows x columns."""
+    if _both_slices(i, j):
+        return (i, None), (None, j)
+    return i, j
+
+
+def single(flags: Flags, s: np.ndarray, e: np.ndarray) -> Seg:
+    """Single waypoints with windows [s, e] as pieces."""
+    seg = Seg(0.0, True)
+    if flags.time:
+        seg.D, seg.A, seg.L = 0.0, s, e
+    if flags.end:
+        seg.Dc, seg.Ac = 0.0, s
+    return seg
+
+
+def cat(flags: Flags, a: Seg, leg: Legs, b: Seg) -> Seg:
+    """Fly piece a, then the leg, then piece b (all broadcast together)."""
+    if flags.finite:
+        fin = True
+        out = Seg(a.C + leg.c + b.C, a.ok & b.ok if (a.ok is not True or b.ok is not True) else True)
+    else:
+        fin = np.isfinite(leg.t)
+        out = Seg(a.C + np.where(fin, leg.c, 0.0) + b.C, fin & a.ok & b.ok)
+    if flags.time:
+        l0 = leg.t if flags.finite else np.where(fin, leg.t, 0.0)
+        out.ok = out.ok & (a.A + l0 <= b.L + TIME_TOL)
+        out.D = a.D + l0 + b.D
+        out.A = np.maximum(a.A + l0 + b.D, b.A)
+        out.L = np.minimum(a.L, b.L - l0 - a.D)
+    if flags.end:
+        lc = leg.tc if flags.finite else np.where(fin, leg.tc, 0.0)
+        out.Dc = a.Dc + lc + b.Dc
+        out.Ac = np.maximum(a.Ac + lc + b.Dc, b.Ac)
+    return out
+
+
+def chain(flags: Flags, first: Seg, *rest: Legs | Seg) -> Seg:
+    """first, leg, piece, leg, piece, ..."""
+    out = first
+    for k in range(0, len(rest), 2):
+        out = cat(flags, out, rest[k], rest[k + 1])  # type: ignore[arg-type]
+    return out
+
+
+def finish(problem: Problem, flags: Flags, whole: Seg) -> tuple[np.ndarray, np.ndarray]:
+    """`min` surrogate (cost, end time) of whole routes (start ... END); cost inf if infeasible.
+
+    Paper, "Sequencer": the min estimate flies every leg on its cheapest path; a vehicle that
+    arrives before a window opens waits, which costs `free_rate` per unit of time.
+    """
+    cost = np.asarray(whole.C, dtype=float)
+    if flags.end:
+        end = np.asarray(whole.Ac, dtype=float)
+        cost = cost + problem.free_rate * (end - whole.Dc)
+    else:
+        end = np.zeros_like(cost)
+    ok = np.broadcast_to(whole.ok, cost.shape)
+    return np.where(ok, cost, np.inf), end

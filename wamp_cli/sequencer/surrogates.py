@@ -1,0 +1,238 @@
+"""The sequencer's three surrogate objectives: estimates of cost + makespan_weight * makespan.
+
+Paper, "Sequencer": "Since the sequencer finds an ordering over the waypoints and not a fully
+instantiated timetable, there is some question as to how time may be allocated among the
+different legs of each route ... we can use one of three techniques."
+
+- `min`: "optimistic and assumes that each leg will always use a path with the cost and duration
+  of the minimum cost grid path"; a vehicle that arrives before a window opens waits (at
+  `free_rate` per unit of time).
+- `greedy`: "assigns time to each leg greedily ... allocates more time to legs for which
+  additional navigation time is likely to reduce cost the most". Per vehicle, legs start at
+  their minimum durations and, in order of decreasing improvement slope, each leg gets as much
+  extra time as the windows allow, up to its cheapest path's duration. The makespan term is a
+  pseudo-leg with slope `makespan_weight` after the vehicle's last visit: legs with a steeper
+  slope may push the end later, the others only use slack before it. Optimal for a vehicle
+  without relative constraints (Theorem 2); with several vehicles each vehicle's own end is
+  charged, an estimate of the shared makespan.
+- `lp`: the timetable LP itself (`solve_timetable(..., method="lp").objective`), the most
+  accurate and by far the slowest.
+
+All return inf for a state whose STN is inconsistent. A state's value is the sum of its routes'
+costs plus `makespan_weight` times the latest route end; `min` and `greedy` are computed per
+route and cached.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+from ..model import Instance
+from ..precompute import Estimates
+from ..stages import Assignment, Bounds, LPStatus
+from . import stn
+from .problem import TIME_TOL, Problem, build_problem
+from .state import State
+
+SURROGATES = ("min", "greedy", "lp")
+
+RouteValue = tuple[float, float]  # (cost, end time); cost inf when infeasible
+
+
+def min_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue:
+    """`min` estimate of one route: cheapest paths, waiting for windows when early."""
+    if not stn.route_earliest(problem, v, route)[2] < 0:
+        return math.inf, math.inf
+    V = problem.n_vehicles
+    tc, cc, s = problem.tcheap[v], problem.ccheap[v], problem.s
+    t = cost = 0.0
+    prev = v
+    for j in route:
+        n = V + j
+        t += tc[prev, n]
+        cost += cc[prev, n]
+        if t < s[n]:
+            cost += problem.free_rate * (s[n] - t)
+            t = s[n]
+        prev = n
+    return cost, t
+
+
+def greedy_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue:
+    """`greedy` estimate of one route (see the module doc)."""
+    m = len(route)
+    if m == 0:
+        return 0.0, 0.0
+    V = problem.n_vehicles
+    nodes = [v] + [V + j for j in route]
+    s = [0.0] + [float(problem.s[n]) for n in nodes[1:]]
+    e = [0.0] + [float(problem.e[n]) for n in nodes[1:]]
+    tmin, tcheap, slope = problem.tmin[v], problem.tcheap[v], problem.slope[v]
+    d = [0.0] * (m + 1)  # lower bound on each leg's duration (leg k ends at position k)
+    cap = [0.0] * (m + 1)
+    sl = [0.0] * (m + 1)
+    for k in range(1, m + 1):
+        a, b = nodes[k - 1], nodes[k]
+        d[k] = float(tmin[a, b])
+        if not math.isfinite(d[k]):
+            return math.inf, math.inf
+        cap[k] = max(d[k], float(tcheap[a, b]))
+        sl[k] = float(slope[a, b])
+    # Earliest and latest times at each position given the current lower bounds.
+    E = [0.0] * (m + 1)
+    for k in range(1, m + 1):
+        E[k] = max(E[k - 1] + d[k], s[k])
+        if E[k] > e[k] + TIME_TOL:
+            return math.inf, math.inf
+    Lt = [0.0] * (m + 1)
+    Lt[m] = e[m]
+    for k in range(m - 1, 0, -1):
+        Lt[k] = min(e[k], Lt[k + 1] - d[k + 1])
+    Lt[0] = 0.0
+
+    def push_earliest(k: int) -> None:
+        while k <= m:
+            t = max(E[k - 1] + d[k], s[k])
+            if t <= E[k]:
+                return
+            E[k] = t
+            k += 1
+
+    def pull_latest(k: int) -> None:
+        while k >= 1:
+            t = min(e[k], Lt[k + 1] - d[k + 1])
+            if t >= Lt[k]:
+                return
+            Lt[k] = t
+            k -= 1
+
+    mw = problem.makespan_weight
+    order = sorted(range(1, m + 1), key=lambda k: (-sl[k], k))
+    # The makespan pseudo-leg goes after every leg steeper than the makespan weight.
+    split = sum(1 for k in order if sl[k] > mw) if mw > 0.0 else m
+    for i, k in enumerate(order):
+        if i == split:
+            _fix_end(E, Lt, m, pull_latest)
+        room = min(cap[k], Lt[k] - E[k - 1])
+        if room > d[k]:
+            d[k] = room
+            push_earliest(k)
+            pull_latest(k - 1)
+    cost = sum(problem.leg_cost(v, nodes[k - 1], nodes[k], E[k] - E[k - 1]) for k in range(1, m + 1))
+    return cost, E[m]
+
+
+def _fix_end(E: list[float], Lt: list[float], m: int, pull_latest: Callable[[int], None]) -> None:
+    """Makespan pseudo-leg: the vehicle's end stays where it is now (as early as it can be)."""
+    if E[m] < Lt[m]:
+        Lt[m] = E[m]
+        pull_latest(m - 1)
+
+
+ROUTE_SURROGATES: dict[str, Callable[[Problem, int, tuple[int, ...]], RouteValue]] = {
+    "min": min_route,
+    "greedy": greedy_route,
+}
+
+
+def combine(problem: Problem, parts: list[RouteValue]) -> float:
+    """Sum of route costs plus makespan_weight times the latest route end."""
+    cost = sum(c for c, _ in parts)
+    if not math.isfinite(cost):
+        return math.inf
+    if problem.makespan_weight > 0.0 and parts:
+        cost += problem.makespan_weight * max(t for _, t in parts)
+    return cost
+
+
+class Surrogate:
+    """A surrogate objective with per-route (min, greedy) or per-state (lp) caching.
+
+    `value(state)` assumes the state is STN-consistent (the search checks first); calling the
+    object checks too and returns inf when it is not.
+    """
+
+    def __init__(
+        self,
+        kind: str,
+        problem: Problem,
+        *,
+        instance: Instance | None = None,
+        estimates: Estimates | None = None,
+        bounds: Bounds = Bounds(),
+        cache_size: int = 200_000,
+    ):
+        if kind not in SURROGATES:
+            raise ValueError(f"surrogate must be one of {', '.join(SURROGATES)}.")
+        if kind == "lp" and (instance is None or estimates is None):
+            raise ValueError("the lp surrogate needs the instance and its estimates.")
+        self.kind, self.problem = kind, problem
+        # Without binding windows or a makespan weight every leg can take its cheapest path, so
+        # `greedy` is `min` (and as exact as the search's score).
+        plain = not problem.has_windows and problem.makespan_weight == 0.0
+        self.route_kind = "min" if kind == "lp" or (kind == "greedy" and plain) else kind
+        self.exact_score = kind == "min" or (kind == "greedy" and plain)
+        self.instance, self.estimates, self.bounds = instance, estimates, bounds
+        self.cache_size = cache_size
+        self._routes: dict[tuple[int, tuple[int, ...]], RouteValue] = {}
+        self._states: dict[tuple[tuple[int, ...], ...], float] = {}
+        self.calls = 0
+
+    def route(self, v: int, route: tuple[int, ...]) -> RouteValue:
+        key = (v, route)
+        hit = self._routes.get(key)
+        if hit is None:
+            if len(self._routes) >= self.cache_size:
+                self._routes.clear()
+            hit = ROUTE_SURROGATES[self.route_kind](self.problem, v, route)
+            self._routes[key] = hit
+        return hit
+
+    def value(self, state: State) -> float:
+        if self.kind == "lp":
+            return self._lp(state)
+        return combine(self.problem, [self.route(v, r) for v, r in enumerate(state.routes)])
+
+    def __call__(self, state: State) -> float:
+        if not stn.consistent(self.problem, state):
+            return math.inf
+        return self.value(state)
+
+    def _lp(self, state: State) -> float:
+        hit = self._states.get(state.routes)
+        if hit is not None:
+            return hit
+        from ..timetable import solve_timetable  # lazily: the timetable stage imports HiGHS
+
+        self.calls += 1
+        tt = solve_timetable(
+            self.instance,
+            self.estimates,
+            state.to_assignment(),
+            self.bounds,
+            method="lp",
+            free_rate=self.problem.free_rate,
+            makespan_weight=self.problem.makespan_weight,
+        )
+        val = tt.objective if tt.status is LPStatus.OPTIMAL else math.inf
+        if len(self._states) >= self.cache_size:
+            self._states.clear()
+        self._states[state.routes] = val
+        return val
+
+
+def evaluate(
+    kind: str,
+    instance: Instance,
+    estimates: Estimates,
+    assignment: Assignment,
+    bounds: Bounds = Bounds(),
+    *,
+    free_rate: float = 0.0,
+    makespan_weight: float | None = None,
+) -> float:
+    """Surrogate value of an assignment (inf when its STN is inconsistent)."""
+    problem = build_problem(instance, estimates, bounds, free_rate=free_rate, makespan_weight=makespan_weight)
+    state = State.from_assignment(assignment, problem.n_waypoints)
+    return Surrogate(kind, problem, instance=instance, estimates=estimates, bounds=bounds)(state)

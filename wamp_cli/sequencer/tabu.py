@@ -1,0 +1,206 @@
+"""The tabu search over ordered partial assignments (after Lau, Sim and Teo 2003).
+
+Paper, "Sequencer": "The search begins from the initial state where all waypoints are
+unassigned. The neighborhood of the initial state is evaluated to find the best neighbor using
+an ordering predicate ... neighbors ... are tested for validity in two ways": the STN, and the
+tabu list. "Once the best feasible neighbor is found, then the waypoints that were moved to
+generate that neighbor are added to the tabu list ... (7 in our experiments) ... The best state
+ever encountered by the search is maintained as an incumbent ... The sequencer is stopped when
+either a maximum time limit has been reached or, if a full schedule has been found, it is
+stopped when no new incumbent arrives for a quarter of a second."
+
+Evaluation is lazy. Every move scores all its candidates at once with the `min` surrogate and
+an exact window check (moves.py); candidates are then taken in the ordering of the paper -- not
+tabu before tabu, more waypoints scheduled before fewer, then by score -- and only the first
+few get the full STN check (when relative constraints are present) and the chosen surrogate.
+With the `min` surrogate the score is the surrogate, so the first candidate that passes is the
+best neighbour; with `greedy` or `lp` the best of the first `LAZY_CANDIDATES` that pass is.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import OrderedDict, deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import stn
+from .kick import kick
+from .moves import Batch, Move, Neighbourhood
+from .problem import Problem
+from .segments import Flags, RouteTable
+from .state import State
+from .surrogates import Surrogate
+
+# How many passing candidates the non-`min` surrogates compare, per iteration.
+LAZY_CANDIDATES = {"min": 1, "greedy": 6, "lp": 3}
+# At most this many lazy checks (STN, surrogate) in one class of the ordering per iteration.
+MAX_CHECKS = 400
+TABLE_CACHE = 64
+# Iterations without a new incumbent before a kick (kick.py); 0 disables kicks.
+KICK_AFTER = 20
+
+
+@dataclass(frozen=True)
+class Stopping:
+    """The stopping rule; with `max_iterations` set no clock is read (deterministic)."""
+
+    end_time: float
+    stall_seconds: float
+    max_iterations: int | None
+    stall_iterations: int
+
+    def done(self, it: int, full: bool, last_it: int, last_time: float) -> bool:
+        if self.max_iterations is not None:
+            return it >= self.max_iterations or (full and it - last_it >= self.stall_iterations)
+        now = time.perf_counter()
+        return now >= self.end_time or (full and now - last_time >= self.stall_seconds)
+
+
+@dataclass
+class Outcome:
+    state: State
+    value: float
+    iterations: int
+    evaluations: int
+
+
+def better(n_a: int, val_a: float, n_b: int, val_b: float) -> bool:
+    """The paper's hierarchical ordering: more waypoints scheduled, then the lower surrogate."""
+    if n_a != n_b:
+        return n_a > n_b
+    return val_a < val_b - 1e-9 * max(1.0, abs(val_b))
+
+
+class TabuSearch:
+    """One run of the search; `run` returns the incumbent."""
+
+    def __init__(self, problem: Problem, surrogate: Surrogate, moves: list[Move], *, tenure: int, seed: int, kick_after: int = KICK_AFTER):
+        self.problem, self.surrogate, self.moves = problem, surrogate, moves
+        self.flags = Flags.of(problem)
+        self.tenure = tenure
+        self.kick_after = kick_after
+        self.rng = np.random.default_rng(seed)
+        self.lazy = 1 if surrogate.exact_score else LAZY_CANDIDATES[surrogate.kind]
+        self.check_stn = bool(problem.relative)
+        self._tables: OrderedDict[tuple[int, tuple[int, ...]], RouteTable] = OrderedDict()
+        self.evaluations = 0
+
+    def table(self, v: int, route: tuple[int, ...]) -> RouteTable:
+        key = (v, route)
+        t = self._tables.get(key)
+        if t is None:
+            t = RouteTable(self.problem, self.flags, v, route)
+            self._tables[key] = t
+            if len(self._tables) > TABLE_CACHE:
+                self._tables.popitem(last=False)
+        else:
+            self._tables.move_to_end(key)
+        return t
+
+    def run(self, start: State, stopping: Stopping) -> Outcome:
+        state, value = start, self.surrogate.value(start)
+        best, best_value = state, value
+        n_full = self.problem.n_possible
+        tabu: deque[int] = deque(maxlen=self.tenure)
+        it = last_it = last_kick = 0
+        last_time = time.perf_counter() if stopping.max_iterations is None else 0.0
+        while not stopping.done(it, best.n_assigned >= n_full, last_it, last_time):
+            if self.kick_after and it - max(last_it, last_kick) >= self.kick_after:
+                last_kick = it
+                jump = kick(self.problem, best, self.rng)
+                if jump is not None:
+                    state, value = jump, self.surrogate.value(jump)
+                    tabu.clear()
+            step = self.step(state, tabu)
+            if step is None:
+                break  # no feasible neighbour at all
+            it += 1
+            state, value, moved = step
+            # Paper: the moved waypoints enter the tabu list, first in, first out.
+            tabu.extend(moved)
+            if better(state.n_assigned, value, best.n_assigned, best_value):
+                best, best_value = state, value
+                last_it = it
+                if stopping.max_iterations is None:
+                    last_time = time.perf_counter()
+        return Outcome(best, best_value, it, self.evaluations)
+
+    def step(self, state: State, tabu: deque[int]) -> tuple[State, float, list[int]] | None:
+        """The best neighbour of `state` in the paper's ordering, or None if none is feasible."""
+        nb = Neighbourhood(self.problem, self.flags, state, self.table)
+        # Lookup of tabu waypoints; index -1 (the padding of `Batch.moved_*`) is never tabu.
+        is_tabu_wp = np.zeros(self.problem.n_waypoints + 1, dtype=bool)
+        is_tabu_wp[list(tabu)] = True
+        groups: dict[int, list[tuple[Batch, np.ndarray]]] = {}
+        # Paper: a neighbour that moves a tabu waypoint is a candidate only when no other
+        # feasible neighbour exists; among the rest, more waypoints scheduled first.
+        for is_tabu in (False, True):
+            for gain in (1, 0, -1):
+                if gain not in groups:
+                    groups[gain] = []
+                    for move in self.moves:
+                        if move.gain == gain:
+                            for b in move.candidates(nb):
+                                if len(b):
+                                    self.evaluations += len(b)
+                                    groups[gain].append((b, b.tabu(is_tabu_wp)))
+                pick = self._best_of_class(state, groups[gain], is_tabu)
+                if pick is not None:
+                    return pick
+        return None
+
+    def _best_of_class(self, state: State, group: list[tuple[Batch, np.ndarray]], is_tabu: bool) -> tuple[State, float, list[int]] | None:
+        """Lazy feasibility: candidates in order of score until enough pass the STN."""
+        if not group:
+            return None
+        vals = np.concatenate([np.where(b.ok & (hit == is_tabu), b.value, np.inf).ravel() for b, hit in group])
+        starts = np.cumsum([0] + [len(b) for b, _ in group])
+        found: list[tuple[float, int, State, list[int]]] = []
+        for _ in range(MAX_CHECKS):
+            i = int(np.argmin(vals))
+            best = vals[i]
+            if not math.isfinite(best):
+                break
+            ties = np.flatnonzero(vals == best)
+            if len(ties) > 1:  # seeded tie-breaking among equal scores
+                i = int(ties[self.rng.integers(len(ties))])
+            vals[i] = np.inf
+            g = int(np.searchsorted(starts, i, side="right") - 1)
+            b = group[g][0]
+            cell = i - int(starts[g])
+            cand = b.move.apply(state, b.arg(cell))
+            if self.check_stn and not stn.consistent(self.problem, cand):
+                continue
+            exact = self.surrogate.value(cand)
+            if not math.isfinite(exact):
+                continue
+            found.append((exact, len(found), cand, b.moved(cell)))
+            if len(found) >= self.lazy:
+                break
+        if not found:
+            return None
+        exact, _, cand, moved = min(found, key=lambda f: (f[0], f[1]))
+        return cand, exact, moved
+
+
+def repair(problem: Problem, state: State) -> State:
+    """Make a given start state consistent: drop waypoints a vehicle may not take, then the
+    culprits the STN reports, one at a time."""
+    routes = []
+    dropped = list(state.holding)
+    for v, r in enumerate(state.routes):
+        keep = tuple(j for j in r if problem.allowed[v, j])
+        dropped += [j for j in r if not problem.allowed[v, j]]
+        routes.append(keep)
+    state = State(tuple(routes), tuple(sorted(dropped)))
+    while True:
+        res = stn.check(problem, state)
+        if res.consistent:
+            return state
+        j = res.culprit
+        v, k = state.where[j]
+        r = state.routes[v]
+        state = state.with_routes({v: r[:k] + r[k + 1 :]}, state.holding_with(j))
