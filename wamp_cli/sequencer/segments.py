@@ -129,7 +129,7 @@ class RouteTable:
             self.ok = np.logical_and.accumulate((self.A <= e[None, :] + TIME_TOL) | lower, axis=1)
             self.Ar = _range_max(s + Q) - Q[:, None]
             self.Lr = _range_min(e + Q) - Q[None, :]
-            zr = (self.Ar <= e[:, None] + TIME_TOL) | lower.T
+            zr = (self.Ar <= e[:, None] + TIME_TOL) | lower  # rows k > j do not count
             self.okr = np.logical_and.accumulate(zr[::-1], axis=0)[::-1]
         if flags.end:
             self.Pc = np.concatenate([zero, np.cumsum(np.diagonal(Tc, 1))])

@@ -61,7 +61,7 @@ def _route_arrays(problem: Problem, v: int, route: np.ndarray) -> tuple[np.ndarr
     prefix = np.cumsum(legs)
     with np.errstate(invalid="ignore"):
         times = prefix + np.maximum(0.0, np.maximum.accumulate(problem.s[nodes] - prefix))
-        bad = ~(times <= problem.e[nodes] + TIME_TOL)  # also catches inf and nan
+        bad = ~(times <= problem.e[nodes] + TIME_TOL) | ~np.isfinite(times)  # unreachable: inf
     failed = int(np.argmax(bad)) if bad.any() else -1
     return times, prefix, failed
 
