@@ -40,7 +40,8 @@ def assemble_plan(
         if not fv.visits:
             vehicles.append(VehiclePlan(id=vehicle.id, visits=(), path=(), cost=0.0, makespan=0.0))
             continue
-        geom = PathGeom(fv.segs)
+        segs = fv.segs or (Seg(vehicle.start[0], vehicle.start[1], math.radians(vehicle.heading), 0.0),)
+        geom = PathGeom(segs)
         times = np.array([t for _, t in fv.visits])
         x, y, th = geom.at(vehicle.speed * times)
         visits = tuple(
@@ -48,12 +49,12 @@ def assemble_plan(
             for (wid, t), px, py, h in zip(fv.visits, x, y, th, strict=True)
         )
         makespan = float(times.max())
-        cost = path_cost(field, fv.segs, vehicle.speed, vehicle.speed * makespan)
+        cost = path_cost(field, segs, vehicle.speed, vehicle.speed * makespan)
         vehicles.append(
             VehiclePlan(
                 id=vehicle.id,
                 visits=visits,
-                path=tuple(to_model(s) for s in fv.segs),
+                path=tuple(to_model(s) for s in segs),
                 cost=cost,
                 makespan=makespan,
             )

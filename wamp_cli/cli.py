@@ -149,6 +149,52 @@ def validate(
 
 
 @app.command()
+def bench(
+    folder: Path = typer.Argument(..., help="Folder of instances (*.yaml, *.yml, *.json; subfolders are groups)."),
+    jobs: int = typer.Option(1, "--jobs", help="Worker processes."),
+    time_limit: float = typer.Option(10.0, "--time-limit", help="Seconds per solve."),
+    surrogate: list[Surrogate] = typer.Option(
+        [Surrogate.greedy], "--surrogate", help="Surrogate(s) to run; repeat the option for several."
+    ),
+    seed: int = typer.Option(0, "--seed", help="Random seed for every solve."),
+    max_iterations: int | None = typer.Option(None, "--max-iterations", help="Deterministic iteration budget."),
+    out: Path | None = typer.Option(None, "--out", help="Results file: .csv or .json."),
+    plot: Path | None = typer.Option(None, "--plot", help="Time against cost picture: .png or .svg."),
+) -> None:
+    """Solve and validate every instance in FOLDER, with progress, a summary table and results.
+
+    Exit 0 only when every plan is valid.
+    """
+    from .bench import (
+        BenchParams,
+        bench_exit_code,
+        plot_results,
+        print_table,
+        run_bench,
+        summarize,
+        write_results,
+    )
+
+    params = BenchParams(
+        jobs=jobs,
+        time_limit=time_limit,
+        surrogates=tuple(s.value for s in surrogate),
+        seed=seed,
+        max_iterations=max_iterations,
+    )
+    rows = run_bench(folder, params)
+    summaries = summarize(rows)
+    print_table(rows, summaries)
+    if out is not None:
+        write_results(rows, summaries, out)
+        typer.echo(f"wrote {out}", err=True)
+    if plot is not None:
+        plot_results(summaries, plot)
+        typer.echo(f"wrote {plot}", err=True)
+    raise typer.Exit(bench_exit_code(rows))
+
+
+@app.command()
 def render(
     file: str = typer.Argument(..., help="An instance (YAML/JSON) or a plan (JSON), or -."),
     out: Path = typer.Option(..., "-o", "--out", help="Picture to write: .png or .svg."),

@@ -17,6 +17,7 @@ import numpy as np
 from .geometry import (
     Field,
     PathGeom,
+    Seg,
     from_model,
     path_integral,
     segment_hits_triangle,
@@ -182,8 +183,10 @@ def _check_vehicle(inst: Instance, field: Field, vi: int, vp: Any, vehicle: Any,
         end = seg.end()
         prev = (end.x, end.y, math.degrees(end.theta))
 
-    geom = PathGeom(segs) if segs else None
-    length = geom.length if geom else 0.0
+    # An empty path still has a pose: the start, at arc length 0.
+    start = Seg(vehicle.start[0], vehicle.start[1], math.radians(vehicle.heading), 0.0)
+    geom = PathGeom(segs or [start])
+    length = geom.length
     visit_times: dict[str, float] = {}
     last = -math.inf
     for k, visit in enumerate(vp.visits):
@@ -204,7 +207,7 @@ def _check_vehicle(inst: Instance, field: Field, vi: int, vp: Any, vehicle: Any,
         if t < -ttol:
             out.append(Violation("time", where, f"time {t:.9g} is before the start at 0"))
             continue
-        if geom is None or s > length + ptol:
+        if s > length + ptol:
             out.append(Violation("path-short", where, f"the path ({length:.9g} long) ends before arc length {s:.9g} of this visit"))
             continue
         x, y, th = geom.at(np.array([s]))
