@@ -189,3 +189,17 @@ def test_descend_follows_the_fastest_path():
     assert fast.found and fast.length == pytest.approx(dist_to[start], rel=1e-12)
     cheap = s.descend(start, [goal], cost_to, by_cost=True)
     assert cheap.cost == pytest.approx(cost_to[start], rel=1e-12)
+
+
+def test_label_gap_stays_within_budget():
+    grid = random_grid(20, 16, 9, p_block=0.1)
+    free = np.flatnonzero(~grid.blocked.ravel())
+    goal, start = int(free[-1]), int(free[0])
+    dist_to, cost_to = maps_to(grid, [goal])
+    s = GridSearch(grid)
+    cheap = s.astar(start, [goal], cost_to, dist_to)
+    budget = dist_to[start] + 0.3 * (cheap.length - dist_to[start])
+    exact = s.astar(start, [goal], cost_to, dist_to, budget=budget)
+    gap = s.astar(start, [goal], cost_to, dist_to, budget=budget, delta=1.0)
+    assert gap.found and gap.length <= budget + 1e-9
+    assert gap.cost >= exact.cost - 1e-9 and gap.expanded <= exact.expanded

@@ -180,7 +180,7 @@ def test_empty_route(hand):
 @pytest.mark.parametrize("bad", [
     {"connect": ()}, {"connect": (0.0,)}, {"headings": 0}, {"targets": 0},
     {"time_weight": -1.0}, {"next_weight": math.nan}, {"margin": 0.5}, {"max_checks": 0},
-    {"max_expansions": 0.0}, {"tighten": -1}, {"repairs": -1},
+    {"max_expansions": 0.0}, {"tighten": -1}, {"repairs": -1}, {"label_gap": -1.0},
 ])
 def test_params_check_themselves(bad):
     with pytest.raises(ValueError):

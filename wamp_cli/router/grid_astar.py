@@ -98,11 +98,15 @@ class GridSearch:
         h_len: Sequence[float] | None = None,
         budget: float = math.inf,
         max_expansions: int | None = None,
+        weight: float = 1.0,
+        delta: float = 0.0,
     ) -> GridPath:
         """Cheapest grid path from `start` to a goal cell with length <= `budget`.
 
         h_cost: admissible cost-to-go per cell (the pre-computed cheapest cost), inf where a goal
         cannot be reached. h_len: shortest remaining length per cell (for the budget pruning).
+        weight: heuristic inflation (1: optimal). delta: with a budget, a label is kept only when
+        it is shorter than every label expanded at its cell by more than delta (0: exact).
         """
         if not (0 <= start < self.n):
             return GridPath(AStarStatus.BAD_START)
@@ -136,7 +140,7 @@ class GridSearch:
         while heap:
             _f, _h, _c, g, gl, a, lab = heapq.heappop(heap)
             if constrained:
-                if gl >= best_len.get(a, inf):
+                if gl >= best_len.get(a, inf) - delta:
                     continue
             elif a in best_len:
                 continue
@@ -165,7 +169,7 @@ class GridSearch:
                     continue
                 nl = gl + ln
                 if constrained:
-                    if nl + h_len[b] > budget or nl >= best_len.get(b, inf):
+                    if nl + h_len[b] > budget or nl >= best_len.get(b, inf) - delta:
                         continue
                 elif b in best_len:
                     continue
@@ -175,7 +179,7 @@ class GridSearch:
                 ng = g + ln * 0.5 * (ra + rate[b])
                 lab_cell.append(b)
                 lab_parent.append(lab)
-                heapq.heappush(heap, (ng + hb, hb, next(tie), ng, nl, b, len(lab_cell) - 1))
+                heapq.heappush(heap, (ng + weight * hb, hb, next(tie), ng, nl, b, len(lab_cell) - 1))
         return GridPath(AStarStatus.NO_PATH, expanded=expanded)
 
     def descend(self, start: int, goals: Collection[int], to_go: Sequence[float],

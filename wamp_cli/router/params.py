@@ -21,7 +21,11 @@ class RouterParams:
     next_weight: weight of the next leg's egress estimate in the heading choice (0: ignore it).
     margin: clearance kept from keep-outs and the map edge, as a fraction of max(size).
     max_checks: candidates checked exactly (keep-outs, extension) per smoothed path.
-    max_expansions: A* label cap, as a multiple of the number of grid cells.
+    max_expansions: A* label cap, as a multiple of the number of grid cells (then the fastest
+        grid path is used).
+    label_gap: with a deadline, A* keeps a new label at a cell only when it is shorter than
+        every label already expanded there by this many cells (0: exact Pareto labels; 1 is
+        several times faster on application grids for ~0.3% grid cost on average).
     tighten: extra A* runs with a tighter budget when smoothing made the leg late.
     verify: on a failure, re-route the leg with the reported minimum duration to make sure it
         is honest (the timetable loop converges only if it is).
@@ -34,7 +38,8 @@ class RouterParams:
     next_weight: float = 1.0
     margin: float = 1e-5
     max_checks: int = 24
-    max_expansions: float = 3.0
+    max_expansions: float = 1.0
+    label_gap: float = 1.0
     tighten: int = 2
     repairs: int = 3
     verify: bool = True
@@ -58,6 +63,8 @@ class RouterParams:
             raise ValueError("max_checks must be at least 1.")
         if not (math.isfinite(self.max_expansions) and self.max_expansions > 0):
             raise ValueError("max_expansions must be a positive multiple of the cell count.")
+        if not (math.isfinite(self.label_gap) and self.label_gap >= 0):
+            raise ValueError("label_gap must be a finite number >= 0 (cells).")
         if self.tighten < 0:
             raise ValueError("tighten must be >= 0.")
         if self.repairs < 0:

@@ -241,7 +241,8 @@ class _VehicleRouter:
         #    made the leg late.
         budget = need
         for _round in range(1 + p.tighten):
-            gp = self.search.astar(start_cell, goals, cost_j, dist_j, budget, self.cap)
+            gp = self.search.astar(start_cell, goals, cost_j, dist_j, budget, self.cap,
+                                   delta=p.label_gap * grid.cell)
             if not gp.found or gp.cells in seen:
                 break
             seen.add(gp.cells)
