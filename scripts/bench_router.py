@@ -22,21 +22,22 @@ from wamp_cli.stages import RouteFailure
 from wamp_cli.validate import validate_plan
 
 
-def run(seed: int) -> tuple[float, float, int, int, int]:
+def run(seed: int) -> tuple[float, float, float, int, int, int]:
     inst, plan = planted(3, 41, seed)
     est = precompute(inst)
     widx = inst.waypoint_index()
     cache = LegCache()
-    flown, failures, t_first = [], 0, 0.0
+    flown, failures, t_first, cpu_first = [], 0, 0.0, 0.0
     t0 = time.perf_counter()
     for v, vp in enumerate(plan.vehicles):
         route = [widx[x.waypoint] for x in vp.visits]
         times = [x.time for x in vp.visits]
         for _round in range(50):
-            t1 = time.perf_counter()
+            t1, c1 = time.perf_counter(), time.process_time()
             res = route_vehicle(inst, est, v, route, times, cache=cache)
             if _round == 0:
                 t_first += time.perf_counter() - t1
+                cpu_first += time.process_time() - c1
             if isinstance(res, VehicleRoute):
                 break
             assert isinstance(res, RouteFailure)
@@ -50,7 +51,7 @@ def run(seed: int) -> tuple[float, float, int, int, int]:
     total = time.perf_counter() - t0
     viol = [str(x) for x in validate_plan(assemble_plan(inst, flown))
             if x.rule not in ("window", "relative")]
-    return t_first, total, failures, len(viol), sum(len(v.visits) for v in plan.vehicles)
+    return t_first, cpu_first, total, failures, len(viol), sum(len(v.visits) for v in plan.vehicles)
 
 
 def main() -> None:
@@ -60,14 +61,14 @@ def main() -> None:
     a = ap.parse_args()
     warnings.simplefilter("ignore")
     prof = cProfile.Profile() if a.profile else None
-    print("seed  first-pass(s)  with-grants(s)  failures  violations  legs")
+    print("seed  first-pass wall(s)  cpu(s)  with-grants(s)  failures  violations  legs")
     for seed in a.seeds:
         if prof:
             prof.enable()
-        first, total, fails, nviol, legs = run(seed)
+        first, cpu, total, fails, nviol, legs = run(seed)
         if prof:
             prof.disable()
-        print(f"{seed:4d}  {first:13.3f}  {total:14.3f}  {fails:8d}  {nviol:10d}  {legs:4d}")
+        print(f"{seed:4d}  {first:18.3f}  {cpu:6.3f}  {total:14.3f}  {fails:8d}  {nviol:10d}  {legs:4d}")
     if prof:
         pstats.Stats(prof).sort_stats("cumulative").print_stats(35)
 

@@ -152,8 +152,10 @@ def target_points(goal: LegGoal, ax: float, ay: float, n: int,
 
 def _approx_cost(fld: RateField, length: np.ndarray, x0, y0, x1, y1) -> np.ndarray:
     """Length x mean rate at the two ends and the chord midpoint."""
-    r = fld.rate(x0, y0) + fld.rate(x1, y1) + fld.rate(0.5 * (x0 + x1), 0.5 * (y0 + y1))
-    return length * (r / 3.0)
+    x0, y0, x1, y1 = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (x0, y0, x1, y1)))
+    xs = np.stack([x0, x1, 0.5 * (x0 + x1)])
+    ys = np.stack([y0, y1, 0.5 * (y0 + y1)])
+    return length * fld.rate(xs, ys).mean(axis=0)
 
 
 def _finite_score(score: np.ndarray, length: np.ndarray) -> np.ndarray:
@@ -225,24 +227,37 @@ class CandidateSet:
     # ------------------------------------------------------------------ scoring blocks
 
     def _egress_cost(self, x: np.ndarray, y: np.ndarray, th: np.ndarray) -> np.ndarray:
-        """Estimated cost of leaving each pose (x, y, th) for the next leg (broadcast shapes)."""
-        if self.egress is None or self.nw == 0.0:
-            return np.zeros(np.broadcast(x, y, th).shape)
+        """Estimated cost of leaving each pose (x, y, th) for the next leg (broadcast shapes).
+
+        The cheapest of: Dubins curve to a point of the next leg's grid path (length x rate)
+        plus the grid cost to go from there; plus a steep penalty per unit of length by which
+        the next leg would be late (straight-in Dubins curve to the next waypoint's centre
+        less its radius, against the next leg's required length). One Dubins batch for all.
+        """
+        shape = np.broadcast(x, y, th).shape
+        if self.egress is None:
+            return np.zeros(shape)
         e = self.egress
-        xe, ye, te = (a.reshape((1,) * np.ndim(th) + (-1,)) for a in (e.x, e.y, e.theta))
-        b = dubins_shortest(x[..., None], y[..., None], th[..., None], xe, ye, te, self.r)
-        ln = b.length
-        c = _approx_cost(self.fld, ln, x[..., None], y[..., None], xe, ye)
-        rc, rl = (a.reshape(xe.shape) for a in (e.rem_cost, e.rem_len))
-        tot = c + rc + self.tw * (ln + rl)
-        out = self.nw * tot.min(axis=-1)
-        if math.isfinite(e.next_need) and math.isfinite(e.next_cx):
-            # Can the next leg still be flown in time from here? Straight-in Dubins estimate.
-            th_in = np.arctan2(e.next_cy - y, e.next_cx - x)
-            d = dubins_shortest(x, y, th, e.next_cx, e.next_cy, th_in, self.r).length
-            late = np.maximum(d - e.next_radius - e.next_need, 0.0)
-            out = out + self.late_penalty * late
-        return out
+        x, y, th = (np.broadcast_to(a, shape).reshape(-1) for a in (x, y, th))
+        q = e.x.size
+        check_late = math.isfinite(e.next_need) and math.isfinite(e.next_cx)
+        xe = np.concatenate([e.x, [e.next_cx if check_late else e.x[0]]])
+        ye = np.concatenate([e.y, [e.next_cy if check_late else e.y[0]]])
+        te = np.broadcast_to(np.concatenate([e.theta, [0.0]]), (x.size, q + 1)).copy()
+        if check_late:
+            te[:, q] = np.arctan2(e.next_cy - y, e.next_cx - x)
+        ln = dubins_shortest(x[:, None], y[:, None], th[:, None], xe[None, :], ye[None, :], te,
+                             self.r).length
+        out = np.zeros(x.size)
+        if self.nw > 0.0:
+            c = _approx_cost(self.fld, ln[:, :q], x[:, None], y[:, None], e.x[None, :],
+                             e.y[None, :])
+            tot = c + e.rem_cost[None, :] + self.tw * (ln[:, :q] + e.rem_len[None, :])
+            out += self.nw * tot.min(axis=1)
+        if check_late:
+            late = np.maximum(ln[:, q] - e.next_radius - e.next_need, 0.0)
+            out += self.late_penalty * late
+        return out.reshape(shape)
 
     def _towards(self) -> tuple[float, float] | None:
         e = self.egress
@@ -251,26 +266,45 @@ class CandidateSet:
         return (e.next_cx, e.next_cy)
 
     def _headings_for(self, fx: np.ndarray, fy: np.ndarray, fth: np.ndarray,
-                      tx: np.ndarray, ty: np.ndarray) -> np.ndarray:
-        """Headings per (from-point, target): shape fx.shape + (targets, nh + 4)."""
+                      tx: np.ndarray, ty: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Arrival headings per (from-point, target), and their egress estimates.
+
+        Headings are the range samples plus "towards the next leg" (the same for every
+        from-point), then "straight in from the from-point" and "along the way from the
+        from-point to the next waypoint" (per from-point); the egress estimate depends only on
+        the arrival pose, so it is evaluated once for the shared headings. Shapes: both
+        fx.shape + (targets, nh + 3).
+        """
         base = heading_samples(self.goal, self.nh)
-        fx, fy, fth = fx[..., None], fy[..., None], fth[..., None]
-        straight = np.arctan2(ty - fy, tx - fx)
-        own = np.broadcast_to(fth, straight.shape)
-        tow = self._towards()
+        nt = tx.size
+        shared = [np.broadcast_to(base, (nt, base.size))]
         if self.egress is not None and len(self.egress.x):
             nxt = np.arctan2(self.egress.y[0] - ty, self.egress.x[0] - tx)
-            nxt = np.broadcast_to(nxt, straight.shape)
         else:
-            nxt = straight
+            nxt = np.arctan2(ty - float(np.mean(fy)), tx - float(np.mean(fx)))
+        shared.append(clamp_heading(nxt, self.goal)[:, None])
+        hs = np.concatenate(shared, axis=1)  # (t, ns)
+        fx, fy, fth = fx[..., None], fy[..., None], fth[..., None]
+        straight = np.arctan2(ty - fy, tx - fx)
+        tow = self._towards()
         if tow is not None:
             way = np.broadcast_to(np.arctan2(tow[1] - fy, tow[0] - fx), straight.shape)
         else:
-            way = own
-        nat = np.stack([straight, own, nxt, way], axis=-1)
-        nat = clamp_heading(nat, self.goal)
-        shape = straight.shape + (len(base),)
-        return np.concatenate([np.broadcast_to(base, shape), nat], axis=-1)
+            way = np.broadcast_to(fth, straight.shape)
+        he = clamp_heading(np.stack([straight, way], axis=-1), self.goal)  # (..., t, 2)
+        X = np.broadcast_to(tx[:, None], he.shape)
+        Y = np.broadcast_to(ty[:, None], he.shape)
+        Xs = np.broadcast_to(tx[:, None], hs.shape)
+        Ys = np.broadcast_to(ty[:, None], hs.shape)
+        eg = self._egress_cost(np.concatenate([Xs.ravel(), X.ravel()]),
+                               np.concatenate([Ys.ravel(), Y.ravel()]),
+                               np.concatenate([hs.ravel(), he.ravel()]))
+        eg_s = eg[: hs.size].reshape(hs.shape)
+        eg_e = eg[hs.size :].reshape(he.shape)
+        lead = straight.shape[:-1]
+        H = np.concatenate([np.broadcast_to(hs, lead + hs.shape), he], axis=-1)
+        EG = np.concatenate([np.broadcast_to(eg_s, lead + eg_s.shape), eg_e], axis=-1)
+        return H, EG
 
     def _add(self, score: np.ndarray, length: np.ndarray, build) -> None:
         ok = np.isfinite(score) & np.isfinite(length)
@@ -283,12 +317,11 @@ class CandidateSet:
         p, g = self.start, self.goal
         T = target_points(g, p.x, p.y, self.nt, self._towards())
         tx, ty = T[:, 0], T[:, 1]
-        H = self._headings_for(np.array(p.x), np.array(p.y), np.array(p.theta), tx, ty)  # (t, h)
+        H, eg = self._headings_for(np.array(p.x), np.array(p.y), np.array(p.theta), tx, ty)
         X, Y = tx[:, None], ty[:, None]
         segs = dubins_all_segments(p.x, p.y, p.theta, X, Y, H, self.r)  # (t, h, 6, 3)
         ln = segs.sum(axis=-1)
         cost = _approx_cost(self.fld, 1.0, p.x, p.y, X, Y)[..., None] * ln
-        eg = self._egress_cost(np.broadcast_to(X, H.shape), np.broadcast_to(Y, H.shape), H)
         score = _finite_score(cost + self.coef_len * ln + eg[..., None], ln)
         shape = ln.shape
 
@@ -330,7 +363,7 @@ class CandidateSet:
         ax, ay = (s.sample_xy[outside[-1]] if outside.size else (p.x, p.y))
         T = target_points(g, float(ax), float(ay), self.nt, self._towards())
         tx, ty = T[:, 0], T[:, 1]
-        H = self._headings_for(xe, ye, te, tx, ty)  # (ne, t, h)
+        H, eg = self._headings_for(xe, ye, te, tx, ty)  # (ne, t, h)
         X = np.broadcast_to(tx[None, :, None], H.shape)
         Y = np.broadcast_to(ty[None, :, None], H.shape)
         seg_b = dubins_all_segments(xe[:, None, None], ye[:, None, None], te[:, None, None],
@@ -338,7 +371,6 @@ class CandidateSet:
         len_b = seg_b.sum(axis=-1)
         rate_b = _approx_cost(self.fld, 1.0, xe[:, None], ye[:, None], tx[None, :], ty[None, :])
         cost_b = rate_b[:, :, None, None] * len_b
-        eg = self._egress_cost(X, Y, H)
         score_b = _finite_score(cost_b + self.coef_len * len_b + eg[..., None], len_b)
         ne = len(sig_e)
         flat_sb = score_b.reshape(ne, -1)
