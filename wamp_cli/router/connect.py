@@ -270,10 +270,11 @@ class CandidateSet:
         """Arrival headings per (from-point, target), and their egress estimates.
 
         Headings are the range samples plus "towards the next leg" (the same for every
-        from-point), then "straight in from the from-point" and "along the way from the
-        from-point to the next waypoint" (per from-point); the egress estimate depends only on
+        from-point), then "straight in from the from-point", "along the way from the
+        from-point to the next waypoint" and the two turn-then-straight arrival headings (per
+        from-point); the egress estimate depends only on
         the arrival pose, so it is evaluated once for the shared headings. Shapes: both
-        fx.shape + (targets, nh + 3).
+        fx.shape + (targets, nh + 5).
         """
         base = heading_samples(self.goal, self.nh)
         nt = tx.size
@@ -291,7 +292,17 @@ class CandidateSet:
             way = np.broadcast_to(np.arctan2(tow[1] - fy, tow[0] - fx), straight.shape)
         else:
             way = np.broadcast_to(fth, straight.shape)
-        he = clamp_heading(np.stack([straight, way], axis=-1), self.goal)  # (..., t, 2)
+        # Turn then fly straight (the fastest way to a point when the arrival heading is free):
+        # arrive along the tangent from the left / right turning circle of the from-pose.
+        cs = []
+        for k in (1, -1):
+            cx = fx - k * self.r * np.sin(fth)
+            cy = fy + k * self.r * np.cos(fth)
+            d = np.hypot(tx - cx, ty - cy)
+            ratio = np.clip(self.r / np.maximum(d, 1e-300), 0.0, 1.0)
+            cs.append(np.where(d > self.r, np.arctan2(ty - cy, tx - cx) + k * np.arcsin(ratio),
+                               straight))
+        he = clamp_heading(np.stack([straight, way, *cs], axis=-1), self.goal)  # (..., t, 4)
         X = np.broadcast_to(tx[:, None], he.shape)
         Y = np.broadcast_to(ty[:, None], he.shape)
         Xs = np.broadcast_to(tx[:, None], hs.shape)

@@ -85,6 +85,8 @@ class _Rows:
     def __init__(self, est: Estimates):
         self.est = est
         self.goals: dict[int, frozenset[int]] = {}
+        self.egress: dict[tuple, Egress | None] = {}  # (j, next, radius) -> egress points
+        self.fastest: dict[tuple[int, int], object] = {}  # (start cell, j) -> GridPath
 
     def d(self, j: int) -> np.ndarray:
         return self.est.dist_to[j]
@@ -141,7 +143,10 @@ class _VehicleRouter:
         """Points of the cheapest grid path from waypoint j towards the next waypoint."""
         if nxt is None:
             return None
-        e = self._egress(j, nxt)
+        key = (j, nxt, self.r, tuple(self.p.connect))
+        if key not in self.rows.egress:
+            self.rows.egress[key] = self._egress(j, nxt)
+        e = self.rows.egress[key]
         if e is None:
             return None
         wn = self.inst.waypoints[nxt]
@@ -259,7 +264,10 @@ class _VehicleRouter:
                 break
         # 2. The fastest grid path (following dist_to downhill) and direct Dubins curves; these
         #    do not depend on the schedule, which keeps the reported minimum honest.
-        fp = self.search.descend(start_cell, goals, dist_j)
+        fp = self.rows.fastest.get((start_cell, j))
+        if fp is None:
+            fp = self.search.descend(start_cell, goals, dist_j)
+            self.rows.fastest[(start_cell, j)] = fp
         cells = fp.cells if fp.found and fp.cells not in seen else None
         fast = pool_for(cells)
         got = self.try_pool(fast, start, need, clr)
@@ -353,7 +361,8 @@ def route_vehicle(
             return None, math.inf
         return int(route[k + 1]), router.speed * (times_f[k + 1] - times_f[k])
 
-    def fly(k: int, next_cut: float = 0.0, use_cache: bool = True) -> _LegOk | _LegFail:
+    def fly(k: int, next_cut: float = 0.0, use_cache: bool = True,
+            verify: bool = True) -> _LegOk | _LegFail:
         nonlocal hits
         pose, cum, t_prev = state(k)
         j = int(route[k])
@@ -367,7 +376,7 @@ def route_vehicle(
                 if cached.pieces is None:
                     return _LegFail(cached.min_length, cached.reason)
                 return _LegOk(list(cached.pieces))
-        res = router.leg(pose, need, j, nxt, next_need - next_cut)
+        res = router.leg(pose, need, j, nxt, next_need - next_cut, verify=verify)
         if cache is not None and use_cache:
             cache.put(key, CachedLeg(tuple(res.pieces)) if isinstance(res, _LegOk)
                       else CachedLeg(None, res.min_length, res.reason))
@@ -389,21 +398,25 @@ def route_vehicle(
         # Late leg: re-route the leg before it so that it arrives further on (paper, "When Routing
         # Fails", done locally first), a few times; otherwise report the original failure.
         first = res
-        if k > 0 and repairs > 0 and math.isfinite(res.min_length):
+        _pose, cum_k, _t = state(k)
+        deficit = res.min_length - (router.speed * times_f[k] - cum_k)
+        # Moving the arrival inside the previous waypoint's circle (and turning less) can win
+        # back about its diameter plus a loop; larger deficits go back to the timetable.
+        reach = (2.0 * float(instance.waypoints[int(route[k - 1])].radius) + TWO_PI * router.r
+                 if k > 0 else 0.0)
+        if k > 0 and repairs > 0 and math.isfinite(res.min_length) and deficit <= reach:
             saved = list(legs)
-            _pose, cum_k, _t = state(k)
-            deficit = res.min_length - (router.speed * times_f[k] - cum_k)
             cut = 0.0
             fixed = False
             for _attempt in range(repairs):
                 if not deficit > 0.0:
                     break
                 cut += deficit + 0.05 * router.r
-                prev = fly(k - 1, next_cut=cut, use_cache=False)
-                if not isinstance(prev, _LegOk):
-                    break
+                prev = fly(k - 1, next_cut=cut, use_cache=False, verify=False)
+                if not isinstance(prev, _LegOk) or prev.pieces == legs[k - 1][2]:
+                    break  # the previous leg cannot (or does not) arrive any differently
                 keep(k - 1, prev)
-                again = fly(k, use_cache=False)
+                again = fly(k, use_cache=False, verify=False)
                 if isinstance(again, _LegOk):
                     keep(k, again)
                     fixed = True
