@@ -29,6 +29,8 @@ from .grid_astar import GridSearch
 from .params import RouterParams
 from .smoothing import SmoothContext, Smoothed, smooth
 
+BOUND_PAD = 1e-4  # relative slack added to a reported minimum when it still verifies
+
 
 @dataclass(frozen=True)
 class VehicleRoute:
@@ -306,9 +308,12 @@ class _VehicleRouter:
         if not verify or not self.p.verify:
             return _LegFail(options[0], reason)
         for length in options[:3]:
-            res = self.leg(start, length, j, nxt, next_need, verify=False)
-            if isinstance(res, _LegOk):
-                return _LegFail(length, reason)
+            # A little slack absorbs the drift of this leg's start pose when earlier legs are
+            # re-routed on the next timetable; the exact minimum is the fallback.
+            for want in (length * (1.0 + BOUND_PAD), length):
+                res = self.leg(start, want, j, nxt, next_need, verify=False)
+                if isinstance(res, _LegOk):
+                    return _LegFail(want, reason)
         return _LegFail(options[0], reason + " (not verified)")
 
 
