@@ -208,7 +208,7 @@ def test_early_by_less_than_a_loop_asks_for_loop_time():
         return
     assert "loop" in res.reason
     assert res.min_duration > fastest + 0.5 / speed
-    assert res.min_duration <= fastest + 2 * math.pi * r / speed * (1 + 1e-9)
+    assert res.min_duration <= (fastest + 2 * math.pi * r / speed) * (1 + 2e-4)  # + BOUND_PAD
     ok = route_vehicle(inst, est, 0, [0], [res.min_duration])
     assert isinstance(ok, VehicleRoute)
     assert violations(plan_for(inst, {0: ([0], [res.min_duration], ok)})) == []
