@@ -16,7 +16,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..assemble import FlownVehicle
-from ..geometry.costfield import Field
 from ..geometry.segments import Pose, Seg
 from ..model import Instance
 from ..precompute import Estimates
@@ -120,7 +119,6 @@ class _VehicleRouter:
         self.speed = float(veh.speed)
         self.r = float(veh.turn_radius)
         self.start = Pose(float(veh.start[0]), float(veh.start[1]), math.radians(veh.heading))
-        self.exact_field = _memo("field", instance, lambda: Field(instance.cost))
         self.field = _memo("rate", est.grid, lambda: GridRate(est.grid.cost, est.grid.cell,
                                                                 instance.cost.base))
         self.search = _memo("search", est.grid, lambda: GridSearch(est.grid))
@@ -317,10 +315,6 @@ class _VehicleRouter:
         return _LegFail(options[0], reason + " (not verified)")
 
 
-def _prep_times(times: Sequence[float]) -> list[float]:
-    return [float(t) for t in times]
-
-
 def route_vehicle(
     instance: Instance,
     estimates: Estimates,
@@ -347,7 +341,7 @@ def route_vehicle(
     if len(route) != len(times):
         raise ValueError(f"route has {len(route)} waypoints but times has {len(times)}")
     router = _VehicleRouter(instance, estimates, v, params)
-    times_f = _prep_times(times)
+    times_f = [float(t) for t in times]
     n = len(route)
     V = len(instance.vehicles)
     # Per routed leg: (start pose, length flown before it, its pieces, its segments).
