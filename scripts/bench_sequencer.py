@@ -9,13 +9,15 @@ constraints from every other city (as `wamp generate tsp` does). Ratios are agai
 tour's Euclidean length when an `.opt.tour` file exists, else against optima.csv (which rounds
 each edge to an integer, so the ratio is approximate).
 
-    .venv/bin/python scripts/bench_sequencer.py [--time-limit 3] [--stall 0.25] [--seeds 3]
+    .venv/bin/python scripts/bench_sequencer.py [--time-limit 3] [--stall 0.25,3] [--seeds 3]
+
+Each stall setting is one block: 0.25 s is the paper's stopping rule (a quarter second without a
+new incumbent), a stall as long as the time limit uses the whole time.
 """
 
 from __future__ import annotations
 
 import argparse
-import math
 import statistics
 import sys
 import time
@@ -118,43 +120,47 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("names", nargs="*", default=list(DEFAULT))
     ap.add_argument("--time-limit", type=float, default=3.0)
-    ap.add_argument("--stall", type=float, default=0.25, help="stall_seconds")
+    ap.add_argument("--stall", default="0.25,3", help="stall_seconds values, comma separated")
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--no-strong", action="store_true", help="the paper's five moves only")
     ap.add_argument("--methods", default="min,greedy,nn")
     args = ap.parse_args()
-    print(f"time limit {args.time_limit:g} s, stall {args.stall:g} s, {args.seeds} seeds, "
-          f"strong moves {'off' if args.no_strong else 'on'}")
-    print(f"{'instance':10} {'method':7} {'ratio':>7} {'seconds':>8} {'iters':>7}  (medians)")
-    for name in args.names:
-        pts = np.array(read_coords(TSPLIB / f"{name}.tsp"))
-        opt, exact = optimum(name, pts)
-        inst, est = tsp_case(pts)
-        for method in args.methods.split(","):
-            ratios, secs, iters = [], [], []
-            for seed in range(args.seeds):
-                params = SequencerParams(
-                    surrogate="min" if method == "nn" else method,
-                    method="nn" if method == "nn" else "tabu",
-                    seed=seed, time_limit=args.time_limit, stall_seconds=args.stall,
-                    strong_moves=not args.no_strong,
-                )
-                t0 = time.perf_counter()
-                res = sequence(inst, est, params=params)
-                secs.append(time.perf_counter() - t0)
-                assert not res.assignment.unassigned, res.assignment.unassigned
-                route = res.assignment.routes[0]
-                assert route[-1] == len(pts) - 1, "return is not last"
-                ratios.append(tour_length(est, route) / opt)
-                iters.append(res.iterations)
-                if method == "nn":
-                    break  # deterministic
-            mark = "" if exact else " (vs rounded optimum)"
-            print(f"{name:10} {method:7} {statistics.median(ratios):7.4f} {statistics.median(secs):8.3f} "
-                  f"{statistics.median(iters):7.0f}{mark}")
-            sys.stdout.flush()
-    if not math.isfinite(args.time_limit):
-        return
+    for stall in (float(x) for x in args.stall.split(",")):
+        print(f"time limit {args.time_limit:g} s, stall {stall:g} s, {args.seeds} seeds, "
+              f"strong moves {'off' if args.no_strong else 'on'}")
+        print(f"{'instance':10} {'method':7} {'ratio':>7} {'seconds':>8} {'iters':>7}  (medians)")
+        for name in args.names:
+            run_instance(name, args, stall)
+        print()
+
+
+def run_instance(name: str, args: argparse.Namespace, stall: float) -> None:
+    pts = np.array(read_coords(TSPLIB / f"{name}.tsp"))
+    opt, exact = optimum(name, pts)
+    inst, est = tsp_case(pts)
+    for method in args.methods.split(","):
+        ratios, secs, iters = [], [], []
+        for seed in range(args.seeds):
+            params = SequencerParams(
+                surrogate="min" if method == "nn" else method,
+                method="nn" if method == "nn" else "tabu",
+                seed=seed, time_limit=args.time_limit, stall_seconds=stall,
+                strong_moves=not args.no_strong,
+            )
+            t0 = time.perf_counter()
+            res = sequence(inst, est, params=params)
+            secs.append(time.perf_counter() - t0)
+            assert not res.assignment.unassigned, res.assignment.unassigned
+            route = res.assignment.routes[0]
+            assert route[-1] == len(pts) - 1, "return is not last"
+            ratios.append(tour_length(est, route) / opt)
+            iters.append(res.iterations)
+            if method == "nn":
+                break  # deterministic
+        mark = "" if exact else " (vs rounded optimum)"
+        print(f"{name:10} {method:7} {statistics.median(ratios):7.4f} {statistics.median(secs):8.3f} "
+              f"{statistics.median(iters):7.0f}{mark}")
+        sys.stdout.flush()
 
 
 if __name__ == "__main__":

@@ -151,7 +151,7 @@ def test_vectorised_scores_match_direct_evaluation(seed: int) -> None:
         nb = Neighbourhood(problem, flags, state, lambda v, r: RouteTable(problem, flags, v, r))
         assert math.isclose(nb.total + (problem.makespan_weight * max(nb.end) if mw else 0.0), sur.value(state), rel_tol=1e-9, abs_tol=1e-9)
         got: set[State] = set()
-        for move in default_moves(True):
+        for move in [*default_moves(True), OrOpt((2, 3), reverse=True)]:
             for batch in move.candidates(nb):
                 for i in np.flatnonzero(batch.ok.ravel()):
                     cand = move.apply(state, batch.arg(int(i)))
@@ -173,7 +173,7 @@ def test_pinned_return_never_has_a_waypoint_after_it() -> None:
     state = State(((1, 0, 3, 2, 4),), ())
     nb = Neighbourhood(problem, flags, state, lambda v, r: RouteTable(problem, flags, v, r))
     n = 0
-    for move in default_moves(True):
+    for move in [*default_moves(True), OrOpt((2, 3), reverse=True)]:
         for batch in move.candidates(nb):
             for i in np.flatnonzero(batch.ok.ravel()):
                 cand = move.apply(state, batch.arg(int(i)))

@@ -41,7 +41,7 @@ class SequencerParams:
     stall_iterations: int = 200  # the same, counted in iterations, with max_iterations
     tabu_tenure: int = 7  # paper: "7 in our experiments"
     free_rate: float = 0.0  # cost per unit of time beyond a leg's cheapest path (waiting)
-    strong_moves: bool = True  # 2-opt and or-opt besides the paper's five moves
+    strong_moves: bool = True  # 2-opt besides the paper's five moves (moves.default_moves)
 
     def __post_init__(self) -> None:
         if self.surrogate not in SURROGATES:

@@ -5,9 +5,10 @@ by moving it from one vehicle to a specific location in the ordering for another
 exchange two waypoints in the ordering on a single vehicle, unassign a waypoint by moving it
 from a vehicle's ordering to the holding list, assign a waypoint to a specific location in the
 ordering for a vehicle and exchange a waypoint on the holding list with an assigned waypoint on
-a vehicle." Lau, Sim and Teo (2003) also relocate within a route; the stronger moves are 2-opt
-(reverse a piece of a route) and or-opt (move a piece of two or three waypoints, possibly
-reversed), used when `SequencerParams.strong_moves` is set.
+a vehicle." Lau, Sim and Teo (2003) also relocate within a route. Stronger moves for long
+routes: 2-opt (reverse a piece of a route), used when `SequencerParams.strong_moves` is set, and
+or-opt (move a piece of two or three waypoints, possibly reversed), available but not used by
+default (see `default_moves`).
 
 Each move evaluates all its candidates at once (`candidates`) as grids over positions (see
 segments.py), returning `Batch`es: the `min` surrogate value of the neighbour each grid cell
@@ -29,7 +30,7 @@ from functools import lru_cache
 import numpy as np
 
 from .problem import Problem
-from .segments import Flags, Legs, RouteTable, Seg, chain, finish, single
+from .segments import Flags, Legs, RouteTable, Seg, cat, chain, finish, single
 from .state import State
 
 Grid = tuple[np.ndarray, np.ndarray, np.ndarray]  # (cost, end, ok) of one route, same shape
@@ -54,7 +55,7 @@ class Batch:
         hit = is_tabu[self.moved_rows].any(axis=1)[:, None]
         if self.moved_cols is not None:
             hit = hit | is_tabu[self.moved_cols].any(axis=1)[None, :]
-        return np.broadcast_to(hit, self.value.shape)
+        return hit  # broadcasts against `value`
 
     def cell(self, i: int) -> tuple[int, int]:
         return divmod(int(i), self.value.shape[1])
@@ -253,38 +254,46 @@ def _or_masks(mov: int, n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 @_cached("or-opt")
-def or_opt_grid(t: RouteTable, n: int, flip: bool) -> Grid | None:
-    """Move the piece at positions a..a+n-1 (reversed if `flip`) to after gap position c."""
+def or_opt_grids(t: RouteTable, n: int, flips: tuple[bool, ...]) -> list[Grid]:
+    """Move the piece at positions a..a+n-1 (reversed if flipped) to after gap position c.
+
+    One grid per entry of `flips`, over piece starts a = 1..mov-n+1 and gaps c = 0..mov.
+    """
     f, mov, end, L = t.flags, t.mov, t.m + 1, t.legs
     na = mov - n + 1
     if na < 1 or mov < n + 1:
-        return None
+        return []
     valid, forward = _or_masks(mov, n)
     if not valid.any():
-        return None
+        return []
     a = np.arange(1, na + 1)
     c = np.arange(0, mov + 1)
     skip = L.map(lambda x: np.diagonal(x, n + 1)[a - 1][:, None])  # a-1 -> b+1
-    if flip:
-        piece = t.rev(a, a + n - 1).col()
-        into = L.map(lambda x: x.T[n : na + n, 0 : mov + 1])  # c -> last of the piece
-        out = L.map(lambda x: x[1 : na + 1, 1 : mov + 2])  # first of the piece -> c+1
-    else:
-        piece = t.fwd(a, a + n - 1).col()
-        into = L.map(lambda x: x.T[1 : na + 1, 0 : mov + 1])  # c -> a
-        out = L.map(lambda x: x[n : na + n, 1 : mov + 2])  # b -> c+1
-    later = chain(
-        f, t.fwd(np.zeros_like(a), a - 1).col(), skip, t.fwd(slice(1 + n, mov + 2), slice(0, mov + 1)),
-        into, piece, out, t.fwd(c + 1, np.full_like(c, end)).row(),
-    )
-    earlier = chain(
-        f, t.fwd(np.zeros_like(c), c).row(), into, piece, out,
-        t.fwd(slice(1, mov + 2), slice(0, na)).T, skip, t.fwd(a + n, np.full_like(a, end)).col(),
-    )
+    pre_f = t.fwd(np.zeros_like(a), a - 1).col()
+    mid_f = t.fwd(slice(1 + n, mov + 2), slice(0, mov + 1))
+    suf_f = t.fwd(c + 1, np.full_like(c, end)).row()
+    pre_b = t.fwd(np.zeros_like(c), c).row()
+    mid_b = t.fwd(slice(1, mov + 2), slice(0, na)).T
+    suf_b = t.fwd(a + n, np.full_like(a, end)).col()
+    head = cat(f, pre_f, skip, mid_f)  # start .. c, the piece taken out
+    tail = cat(f, mid_b, skip, suf_b)  # c+1 .. end, the piece taken out
+    out_grids = []
     shape = (na, mov + 1)
-    cf, ef, okf = _grid(t, later, shape)
-    cb, eb, okb = _grid(t, earlier, shape)
-    return np.where(forward, cf, cb), np.where(forward, ef, eb), np.where(forward, okf, okb) & valid
+    for flip in flips:
+        if flip:
+            piece = t.rev(a, a + n - 1).col()
+            into = L.map(lambda x: x.T[n : na + n, 0 : mov + 1])  # c -> last of the piece
+            out = L.map(lambda x: x[1 : na + 1, 1 : mov + 2])  # first of the piece -> c+1
+        else:
+            piece = t.fwd(a, a + n - 1).col()
+            into = L.map(lambda x: x.T[1 : na + 1, 0 : mov + 1])  # c -> a
+            out = L.map(lambda x: x[n : na + n, 1 : mov + 2])  # b -> c+1
+        later = chain(f, head, into, piece, out, suf_f)
+        earlier = chain(f, pre_b, into, piece, out, tail)
+        cf, ef, okf = _grid(t, later, shape)
+        cb, eb, okb = _grid(t, earlier, shape)
+        out_grids.append((np.where(forward, cf, cb), np.where(forward, ef, eb), np.where(forward, okf, okb) & valid))
+    return out_grids
 
 
 def _route_array(t: RouteTable) -> np.ndarray:
@@ -501,10 +510,9 @@ class OrOpt(Move):
                 mv = np.full((na, width), -1, dtype=np.intp)
                 for i in range(n):
                     mv[:, i] = route[i : i + na]
-                for flip in (False, True) if (self.reverse and n > 1) else (False,):
-                    grid = or_opt_grid(t, n, flip)
-                    if grid is not None:
-                        out.append(nb.batch(self, v, grid, lambda r, c, v=v, n=n, fl=int(flip): (v, r, n, c, fl), mv))
+                flips = (False, True) if (self.reverse and n > 1) else (False,)
+                for flip, grid in zip(flips, or_opt_grids(t, n, flips), strict=False):
+                    out.append(nb.batch(self, v, grid, lambda r, c, v=v, n=n, fl=int(flip): (v, r, n, c, fl), mv))
         return out
 
     def apply(self, state: State, args: tuple[int, ...]) -> State:
@@ -520,8 +528,13 @@ class OrOpt(Move):
 
 
 def default_moves(strong: bool) -> list[Move]:
-    """The paper's five moves (relocate both across and within routes), plus 2-opt and or-opt."""
+    """The paper's five moves (relocate both across and within routes), plus 2-opt if `strong`.
+
+    Or-opt of two or three waypoints (`OrOpt((2, 3), reverse=True)`) is not in the list: on the
+    TSP benchmark (scripts/bench_sequencer.py) and on application-like instances it made the
+    search slower without making it better once 2-opt and the kicks are there.
+    """
     moves: list[Move] = [Assign(), Relocate(), OrOpt((1,)), Exchange(), SwapHolding(), Unassign()]
     if strong:
-        moves += [TwoOpt(), OrOpt((2, 3), reverse=True)]
+        moves.append(TwoOpt())
     return moves

@@ -66,7 +66,25 @@ def _route_arrays(problem: Problem, v: int, route: np.ndarray) -> tuple[np.ndarr
     return times, prefix, failed
 
 
-def check(problem: Problem, state: State) -> StnResult:
+class RouteCache:
+    """Forward passes of recently seen routes (the search checks many states sharing routes)."""
+
+    def __init__(self, size: int = 4096):
+        self.size = size
+        self._d: dict[tuple[int, tuple[int, ...]], tuple[np.ndarray, np.ndarray, np.ndarray, int]] = {}
+
+    def get(self, problem: Problem, v: int, route: tuple[int, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+        key = (v, route)
+        hit = self._d.get(key)
+        if hit is None:
+            if len(self._d) >= self.size:
+                self._d.clear()
+            r = np.asarray(route, dtype=np.intp)
+            hit = self._d[key] = (r, *_route_arrays(problem, v, r))
+        return hit
+
+
+def check(problem: Problem, state: State, cache: RouteCache | None = None) -> StnResult:
     """Full STN consistency of `state` (see the module doc)."""
     W = problem.n_waypoints
     time_of = np.zeros(W)
@@ -76,8 +94,11 @@ def check(problem: Problem, state: State) -> StnResult:
     for v, route in enumerate(state.routes):
         if not route:
             continue
-        r = np.asarray(route, dtype=np.intp)
-        t, p, failed = _route_arrays(problem, v, r)
+        if cache is not None:
+            r, t, p, failed = cache.get(problem, v, route)
+        else:
+            r = np.asarray(route, dtype=np.intp)
+            t, p, failed = _route_arrays(problem, v, r)
         if failed >= 0:
             return StnResult(False, route[failed])
         time_of[r], prefix_of[r], vehicle_of[r], index_of[r] = t, p, v, np.arange(len(r))
@@ -100,8 +121,8 @@ def check(problem: Problem, state: State) -> StnResult:
     return StnResult(True, None, tuple(tuple(time_of[list(r)].tolist()) for r in state.routes))
 
 
-def consistent(problem: Problem, state: State) -> bool:
-    return check(problem, state).consistent
+def consistent(problem: Problem, state: State, cache: RouteCache | None = None) -> bool:
+    return check(problem, state, cache).consistent
 
 
 def _propagate(problem: Problem, state: State, times: list[list[float]], active: list[Rel]) -> StnResult:

@@ -35,7 +35,7 @@ from .state import State
 from .surrogates import Surrogate
 
 # How many passing candidates the non-`min` surrogates compare, per iteration.
-LAZY_CANDIDATES = {"min": 1, "greedy": 6, "lp": 3}
+LAZY_CANDIDATES = {"min": 1, "greedy": 4, "lp": 3}
 # At most this many lazy checks (STN, surrogate) in one class of the ordering per iteration.
 MAX_CHECKS = 400
 TABLE_CACHE = 64
@@ -77,14 +77,15 @@ def better(n_a: int, val_a: float, n_b: int, val_b: float) -> bool:
 class TabuSearch:
     """One run of the search; `run` returns the incumbent."""
 
-    def __init__(self, problem: Problem, surrogate: Surrogate, moves: list[Move], *, tenure: int, seed: int, kick_after: int = KICK_AFTER):
+    def __init__(self, problem: Problem, surrogate: Surrogate, moves: list[Move], *, tenure: int, seed: int, kick_after: int | None = None):
         self.problem, self.surrogate, self.moves = problem, surrogate, moves
         self.flags = Flags.of(problem)
         self.tenure = tenure
-        self.kick_after = kick_after
+        self.kick_after = KICK_AFTER if kick_after is None else kick_after
         self.rng = np.random.default_rng(seed)
         self.lazy = 1 if surrogate.exact_score else LAZY_CANDIDATES[surrogate.kind]
         self.check_stn = bool(problem.relative)
+        self.stn_cache = stn.RouteCache()
         self._tables: OrderedDict[tuple[int, tuple[int, ...]], RouteTable] = OrderedDict()
         self.evaluations = 0
 
@@ -172,7 +173,7 @@ class TabuSearch:
             b = group[g][0]
             cell = i - int(starts[g])
             cand = b.move.apply(state, b.arg(cell))
-            if self.check_stn and not stn.consistent(self.problem, cand):
+            if self.check_stn and not stn.consistent(self.problem, cand, self.stn_cache):
                 continue
             exact = self.surrogate.value(cand)
             if not math.isfinite(exact):
