@@ -93,7 +93,8 @@ def main(argv: list[str] | None = None) -> int:
 
     print(
         f"\nUnified A* (paper, Figure 1c): 1 vehicle, no temporal constraints, {args.size:g} x {args.size:g} map, "
-        f"node limit {args.node_limit}, heuristic {args.heuristic}, {args.k} instances per row.\n"
+        f"node limit {args.node_limit}, heuristic {args.heuristic}, "
+        f"time in state key: {'yes' if args.time_in_state else 'no (auto)'}, {args.k} instances per row.\n"
     )
     head = "| waypoints | A* failure % | A* mean expansions | A* mean s |"
     sep = "|---:|---:|---:|---:|"
