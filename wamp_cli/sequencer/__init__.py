@@ -3,8 +3,9 @@
 A tabu search after Lau, Sim and Teo (2003) over ordered partial assignments, each neighbour
 checked with a simple temporal network and ranked by a surrogate objective (`min`, `greedy` or
 `lp`); or the nearest-neighbour baseline. Modules: `state` (the search state), `problem` (the
-numeric view of the instance), `stn` (feasibility), `segments` (vectorised route pieces),
-`moves` (the neighbourhood), `surrogates`, `tabu` (the loop), `nn` (the baseline).
+numeric view of the instance), `stn` (feasibility), `segments` (route-piece summaries that score
+whole neighbourhoods with array operations), `moves` (the neighbourhood), `surrogates`, `tabu`
+(the loop), `kick` (diversification when the walk stagnates), `nn` (the baseline).
 """
 
 from __future__ import annotations
@@ -69,7 +70,7 @@ class SequencerResult:
     assignment: Assignment
     objective: float  # surrogate value of the incumbent
     iterations: int
-    evaluations: int  # neighbours evaluated
+    evaluations: int  # neighbours evaluated (scored by the vectorised moves)
     seconds: float
 
 

@@ -17,7 +17,9 @@ grid of array operations on slices -- no per-candidate Python, few gathers.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -40,6 +42,7 @@ class Flags:
 
 
 _FIELDS = ("C", "ok", "D", "A", "L", "Dc", "Ac")
+Arr = Any  # an array, or a scalar that broadcasts like one
 
 
 class Seg:
@@ -47,10 +50,10 @@ class Seg:
 
     __slots__ = _FIELDS
 
-    def __init__(self, C, ok, D=None, A=None, L=None, Dc=None, Ac=None):
+    def __init__(self, C: Arr, ok: Arr, D: Arr = None, A: Arr = None, L: Arr = None, Dc: Arr = None, Ac: Arr = None):
         self.C, self.ok, self.D, self.A, self.L, self.Dc, self.Ac = C, ok, D, A, L, Dc, Ac
 
-    def map(self, f) -> Seg:
+    def map(self, f: Callable[[np.ndarray], np.ndarray]) -> Seg:
         return Seg(*(None if (x := getattr(self, k)) is None else f(np.asarray(x)) for k in _FIELDS))
 
     @property
@@ -73,7 +76,7 @@ class Legs:
     tc: np.ndarray
     c: np.ndarray
 
-    def map(self, f) -> Legs:
+    def map(self, f: Callable[[np.ndarray], np.ndarray]) -> Legs:
         return Legs(f(self.t), f(self.tc), f(self.c))
 
     @property
@@ -140,7 +143,7 @@ class RouteTable:
         cost, end = finish(problem, flags, whole)
         self.cost, self.end = float(cost[0]), float(end[0])
 
-    def fwd(self, i, j) -> Seg:
+    def fwd(self, i: Arr, j: Arr) -> Seg:
         """Pieces i..j (positions, i <= j) flown forward; i, j index arrays or slices.
 
         With two slices the result is the block of rows i, columns j.
@@ -155,7 +158,7 @@ class RouteTable:
             seg.Dc, seg.Ac = self.Pc[jj] - self.Pc[ii], self.Ac[i, j]
         return seg
 
-    def rev(self, i, j) -> Seg:
+    def rev(self, i: Arr, j: Arr) -> Seg:
         """Pieces i..j flown backwards (j first, i last)."""
         f = self.flags
         ii, jj = _orient(i, j)
@@ -168,16 +171,16 @@ class RouteTable:
             seg.Dc, seg.Ac = self.Qc[jj] - self.Qc[ii], self.Acr[i, j]
         return seg
 
-    def node(self, k) -> Seg:
+    def node(self, k: Arr) -> Seg:
         """The single waypoints at positions k."""
         return single(self.flags, self.s_pos[k], self.e_pos[k])
 
 
-def _both_slices(i, j) -> bool:
+def _both_slices(i: Arr, j: Arr) -> bool:
     return isinstance(i, slice) and isinstance(j, slice)
 
 
-def _orient(i, j):
+def _orient(i: Arr, j: Arr) -> tuple[Arr, Arr]:
     """Index the 1-D prefix arrays so that a block (two slices) comes out rows x columns."""
     if _both_slices(i, j):
         return (i, None), (None, j)

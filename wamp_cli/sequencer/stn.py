@@ -16,6 +16,10 @@ active), then label-correcting propagation over the active relative constraints,
 at the first window overrun or when a time keeps rising (a positive cycle). A relative
 constraint between two waypoints of one route that the route order already implies (a final
 `return` after everything, min 0) is skipped.
+
+The search scores the window feasibility of every candidate with array operations
+(segments.py) and calls this only for the few candidates it takes, and only when a changed
+route holds a waypoint of some relative constraint (tabu.py).
 """
 
 from __future__ import annotations

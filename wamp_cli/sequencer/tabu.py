@@ -85,6 +85,7 @@ class TabuSearch:
         self.rng = np.random.default_rng(seed)
         self.lazy = 1 if surrogate.exact_score else LAZY_CANDIDATES[surrogate.kind]
         self.check_stn = bool(problem.relative)
+        self.related = np.array([bool(r) for r in problem.rel_of] + [False])  # in some relative constraint
         self.stn_cache = stn.RouteCache()
         self._tables: OrderedDict[tuple[int, tuple[int, ...]], RouteTable] = OrderedDict()
         self.evaluations = 0
@@ -100,6 +101,20 @@ class TabuSearch:
         else:
             self._tables.move_to_end(key)
         return t
+
+    def needs_stn(self, state: State, cand: State) -> bool:
+        """Whether the full STN could reject `cand`, a neighbour of the consistent `state`.
+
+        The window check of the moves is exact; only relative constraints remain, and a route
+        the move left alone, or one without a waypoint in any relative constraint, cannot break
+        one (the network falls apart into independent pieces).
+        """
+        if not self.check_stn:
+            return False
+        for old, new in zip(state.routes, cand.routes, strict=True):
+            if new is not old and new and self.related[list(new)].any():
+                return True
+        return False
 
     def run(self, start: State, stopping: Stopping) -> Outcome:
         state, value = start, self.surrogate.value(start)
@@ -173,7 +188,7 @@ class TabuSearch:
             b = group[g][0]
             cell = i - int(starts[g])
             cand = b.move.apply(state, b.arg(cell))
-            if self.check_stn and not stn.consistent(self.problem, cand, self.stn_cache):
+            if self.needs_stn(state, cand) and not stn.consistent(self.problem, cand, self.stn_cache):
                 continue
             exact = self.surrogate.value(cand)
             if not math.isfinite(exact):
