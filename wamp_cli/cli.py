@@ -43,6 +43,11 @@ class SequencerKind(StrEnum):
     nn = "nn"
 
 
+class Method(StrEnum):
+    wamp = "wamp"
+    astar = "astar"
+
+
 class TimetableKind(StrEnum):
     lp = "lp"
     greedy = "greedy"
@@ -65,6 +70,10 @@ def solve(
     sequencer: SequencerKind = typer.Option(SequencerKind.tabu, "--sequencer", help="tabu search, or the nearest-neighbour baseline."),
     timetable: TimetableKind = typer.Option(TimetableKind.lp, "--timetable", help="Final timetable: HiGHS LP or greedy."),
     cell_size: float | None = typer.Option(None, "--cell-size", help="Grid cell size (default: the smallest turn radius)."),
+    method: Method = typer.Option(
+        Method.wamp, "--method", help="wamp: the staged planner; astar: the paper's unified A* baseline."
+    ),
+    node_limit: int = typer.Option(200_000, "--node-limit", help="Expansion limit of --method astar."),
 ) -> None:
     """Plan who visits what, when, and the route each vehicle flies.
 
@@ -88,7 +97,16 @@ def solve(
     except ValueError as exc:
         raise UsageError(str(exc)) from None
     inst = load_instance(instance)
-    plan = run_solver(inst, params)
+    if method is Method.astar:
+        from .astar_baseline import solve_astar
+
+        if node_limit < 1:
+            raise UsageError(f"--node-limit: {node_limit} must be positive")
+        result = solve_astar(inst, node_limit=node_limit)
+        typer.echo(f"astar: {result.status.value}: {result.message}", err=True)
+        plan = result.plan
+    else:
+        plan = run_solver(inst, params)
     for warning in (plan.stats or {}).get("stages", {}).get("precompute", {}).get("warnings", []):
         typer.echo(f"warning: {warning}", err=True)
     write_text_atomic(out, plan_to_json(plan))

@@ -13,6 +13,8 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from . import __version__
 from .assemble import FlownVehicle, assemble_plan
 from .diagnose import explain_unassigned
@@ -21,7 +23,7 @@ from .precompute import Estimates, PrecomputeParams, precompute
 from .router import LegCache, RouterParams, VehicleRoute, route_vehicle
 from .sequencer import SequencerParams, sequence
 from .stages import Assignment, Bounds, LPStatus, RouteFailure, Timetable
-from .timetable import solve_timetable
+from .timetable import solve_timetable, turn_allowances
 from .validate import validate_plan
 
 SURROGATES = ("min", "greedy", "lp")
@@ -77,6 +79,7 @@ class _Stats:
     replans: int = 0
     restarts: int = 0
     dropped: int = 0
+    bound_ratios: list[float] = field(default_factory=list)
     surrogate_objective: float | None = None
     timetable_objective: float | None = None
     precompute_info: dict[str, Any] = field(default_factory=dict)
@@ -108,7 +111,13 @@ class _Stats:
                     "cache_hits": self.cache_hits,
                     "failures": self.failures,
                 },
-                "feedback": {"replans": self.replans, "restarts": self.restarts, "dropped": self.dropped},
+                "feedback": {
+                    "replans": self.replans,
+                    "restarts": self.restarts,
+                    "dropped": self.dropped,
+                    "bounds": len(self.bound_ratios),
+                    "bound_over_estimate_median": round(float(np.median(self.bound_ratios)), 4) if self.bound_ratios else None,
+                },
                 "assemble": {"seconds": round(s["assemble"], 6)},
             },
         }
@@ -141,6 +150,9 @@ class Planner:
         self.cache = LegCache()
         self.free_rate = self.instance.cost.base if params.free_rate == "base" else 0.0
         self.dropped: dict[int, str] = {}  # waypoint -> why the router gave it up
+        self.router_params = RouterParams()
+        # Time kept back at the end for routing prefixes and writing the plan.
+        self.reserve = min(0.5, 0.1 * params.time_limit)
 
     # -- stages ---------------------------------------------------------------------------
 
@@ -184,31 +196,41 @@ class Planner:
 
     def _timetable(self, est: Estimates, asg: Assignment, bounds: Bounds) -> Timetable:
         t0 = time.perf_counter()
-        tt = solve_timetable(self.instance, est, asg, bounds, method=self.params.timetable, free_rate=self.free_rate)
+        tt = solve_timetable(
+            self.instance, est, asg, bounds, method=self.params.timetable, free_rate=self.free_rate,
+            allowance=turn_allowances(self.instance, est, asg),
+        )
         self.stats.clock("timetable", t0)
         self.stats.lp_solves += 1
         if tt.status is LPStatus.OPTIMAL:
             self.stats.timetable_objective = tt.objective
         return tt
 
-    def _route(self, est: Estimates, asg: Assignment, tt: Timetable) -> list[VehicleRoute] | RouteFailure:
+    def _route(self, est: Estimates, asg: Assignment, tt: Timetable) -> tuple[list[VehicleRoute | None], list[RouteFailure]]:
+        """Route every vehicle; failures are collected (the first of each vehicle), not fatal."""
         t0 = time.perf_counter()
-        out: list[VehicleRoute] = []
+        out: list[VehicleRoute | None] = []
+        failures: list[RouteFailure] = []
         try:
             for v, route in enumerate(asg.routes):
                 if not route:
                     out.append(VehicleRoute(segs=(), visit_times=(), legs_routed=0, cache_hits=0))
                     continue
-                res = route_vehicle(self.instance, est, v, route, tt.times[v], params=RouterParams(), cache=self.cache)
+                res = route_vehicle(self.instance, est, v, route, tt.times[v], params=self.router_params, cache=self.cache)
                 if isinstance(res, RouteFailure):
                     self.stats.failures += 1
-                    return res
+                    failures.append(res)
+                    out.append(None)
+                    continue
                 self.stats.legs += res.legs_routed
                 self.stats.cache_hits += res.cache_hits
                 out.append(res)
-            return out
+            return out, failures
         finally:
             self.stats.clock("router", t0)
+
+    def _out_of_time(self) -> bool:
+        return not self.deterministic and time.perf_counter() > self.deadline - self.reserve
 
     # -- the loop -------------------------------------------------------------------------
 
@@ -216,41 +238,72 @@ class Planner:
         est = self._precompute()
         bounds = Bounds()
         asg = self._sequence(est, bounds, None)
-        routed: list[VehicleRoute] | None = None
         for _ in range(self.params.max_replans + 1):
             tt = self._timetable(est, asg, bounds)
             if tt.status is not LPStatus.OPTIMAL:
                 # Paper: the updated LP is infeasible, so the ordering is invalid: restart the sequencer.
+                if self._out_of_time():
+                    break
                 self.stats.restarts += 1
                 asg = self._sequence(est, bounds, asg)
                 continue
-            res = self._route(est, asg, tt)
-            if not isinstance(res, RouteFailure):
-                routed = res
-                break
+            routed, failures = self._route(est, asg, tt)
+            if not failures:
+                return self._assemble(est, asg, routed)
+            if self._out_of_time():
+                # Anytime answer: keep each failed vehicle's routed prefix, on the same timetable.
+                asg, routed = self._prefixes(est, asg, tt, routed, failures)
+                return self._assemble(est, asg, routed)
+            # Paper, "When Routing Fails": the true minimum durations become new bounds.
             self.stats.replans += 1
-            if math.isfinite(res.min_duration):
-                bounds = bounds.with_bound(res.vehicle, res.node, res.waypoint, res.min_duration)
-            else:
-                bounds = bounds.with_bound(res.vehicle, res.node, res.waypoint, math.inf)
-        if routed is None:
-            routed, asg = self._route_dropping(est, asg, bounds)
+            for f in failures:
+                self.stats.bound_ratios.append(f.min_duration / max(est.leg(f.vehicle, f.node, f.waypoint).t_min, 1e-12))
+                bounds = bounds.with_bound(f.vehicle, f.node, f.waypoint, f.min_duration)
+        routed, asg = self._route_dropping(est, asg, bounds)
         return self._assemble(est, asg, routed)
 
+    def _prefixes(
+        self, est: Estimates, asg: Assignment, tt: Timetable, routed: list[VehicleRoute | None], failures: list[RouteFailure]
+    ) -> tuple[Assignment, list[VehicleRoute]]:
+        """Cut each failed vehicle's route before its failing leg; the legs before it are cached."""
+        routes = list(asg.routes)
+        out: list[VehicleRoute] = []
+        for v, vr in enumerate(routed):
+            if vr is not None:
+                out.append(vr)
+                continue
+            f = next(x for x in failures if x.vehicle == v)
+            k = f.leg
+            for j in routes[v][k:]:
+                self.dropped.setdefault(j, "time ran out before the router could fly this leg")
+            routes[v] = routes[v][:k]
+            res = route_vehicle(self.instance, est, v, routes[v], tt.times[v][:k], params=self.router_params, cache=self.cache) if k else None
+            if res is None or isinstance(res, RouteFailure):
+                for j in routes[v]:
+                    self.dropped.setdefault(j, "time ran out before the router could fly this leg")
+                routes[v] = ()
+                res = VehicleRoute(segs=(), visit_times=(), legs_routed=0, cache_hits=0)
+            out.append(res)
+        un = tuple(sorted(set(asg.unassigned) | set(self.dropped)))
+        return Assignment(tuple(routes), un), out
+
     def _route_dropping(self, est: Estimates, asg: Assignment, bounds: Bounds) -> tuple[list[VehicleRoute], Assignment]:
-        """Last resort once feedback is exhausted: give up the failing waypoints one at a time."""
+        """Last resort once feedback is exhausted: give up failing waypoints one at a time."""
         while True:
             tt = self._timetable(est, asg, bounds)
             if tt.status is not LPStatus.OPTIMAL:
                 # Drop the last waypoint of the longest route until the timetable is feasible.
                 v = max(range(len(asg.routes)), key=lambda i: len(asg.routes[i]))
-                j = asg.routes[v][-1]
-                self.dropped[j] = "no timetable meets every constraint with the router's leg durations"
+                self.dropped[asg.routes[v][-1]] = "no timetable meets every constraint with the router's leg durations"
             else:
-                res = self._route(est, asg, tt)
-                if not isinstance(res, RouteFailure):
-                    return res, asg
-                self.dropped[res.waypoint] = res.reason or "the router could not fly this leg in time"
+                routed, failures = self._route(est, asg, tt)
+                if not failures:
+                    return routed, asg
+                if self._out_of_time():
+                    asg, routed = self._prefixes(est, asg, tt, routed, failures)
+                    return routed, asg
+                for f in failures:
+                    self.dropped[f.waypoint] = f.reason or "the router could not fly this leg in time"
             self.stats.dropped += 1
             asg = self._without_dropped(asg)
 

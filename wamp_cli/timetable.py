@@ -31,6 +31,8 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.optimize import linprog
 
+from .geometry.angles import range_width_deg
+from .geometry.dubins import dubins_shortest
 from .model import Instance
 from .precompute import Estimates, LegEstimate
 from .stages import Assignment, Bounds, LPStatus, Timetable
@@ -71,8 +73,14 @@ def solve_timetable(
     method: str = "lp",
     free_rate: float | None = None,
     makespan_weight: float | None = None,
+    allowance: Sequence[Sequence[float]] | None = None,
 ) -> Timetable:
     """Arrival times for `assignment` (paper, "Generating a Timetable").
+
+    `allowance` (LP only), aligned with the routes, is extra time each leg would like beyond its
+    minimum (the planner's estimate of turning); it is soft: the LP grants it wherever the
+    constraints allow, at a price per unit of shortfall above any slope or rate, so it never makes
+    a feasible timetable infeasible.
 
     `method` is ``"lp"`` (the paper's LP, HiGHS) or ``"greedy"`` (the greedy technique of
     Theorem 2). `free_rate` prices time beyond a leg's cheapest duration (default 0, as in the
@@ -95,7 +103,7 @@ def solve_timetable(
     if not legs:
         return Timetable(LPStatus.OPTIMAL, tuple(() for _ in assignment.routes), 0.0, "no legs")
     if method == "lp":
-        return _solve_lp(instance, assignment, legs, rate, weight)
+        return _solve_lp(instance, assignment, legs, rate, weight, allowance)
     return _solve_greedy(instance, assignment, legs, rate, weight)
 
 
@@ -190,18 +198,33 @@ def _report(
 
 
 def _solve_lp(
-    instance: Instance, assignment: Assignment, legs: Sequence[_Leg], rate: float, weight: float
+    instance: Instance,
+    assignment: Assignment,
+    legs: Sequence[_Leg],
+    rate: float,
+    weight: float,
+    allowance: Sequence[Sequence[float]] | None = None,
 ) -> Timetable:
     """The paper's LP: min sum(-slope*dur_red + free_rate*dur_free) + w*M, HiGHS."""
     n_legs = len(legs)
     use_m = weight > 0.0
-    n_var = 2 * n_legs + (1 if use_m else 0)  # [red_0, free_0, red_1, free_1, ..., M]
+    want = [0.0] * n_legs
+    if allowance is not None:
+        want = [max(0.0, float(allowance[leg.vehicle][leg.index])) for leg in legs]
+    soft = [i for i in range(n_legs) if want[i] > 0.0]
+    n_base = 2 * n_legs + len(soft)  # [red_0, free_0, ..., short_s...]
+    n_var = n_base + (1 if use_m else 0)  # then M
     slopes = [leg.slope for leg in legs if leg.slope > 0.0]
     tie = _TIE_BREAK * min([max(1.0, rate, weight)] + slopes)  # never outweighs a real slope
+    # A unit of unmet allowance costs more than any slope, rate or makespan weight can save.
+    penalty = 2.0 * (max([rate, weight] + slopes) + 1.0)
 
     c = np.zeros(n_var)
     lb = np.zeros(n_var)
     ub = np.full(n_var, np.inf)
+    for s_i, i in enumerate(soft):
+        c[2 * n_legs + s_i] = penalty
+        ub[2 * n_legs + s_i] = want[i]
     for i, leg in enumerate(legs):
         c[2 * i] = -leg.slope + tie
         c[2 * i + 1] = rate + tie
@@ -253,6 +276,8 @@ def _solve_lp(
     if use_m:  # t_last(v) - M <= 0
         for ids in by_vehicle.values():
             add([(ids, 1.0)], 0.0, (n_var - 1, -1.0))
+    for s_i, i in enumerate(soft):  # red_i + free_i + short_i >= t_bound_i + want_i
+        add([([i], -1.0)], -(legs[i].t_bound + want[i]), (2 * n_legs + s_i, -1.0))
 
     a_ub = sp.csr_matrix((vals, (rows, cols)), shape=(len(b), n_var)) if b else None
     tol = _REL_TOL * _time_scale(instance, legs)
@@ -366,3 +391,57 @@ def _solve_greedy(
     times = stn.earliest()
     durations = np.array([times[point[leg.waypoint]] - times[prev[i]] for i, leg in enumerate(legs)])
     return _report(instance, assignment, legs, np.maximum(durations, dur), rate, weight, "greedy")
+
+
+# ----------------------------------------------------------------------------- turning
+
+
+def _clip_heading(h: float, lo_deg: float, hi_deg: float) -> float:
+    """The heading (radians) inside the range [lo, hi] (degrees, CCW) nearest to h."""
+    width = range_width_deg(lo_deg, hi_deg)
+    if width >= 360.0:
+        return h
+    off = math.degrees(h) - lo_deg
+    off = off % 360.0
+    if off <= width:
+        return h
+    to_hi, to_lo = off - width, 360.0 - off
+    return math.radians(hi_deg if to_hi <= to_lo else lo_deg)
+
+
+def _turn(a: float, b: float) -> float:
+    return abs((b - a + math.pi) % (2 * math.pi) - math.pi)
+
+
+_ARRIVAL_OFFSETS = np.radians([0.0, -30.0, 30.0, -60.0, 60.0, -90.0, 90.0, 180.0])
+
+
+def turn_allowances(
+    instance: Instance, estimates: Estimates, assignment: Assignment
+) -> tuple[tuple[float, ...], ...]:
+    """Extra time each leg likely needs to turn, beyond the straight-line estimate `t_min`.
+
+    Legs are chained as the router flies them: from the heading it arrived with, a Dubins curve
+    of the vehicle's turn radius to the next waypoint's centre, arriving at the best of a few
+    headings around the direct one (clipped into the waypoint's heading range); the allowance
+    is how much longer that is than the estimate, less the circle's radius it may cut.
+    """
+    n_v = estimates.n_vehicles
+    out = []
+    for v, route in enumerate(assignment.routes):
+        veh = instance.vehicles[v]
+        x, y = veh.start
+        heading = math.radians(veh.heading)
+        row = []
+        for k, j in enumerate(route):
+            w = instance.waypoints[j]
+            direct = math.atan2(w.center[1] - y, w.center[0] - x)
+            finals = np.array([_clip_heading(direct + o, *w.heading) for o in _ARRIVAL_OFFSETS])
+            lengths = dubins_shortest(x, y, heading, w.center[0], w.center[1], finals, veh.turn_radius).length
+            best = int(np.argmin(lengths))
+            flown = float(lengths[best]) - w.radius
+            t_min = estimates.leg(v, assignment.node_before(v, k, n_v), j).t_min
+            row.append(max(0.0, flown / veh.speed - t_min) if math.isfinite(t_min) else 0.0)
+            heading, (x, y) = float(finals[best]), w.center
+        out.append(tuple(row))
+    return tuple(out)
