@@ -25,7 +25,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import lru_cache, wraps
+from typing import Any
 
 import numpy as np
 
@@ -101,7 +102,7 @@ class Neighbourhood:
             val = val + self.mw * np.maximum(np.maximum(ev, eu), self.others2[v, u])
         return val
 
-    def batch(self, move: Move, v: int, grid: Grid, decode, rows: np.ndarray, cols: np.ndarray | None = None) -> Batch:
+    def batch(self, move: Move, v: int, grid: Grid, decode: Callable[[int, int], tuple[int, ...]], rows: np.ndarray, cols: np.ndarray | None = None) -> Batch:
         cost, end, ok = grid
         return Batch(move, self.value_one(v, cost, end), ok, decode, rows, cols)
 
@@ -109,9 +110,12 @@ class Neighbourhood:
 # -- per-route evaluations (cached on the route table) ----------------------------------------
 
 
-def _cached(name: str):
-    def wrap(f):
-        def inner(t: RouteTable, *args):
+def _cached(name: str) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """Memoise a function of one route (and hashable extras) on that route's table."""
+
+    def wrap(f: Callable[..., Any]) -> Callable[..., Any]:
+        @wraps(f)
+        def inner(t: RouteTable, *args: Any) -> Any:
             key = (name, *args)
             hit = t.cache.get(key)
             if hit is None:
