@@ -27,6 +27,8 @@ from .timetable import solve_timetable, turn_allowances
 from .validate import validate_plan
 
 SURROGATES = ("min", "greedy", "lp")
+CELL_RATE = 5e6  # grid cells one Dijkstra run settles per second, conservatively, on one core
+MIN_CELLS = 2_500
 
 
 @dataclass(frozen=True)
@@ -156,9 +158,18 @@ class Planner:
 
     # -- stages ---------------------------------------------------------------------------
 
+    def _cell_cap(self) -> int:
+        """Grid cells the pre-computation may use: two Dijkstra runs per waypoint must fit in a
+        tenth of the time limit (at a conservative CELL_RATE), so many waypoints on a big map
+        coarsen the grid, with a warning, instead of blowing the time limit. A formula of the
+        instance and the limit, never of a clock, so the plan stays deterministic."""
+        n_wp = max(1, len(self.instance.waypoints))
+        budget = 0.1 * self.params.time_limit * CELL_RATE / (2 * n_wp)
+        return int(min(PrecomputeParams.max_cells, max(MIN_CELLS, budget)))
+
     def _precompute(self) -> Estimates:
         t0 = time.perf_counter()
-        est = precompute(self.instance, PrecomputeParams(cell_size=self.params.cell_size))
+        est = precompute(self.instance, PrecomputeParams(cell_size=self.params.cell_size, max_cells=self._cell_cap()))
         self.stats.clock("precompute", t0)
         g = est.grid
         self.stats.precompute_info = {"cells": g.n_cells, "cell_size": g.cell, "warnings": list(est.warnings)}
