@@ -153,6 +153,8 @@ class Planner:
         self.free_rate = self.instance.cost.base if params.free_rate == "base" else 0.0
         self.dropped: dict[int, str] = {}  # waypoint -> why the router gave it up
         self.router_params = RouterParams()
+        self._allowance_key: tuple | None = None
+        self._allowance: tuple[tuple[float, ...], ...] = ()
         # Time kept back at the end for routing prefixes and writing the plan.
         self.reserve = min(0.5, 0.1 * params.time_limit)
 
@@ -205,11 +207,18 @@ class Planner:
         un = tuple(sorted(set(asg.unassigned) | set(self.dropped)))
         return Assignment(routes, un)
 
+    def _allowances(self, est: Estimates, asg: Assignment) -> tuple[tuple[float, ...], ...]:
+        # Replans keep the assignment and change only bounds: compute once per assignment.
+        if self._allowance_key != asg.routes:
+            self._allowance_key = asg.routes
+            self._allowance = turn_allowances(self.instance, est, asg)
+        return self._allowance
+
     def _timetable(self, est: Estimates, asg: Assignment, bounds: Bounds) -> Timetable:
         t0 = time.perf_counter()
         tt = solve_timetable(
             self.instance, est, asg, bounds, method=self.params.timetable, free_rate=self.free_rate,
-            allowance=turn_allowances(self.instance, est, asg),
+            allowance=self._allowances(est, asg),
         )
         self.stats.clock("timetable", t0)
         self.stats.lp_solves += 1
