@@ -21,8 +21,10 @@ def test_kicks_are_consistent_permutations_of_the_same_waypoints() -> None:
     assert stn.consistent(p, state)
     seen = set()
     for seed in range(30):
-        out = kick(p, state, np.random.default_rng(seed))
-        assert out is not None and out != state
+        res = kick(p, state, np.random.default_rng(seed))
+        assert res is not None
+        out, moved = res
+        assert out != state and moved
         assert stn.consistent(p, out)
         assert sorted(j for r in out.routes for j in r) == list(range(13))
         assert 12 not in out.routes[0] or out.routes[0][-1] == 12

@@ -128,9 +128,10 @@ class TabuSearch:
                 last_kick = it
                 jump = kick(self.problem, best, self.rng)
                 if jump is not None:
-                    state, value = jump, self.surrogate.value(jump)
+                    state, value = jump[0], self.surrogate.value(jump[0])
                     tabu.clear()
-            step = self.step(state, tabu)
+                    tabu.extend(jump[1])
+            step = self.step(state, tabu, best.n_assigned, best_value)
             if step is None:
                 break  # no feasible neighbour at all
             it += 1
@@ -144,8 +145,12 @@ class TabuSearch:
                     last_time = time.perf_counter()
         return Outcome(best, best_value, it, self.evaluations)
 
-    def step(self, state: State, tabu: deque[int]) -> tuple[State, float, list[int]] | None:
-        """The best neighbour of `state` in the paper's ordering, or None if none is feasible."""
+    def step(self, state: State, tabu: deque[int], best_n: int = -1, best_value: float = math.inf) -> tuple[State, float, list[int]] | None:
+        """The best neighbour of `state` in the paper's ordering, or None if none is feasible.
+
+        Aspiration (standard in tabu search, not spelled out in the paper): a tabu neighbour
+        that would be a new incumbent counts as not tabu.
+        """
         nb = Neighbourhood(self.problem, self.flags, state, self.table)
         # Lookup of tabu waypoints; index -1 (the padding of `Batch.moved_*`) is never tabu.
         is_tabu_wp = np.zeros(self.problem.n_waypoints + 1, dtype=bool)
@@ -162,7 +167,13 @@ class TabuSearch:
                             for b in move.candidates(nb):
                                 if len(b):
                                     self.evaluations += len(b)
-                                    groups[gain].append((b, b.tabu(is_tabu_wp)))
+                                    hit = b.tabu(is_tabu_wp)
+                                    n_after = state.n_assigned + gain
+                                    if n_after > best_n:
+                                        hit = np.zeros_like(hit)
+                                    elif n_after == best_n and self.surrogate.exact_score:
+                                        hit = hit & ~(b.value < best_value - 1e-9 * max(1.0, abs(best_value)))
+                                    groups[gain].append((b, hit))
                 pick = self._best_of_class(state, groups[gain], is_tabu)
                 if pick is not None:
                     return pick
