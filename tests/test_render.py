@@ -11,7 +11,7 @@ import pytest
 
 from wamp_cli.errors import UsageError
 from wamp_cli.geometry.segments import Pose, chain, to_model
-from wamp_cli.model import Instance, Plan, Unassigned, VehiclePlan, Visit
+from wamp_cli.model import PLAN_FORMAT, Instance, Plan, Unassigned, VehiclePlan, Visit
 from wamp_cli.render import render
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -70,6 +70,7 @@ def small_plan() -> Plan:
         makespan=0.5,
     )
     return Plan(
+        format=PLAN_FORMAT,
         instance=inst,
         status="partial",
         objective=1.934,
@@ -157,6 +158,7 @@ def test_empty_instance(tmp_path: Path) -> None:
 def test_plan_with_idle_vehicle_and_no_visits(tmp_path: Path) -> None:
     inst = small_instance(waypoints=[], keepouts=[])
     plan = Plan(
+        format=PLAN_FORMAT,
         instance=inst,
         status="complete",
         objective=0.0,

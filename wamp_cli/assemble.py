@@ -15,7 +15,7 @@ import numpy as np
 
 from .geometry import Field, PathGeom, Seg, path_cost, to_model
 from .geometry.angles import norm_deg
-from .model import Instance, Plan, Unassigned, VehiclePlan, Visit, status_for
+from .model import PLAN_FORMAT, Instance, Plan, Unassigned, VehiclePlan, Visit, status_for
 
 
 @dataclass(frozen=True)
@@ -63,6 +63,7 @@ def assemble_plan(
     makespan = max((v.makespan for v in vehicles), default=0.0)
     n_visits = sum(len(v.visits) for v in vehicles)
     return Plan(
+        format=PLAN_FORMAT,
         instance=instance,
         status=status_for(len(unassigned), n_visits),
         objective=cost + instance.objective.makespan_weight * makespan,

@@ -28,6 +28,9 @@ MAX_ABS = 1e9
 Num = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=-MAX_ABS, le=MAX_ABS)]
 PosNum = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0, le=MAX_ABS)]
 NonNegNum = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0, le=MAX_ABS)]
+# What a plan computes (costs, times, lengths) can outgrow the input cap: finite is the rule.
+Real = Annotated[float, Field(strict=True, allow_inf_nan=False)]
+NonNegReal = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0)]
 Id = Annotated[str, StringConstraints(strict=True, min_length=1)]
 Point = tuple[Num, Num]
 
@@ -220,7 +223,7 @@ Pose = tuple[Num, Num, Num]
 class LineSegment(_Frozen):
     type: Literal["line"]
     start: Pose
-    length: NonNegNum
+    length: NonNegReal
 
 
 class ArcSegment(_Frozen):
@@ -228,7 +231,7 @@ class ArcSegment(_Frozen):
     start: Pose
     turn: Literal["left", "right"]
     radius: PosNum
-    length: NonNegNum
+    length: NonNegReal
 
 
 Segment = Annotated[LineSegment | ArcSegment, Field(discriminator="type")]
@@ -236,7 +239,7 @@ Segment = Annotated[LineSegment | ArcSegment, Field(discriminator="type")]
 
 class Visit(_Frozen):
     waypoint: Id
-    time: Num
+    time: Real
     pose: Pose
 
 
@@ -257,20 +260,20 @@ class VehiclePlan(_Frozen):
     id: Id
     visits: tuple[Visit, ...] = ()
     path: tuple[Segment, ...] = ()
-    cost: Num
-    makespan: Num
+    cost: Real
+    makespan: Real
 
 
 Status = Literal["complete", "partial", "infeasible"]
 
 
 class Plan(_Frozen):
-    format: Literal["wamp-plan/1"] = PLAN_FORMAT
+    format: Literal["wamp-plan/1"]
     instance: Instance
     status: Status
-    objective: Num
-    cost: Num
-    makespan: Num
+    objective: Real
+    cost: Real
+    makespan: Real
     unassigned: tuple[Unassigned, ...] = ()
     vehicles: tuple[VehiclePlan, ...]
     stats: dict[str, Any] | None = None

@@ -30,6 +30,7 @@ from ..geometry.costfield import Field, path_cost
 from ..geometry.keepout import point_in_triangle, segment_hits_triangle, segment_in_map
 from ..geometry.segments import Seg, to_model
 from ..model import (
+    PLAN_FORMAT,
     CostField,
     Gaussian,
     Instance,
@@ -443,6 +444,7 @@ def _plan(inst: Instance, paths: list[list[Seg]], drops: list[_Drop],
     cost = _sig(sum(vp.cost for vp in vplans))
     makespan = max(vp.makespan for vp in vplans)
     return Plan(
+        format=PLAN_FORMAT,
         instance=inst,
         status="complete",
         objective=_sig(cost + inst.objective.makespan_weight * makespan),
