@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 WAMP   := $(BIN)/wamp
 OUT    := out
 
-.PHONY: run test lint bench clean
+.PHONY: run test lint bench paper clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -34,6 +34,12 @@ lint: $(VENV)/.installed-dev
 
 bench: $(VENV)/.installed
 	$(BIN)/python scripts/bench_application.py
+
+# The paper's experiments: docs/results.md and docs/results/ (about half an hour, one job).
+# The optional peers (OR-Tools, PyVRP) come from the bench extra.
+paper: $(VENV)/.installed
+	$(BIN)/python -c "import ortools, pyvrp" 2>/dev/null || $(BIN)/pip install -q -e '.[bench]'
+	$(BIN)/python scripts/paper.py --jobs 1
 
 clean:
 	rm -rf $(VENV) $(OUT) .pytest_cache

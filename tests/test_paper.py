@@ -1,0 +1,53 @@
+"""`scripts/paper.py --quick`: every section that needs no optional peer writes its part of the
+document and its figures (the numbers of quick mode mean nothing; only the shape is checked)."""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def _paper():
+    spec = importlib.util.spec_from_file_location("paper", ROOT / "scripts" / "paper.py")
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault("paper", mod)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.slow
+def test_quick_paper_writes_every_section_and_figure(tmp_path: Path) -> None:
+    paper = _paper()
+    out, figs, work = tmp_path / "results.md", tmp_path / "results", tmp_path / "work"
+    code = paper.main(["--quick", "--no-peers", "--no-progress", "--jobs", "1",
+                       "--out", str(out), "--fig-dir", str(figs), "--work", str(work)])
+    assert code == 0
+    doc = out.read_text(encoding="utf-8")
+    titles = re.findall(r"^## (.+)$", doc, flags=re.M)
+    assert titles[:2] == ["Summary", "Contents"]
+    for word in ("Scaling", "TSP", "m-VRPTW", "application", "mazes", "feedback", "A\\*"):
+        assert any(re.search(word, t) for t in titles[2:]), (word, titles)
+    assert len(titles) == 2 + len(paper.SECTIONS)
+    assert "Quick mode" in doc and "--quick" in doc
+    assert "The peers were not run" in doc
+    for name in ("scaling", "tsp", "vrptw", "application", "feedback", "astar"):
+        png = figs / f"{name}.png"
+        assert png.read_bytes()[:8] == PNG, name
+        assert f"results/{name}.png" in doc
+        assert (figs / f"{name}.csv").stat().st_size > 0
+    mazes = sorted(figs.glob("maze-*.png"))
+    assert mazes and all(p.read_bytes()[:8] == PNG for p in mazes)
+    assert (figs / "maze.csv").stat().st_size > 0
+    # every figure the document links exists
+    for link in re.findall(r"\]\((results/[^)]+)\)", doc):
+        assert (tmp_path / link).exists(), link
+    # each section names the command that made it
+    for body in re.split(r"^## ", doc, flags=re.M)[3:]:
+        assert "wamp " in body or "paper.py" in body, body[:80]
