@@ -31,7 +31,7 @@ from wamp_cli.model import Instance  # noqa: E402
 from wamp_cli.precompute import Estimates, Grid  # noqa: E402
 from wamp_cli.sequencer import SequencerParams, sequence  # noqa: E402
 
-TSPLIB = Path("/work/shared/benchmarks/tsplib")
+TSPLIB = Path(__file__).resolve().parents[1] / "instances" / "tsplib"
 DEFAULT = ("eil51", "berlin52", "kroA100")
 
 
@@ -124,10 +124,14 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--no-strong", action="store_true", help="the paper's five moves only")
     ap.add_argument("--methods", default="min,greedy,nn")
+    ap.add_argument("--start", choices=("auto", "warm", "cold"), default="auto",
+                    help="tabu search from nearest-neighbour routes (warm), an empty schedule (cold, the paper), "
+                         "or the default rule (auto)")
     args = ap.parse_args()
     for stall in (float(x) for x in args.stall.split(",")):
         print(f"time limit {args.time_limit:g} s, stall {stall:g} s, {args.seeds} seeds, "
-              f"strong moves {'off' if args.no_strong else 'on'}")
+              f"strong moves {'off' if args.no_strong else 'on'}, "
+              f"start {args.start}")
         print(f"{'instance':10} {'method':7} {'ratio':>7} {'seconds':>8} {'iters':>7}  (medians)")
         for name in args.names:
             run_instance(name, args, stall)
@@ -145,7 +149,7 @@ def run_instance(name: str, args: argparse.Namespace, stall: float) -> None:
                 surrogate="min" if method == "nn" else method,
                 method="nn" if method == "nn" else "tabu",
                 seed=seed, time_limit=args.time_limit, stall_seconds=stall,
-                strong_moves=not args.no_strong,
+                strong_moves=not args.no_strong, warm_start={'auto': None, 'warm': True, 'cold': False}[args.start],
             )
             t0 = time.perf_counter()
             res = sequence(inst, est, params=params)

@@ -4,9 +4,13 @@ Python API: `wamp_cli.solve(instance, **options) -> Plan`, `wamp_cli.load_instan
 `wamp_cli.validate_plan(plan) -> list[Violation]`.
 """
 
+import time
 from typing import Any
 
 __version__ = "0.1.0"
+
+# When this process began to matter: `wamp solve --time-limit` counts its imports and loading.
+STARTED = time.perf_counter()
 
 _LAZY = {
     "solve": ("planner", "solve"),

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import sys
 from enum import StrEnum
 from pathlib import Path
@@ -79,10 +80,12 @@ def solve(
 
     Exit 0 complete, 1 partial or infeasible (the plan is still written), 2 bad input.
     """
+    from . import STARTED
     from .files import load_instance, plan_to_json, write_text_atomic
     from .planner import SolveParams
     from .planner import solve as run_solver
 
+    started = STARTED  # --time-limit counts from the first import: start-up and loading are part of the run
     try:
         params = SolveParams(
             surrogate=surrogate.value,
@@ -96,17 +99,26 @@ def solve(
         )
     except ValueError as exc:
         raise UsageError(str(exc)) from None
-    inst = load_instance(instance)
     if method is Method.astar:
         from .astar_baseline import solve_astar
 
         if node_limit < 1:
             raise UsageError(f"--node-limit: {node_limit} must be positive")
-        result = solve_astar(inst, node_limit=node_limit)
+        result = solve_astar(load_instance(instance), node_limit=node_limit)
         typer.echo(f"astar: {result.status.value}: {result.message}", err=True)
         plan = result.plan
     else:
-        plan = run_solver(inst, params)
+        from . import interrupt
+
+        try:
+            with interrupt.handle_signals():
+                inst = load_instance(instance)
+                if interrupt.requested() is not None:
+                    raise interrupt.Interrupted(interrupt.requested(), "loading")
+                plan = run_solver(inst, params, started=started)
+        except interrupt.Interrupted as exc:
+            typer.echo(f"error: {exc}; nothing written", err=True)
+            raise typer.Exit(128 + exc.signum) from None
     for warning in (plan.stats or {}).get("stages", {}).get("precompute", {}).get("warnings", []):
         typer.echo(f"warning: {warning}", err=True)
     write_text_atomic(out, plan_to_json(plan))
@@ -120,6 +132,13 @@ def solve(
     )
     for u in plan.unassigned:
         typer.echo(f"unassigned {u.reason}", err=True)
+    if method is not Method.astar:
+        from . import interrupt
+
+        sig = interrupt.requested()
+        if sig is not None:
+            typer.echo(f"interrupted by {signal.Signals(sig).name}: wrote the best plan found so far", err=True)
+            raise typer.Exit(128 + sig)
     raise typer.Exit(0 if plan.status == "complete" else 1)
 
 

@@ -9,13 +9,14 @@ that still cannot be planned end in `unassigned`, each with a reason a person ca
 from __future__ import annotations
 
 import math
+import signal
 import time
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from . import __version__
+from . import __version__, interrupt
 from .assemble import FlownVehicle, assemble_plan
 from .diagnose import explain_unassigned
 from .model import Instance, Objective, Plan, Unassigned
@@ -29,6 +30,7 @@ from .validate import validate_plan
 SURROGATES = ("min", "greedy", "lp")
 CELL_RATE = 5e6  # grid cells one Dijkstra run settles per second, conservatively, on one core
 MIN_CELLS = 2_500
+ROUTE_SECONDS_PER_WAYPOINT = 0.02  # what a routing round with its replans takes, roughly
 
 
 @dataclass(frozen=True)
@@ -131,22 +133,26 @@ def _with_weight(instance: Instance, weight: float | None) -> Instance:
     return instance.model_copy(update={"objective": Objective(makespan_weight=weight)})
 
 
-def solve(instance: Instance, params: SolveParams | None = None, **kwargs: Any) -> Plan:
+def solve(instance: Instance, params: SolveParams | None = None, *, started: float | None = None, **kwargs: Any) -> Plan:
     """Plan `instance`: who visits what, when, and the exact route each vehicle flies.
 
     Keyword arguments are `SolveParams` fields (`solve(inst, surrogate="min", seed=3)`).
+    `started` (a `time.perf_counter()` value, default now) is when the time limit began, so a
+    caller can count its own loading against it.
     """
     params = params or SolveParams(**kwargs)
-    return Planner(instance, params).run()
+    return Planner(instance, params, started=started).run()
 
 
 class Planner:
     """One solve: the stages tied together with their feedback."""
 
-    def __init__(self, instance: Instance, params: SolveParams):
+    def __init__(self, instance: Instance, params: SolveParams, *, started: float | None = None):
         self.params = params
         self.instance = _with_weight(instance, params.makespan_weight)
         self.stats = _Stats()
+        if started is not None:
+            self.stats.started = started
         self.deterministic = params.max_iterations is not None
         self.deadline = self.stats.started + params.time_limit
         self.cache = LegCache()
@@ -191,7 +197,7 @@ class Planner:
         t0 = time.perf_counter()
         res = sequence(
             self.instance, est, bounds, sp, initial=initial,
-            deadline=None if self.deterministic else self.deadline - 0.15 * p.time_limit,
+            deadline=None if self.deterministic else self.deadline - self._routing_time(),
         )
         self.stats.clock("sequencer", t0)
         self.stats.sequencer_runs += 1
@@ -199,6 +205,12 @@ class Planner:
         self.stats.evaluations += res.evaluations
         self.stats.surrogate_objective = res.objective if math.isfinite(res.objective) else None
         return self._without_dropped(res.assignment)
+
+    def _routing_time(self) -> float:
+        """Seconds kept from the sequencer for routing: 15% of the limit, more with many waypoints
+        (ROUTE_SECONDS_PER_WAYPOINT each), at most half."""
+        T = self.params.time_limit
+        return min(0.5 * T, max(0.15 * T, ROUTE_SECONDS_PER_WAYPOINT * len(self.instance.waypoints)))
 
     def _without_dropped(self, asg: Assignment) -> Assignment:
         if not self.dropped:
@@ -233,6 +245,9 @@ class Planner:
         failures: list[RouteFailure] = []
         try:
             for v, route in enumerate(asg.routes):
+                if route and (interrupt.requested() is not None or self._out_of_time()):
+                    out.append(None)  # not reached: `_prefixes` gives its waypoints up
+                    continue
                 if not route:
                     out.append(VehicleRoute(segs=(), visit_times=(), legs_routed=0, cache_hits=0))
                     continue
@@ -250,14 +265,30 @@ class Planner:
             self.stats.clock("router", t0)
 
     def _out_of_time(self) -> bool:
+        if interrupt.requested() is not None:
+            return True
         return not self.deterministic and time.perf_counter() > self.deadline - self.reserve
+
+    def _stop_reason(self) -> str:
+        sig = interrupt.requested()
+        if sig is not None:
+            return f"interrupted ({signal.Signals(sig).name}) before the router could fly this leg"
+        return "time ran out before the router could fly this leg"
+
+    def _check_interrupt(self, stage: str) -> None:
+        """Before any vehicle was routed there is no plan to give: say so."""
+        sig = interrupt.requested()
+        if sig is not None:
+            raise interrupt.Interrupted(sig, stage)
 
     # -- the loop -------------------------------------------------------------------------
 
     def run(self) -> Plan:
         est = self._precompute()
+        self._check_interrupt("pre-computation")
         bounds = Bounds()
         asg = self._sequence(est, bounds, None)
+        self._check_interrupt("sequencing")
         for _ in range(self.params.max_replans + 1):
             tt = self._timetable(est, asg, bounds)
             if tt.status is not LPStatus.OPTIMAL:
@@ -268,7 +299,7 @@ class Planner:
                 asg = self._sequence(est, bounds, asg)
                 continue
             routed, failures = self._route(est, asg, tt)
-            if not failures:
+            if not failures and None not in routed:
                 return self._assemble(est, asg, routed)
             if self._out_of_time():
                 # Anytime answer: keep each failed vehicle's routed prefix, on the same timetable.
@@ -276,7 +307,7 @@ class Planner:
                 return self._assemble(est, asg, routed)
             # Paper, "When Routing Fails": the true minimum durations become new bounds.
             self.stats.replans += 1
-            for f in failures:
+            for f in (g for first in failures for g in (first, *first.later)):
                 self.stats.bound_ratios.append(f.min_duration / max(est.leg(f.vehicle, f.node, f.waypoint).t_min, 1e-12))
                 bounds = bounds.with_bound(f.vehicle, f.node, f.waypoint, f.min_duration)
         routed, asg = self._route_dropping(est, asg, bounds)
@@ -292,15 +323,15 @@ class Planner:
             if vr is not None:
                 out.append(vr)
                 continue
-            f = next(x for x in failures if x.vehicle == v)
-            k = f.leg
+            f = next((x for x in failures if x.vehicle == v), None)
+            k = f.leg if f is not None else 0  # None: interrupted before this vehicle
             for j in routes[v][k:]:
-                self.dropped.setdefault(j, "time ran out before the router could fly this leg")
+                self.dropped.setdefault(j, self._stop_reason())
             routes[v] = routes[v][:k]
             res = route_vehicle(self.instance, est, v, routes[v], tt.times[v][:k], params=self.router_params, cache=self.cache) if k else None
             if res is None or isinstance(res, RouteFailure):
                 for j in routes[v]:
-                    self.dropped.setdefault(j, "time ran out before the router could fly this leg")
+                    self.dropped.setdefault(j, self._stop_reason())
                 routes[v] = ()
                 res = VehicleRoute(segs=(), visit_times=(), legs_routed=0, cache_hits=0)
             out.append(res)
@@ -317,7 +348,7 @@ class Planner:
                 self.dropped[asg.routes[v][-1]] = "no timetable meets every constraint with the router's leg durations"
             else:
                 routed, failures = self._route(est, asg, tt)
-                if not failures:
+                if not failures and None not in routed:
                     return routed, asg
                 if self._out_of_time():
                     asg, routed = self._prefixes(est, asg, tt, routed, failures)

@@ -71,3 +71,6 @@ class RouteFailure:
     waypoint: int
     min_duration: float  # what the router found it really needs (inf: not at all)
     reason: str = ""
+    # Further legs of the same route that failed when the router went on past this one at its
+    # minimum duration (RouterParams.lookahead); their start poses are that continuation's.
+    later: tuple[RouteFailure, ...] = ()

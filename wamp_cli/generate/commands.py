@@ -6,6 +6,7 @@ Every file is written atomically; one line per file goes to standard output. Bad
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated
 
@@ -99,14 +100,23 @@ def application_cmd(
     count: Annotated[int, typer.Option(help="Instances, seeds SEED .. SEED+COUNT-1.")] = 10,
     vehicles: Annotated[int, typer.Option(help="Vehicles.")] = 3,
     waypoints: Annotated[int, typer.Option(help="Waypoints.")] = 41,
+    size: Annotated[float, typer.Option(help="Map side (square map).")] = 200.0,
     with_plans: Annotated[bool, typer.Option(help="Also write the planted plans.")] = False,
 ) -> None:
-    """Application-like instances (200x200 mi, 3 vehicles, 41 waypoints): application-sN.yaml."""
+    """Application-like instances (200x200 mi, 3 vehicles, 41 waypoints): application-sN.yaml.
+
+    Other sizes (`--vehicles 16 --waypoints 200 --size 500`, the large instance) are named
+    application-vV-wpW-sizeS-sN.yaml.
+    """
     _count(count)
+    if not (math.isfinite(size) and 0 < size <= 1e6):
+        raise UsageError(f"--size: {size} must be a positive map side of at most 1e6")
     out = _out_dir(out)
+    default = (vehicles, waypoints, size) == (3, 41, 200.0)
     for s in range(seed, seed + count):
-        inst, plan = application_with_plan(s, vehicles=vehicles, waypoints=waypoints)
-        _write(out, f"application-s{s}", inst, plan if with_plans else None)
+        inst, plan = application_with_plan(s, size=(size, size), vehicles=vehicles, waypoints=waypoints)
+        name = f"application-s{s}" if default else f"application-v{vehicles}-wp{waypoints}-size{size:g}-s{s}"
+        _write(out, name, inst, plan if with_plans else None)
 
 
 @app.command("scaling")

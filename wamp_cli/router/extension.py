@@ -10,6 +10,11 @@ path in place (the rest of the leg and the visit pose do not move):
   inserted anywhere (segment ends, inside lines and arcs, the leg's start and its end pose).
   n ranges over 1, 2, 4, ... up to the largest n with r' >= r (for very large E one multi-turn
   arc of radius E / (2 pi N)), so every E >= 2 pi r is reachable continuously.
+* Stretches (any E): a span of the path between two of its poses P and Q is replaced by a
+  Dubins word flown with a larger radius r' >= r; a word's length is continuous in r' (away
+  from the radii where its turn angles wrap), so r' is bisected until the span is exactly E
+  longer. This is the continuous stretch for the part of E a loop cannot take, and it needs
+  no straight piece: it works on legs made of arcs, where no S-bump fits.
 * S-bumps (any E < 4 pi r): on a straight piece, arcs of radius r turning alpha one way,
   2 alpha the other and alpha back replace a straight run of 4 r sin(alpha) and add
   4 r (alpha - sin(alpha)), which grows continuously from 0 (alpha -> 0) to 4 pi r (alpha -> pi);
@@ -18,8 +23,8 @@ path in place (the rest of the leg and the visit pose do not move):
 
 Candidate places are ranked by an estimate of the extra cost (E x the mean cost rate on the
 loop's circle, or at the bump's apex); the cheapest one whose new arcs pass the exact keep-out
-and map tests is used. When E is below 2 pi r and no straight piece is long enough (or every
-bump hits something), the leg cannot be stretched: `extend` returns None and the router tries
+and map tests is used. When E is below 2 pi r and no bump or stretch fits (every one hits something), the leg
+cannot be stretched: `extend` returns None and the router tries
 another candidate or asks for enough time to loop.
 """
 
@@ -29,8 +34,9 @@ import math
 
 import numpy as np
 
+from ..geometry.dubins import WORD_TURNS, dubins_all_segments
 from ..geometry.segments import Pose, Seg
-from ._geom import ChainGeom, Clearance, Piece, RateField, rechain
+from ._geom import ChainGeom, Clearance, Piece, RateField, pieces_of, rechain
 
 TWO_PI = 2.0 * math.pi
 EXACT_RTOL = 1e-12  # a leg within this (relative) of its required length needs nothing
@@ -120,6 +126,7 @@ def extend(
     *,
     loops: bool = True,
     bumps: bool = True,
+    stretches: bool = True,
     max_tries: int = 40,
 ) -> list[Piece] | None:
     """Pieces of the leg lengthened by exactly `extra` (None when nothing fits)."""
@@ -134,8 +141,17 @@ def extend(
         options += _loop_options(pieces, segs, geom, start, extra, radius, clearance, fld)
     if bumps and extra < 2.0 * TWO_PI * radius * (1.0 - 1e-12):
         options += _bump_options(pieces, segs, extra, radius, fld)
-    options.sort(key=lambda o: o[0])
     want = length + extra
+    got = _first_clear(options, clearance, want, max_tries)
+    if got is None and not options and stretches and geom is not None:
+        # Only when no loop or bump could be placed at all (too short for a loop, no straight
+        # piece long enough for a bump): stretches cost more to find.
+        got = _first_clear(_stretch_options(geom, extra, radius, fld), clearance, want, max_tries)
+    return got
+
+
+def _first_clear(options, clearance: Clearance, want: float, max_tries: int) -> list[Piece] | None:
+    options.sort(key=lambda o: o[0])
     for _cost, make in options[:max_tries]:
         new_pieces, new_segs = make()
         if not clearance.segs_ok(new_segs):
@@ -225,4 +241,82 @@ def _bump_options(pieces, segs, extra, radius, fld):
                     return new_pieces, rechain(Pose(bx, by, th), arcs)
 
                 out.append((rate * extra, make))
+    return out
+
+
+STRETCH_SPANS = (2.0, 4.0, 8.0)  # span lengths tried, in turn radii (and the whole leg)
+STRETCH_GRID = 48  # radii sampled (geometrically, r to STRETCH_MAX_R * r) before bisection
+STRETCH_MAX_R = 64.0
+STRETCH_STEPS = 40
+
+
+def _stretch_options(geom: ChainGeom, extra: float, radius: float, fld: RateField):
+    """Spans [a, b] of the leg re-flown as a Dubins word of radius r' >= r, exactly E longer.
+
+    All spans and words are solved together: one sampled pass over the radii finds, per span
+    and word, the first bracket where the word's length passes the wanted length, and one
+    vectorised root search (Illinois) narrows every bracket at once.
+    """
+    total = geom.length
+    spans = {(0.0, total)}
+    marks = [float(c) for c in geom.cum]
+    spans |= {(a, b) for i, a in enumerate(marks) for b in marks[i + 1 : i + 4] if b - a > 1e-9 * total}
+    for m in STRETCH_SPANS:
+        m *= radius
+        if m < total:
+            spans |= {(total - m, total), (0.0, m), (0.5 * (total - m), 0.5 * (total + m))}
+    span = np.array(sorted(spans), dtype=float)  # (S, 2)
+    x0, y0, t0 = geom.at(span[:, 0])
+    x1, y1, t1 = geom.at(span[:, 1])
+    want = span[:, 1] - span[:, 0] + extra
+    radii = radius * np.geomspace(1.0, STRETCH_MAX_R, STRETCH_GRID)
+    col = (slice(None), None)
+    f = dubins_all_segments(x0[col], y0[col], t0[col], x1[col], y1[col], t1[col],
+                            radii[None, :]).sum(axis=-1) - want[:, None, None]  # (S, G, 6)
+    ok = np.isfinite(f)
+    up = ok[:, :-1] & ok[:, 1:] & (f[:, :-1] <= 0.0) & (f[:, 1:] > 0.0)  # (S, G-1, 6)
+    has = up.any(axis=1)  # (S, 6)
+    si, wi = np.nonzero(has)
+    if si.size == 0:
+        return []
+    gi = np.argmax(up[si, :, wi], axis=1)  # first bracket
+    lo, hi = radii[gi], radii[gi + 1]
+    flo, fhi = f[si, gi, wi], f[si, gi + 1, wi]
+    args = (x0[si], y0[si], t0[si], x1[si], y1[si], t1[si])
+    rows = np.arange(si.size)
+    side = np.zeros(si.size)
+    for _ in range(STRETCH_STEPS):
+        # Illinois (regula falsi that halves the stale end's value): superlinear on a smooth
+        # bracket, and the bracket [lo, hi] with f(lo) <= 0 < f(hi) is kept throughout.
+        mid = np.clip((lo * fhi - hi * flo) / (fhi - flo), lo, hi)
+        fm = dubins_all_segments(*args, mid)[rows, wi].sum(axis=-1) - want[si]
+        below = fm <= 0.0
+        lo, flo = np.where(below, mid, lo), np.where(below, fm, flo)
+        hi, fhi = np.where(below, hi, mid), np.where(below, fhi, fm)
+        fhi = np.where(below & (side > 0), 0.5 * fhi, fhi)
+        flo = np.where(~below & (side < 0), 0.5 * flo, flo)
+        side = np.where(below, 1.0, -1.0)
+        # Converged, or pinned at a jump of the word's length (a turn angle wrapping).
+        if np.all((np.abs(flo) <= 1e-12 * np.maximum(want[si], 1.0)) | (hi - lo <= 1e-13 * hi)):
+            break
+    pieces = dubins_all_segments(*args, lo)[np.arange(si.size), wi]  # (n, 3)
+    good = np.abs(pieces.sum(axis=-1) - want[si]) <= 1e-10 * np.maximum(want[si], 1.0)
+    mids = 0.5 * span[si].sum(axis=1)
+    mx, my, _ = geom.at(mids)
+    rates = fld.rate(mx, my)
+    out = []
+    for n in np.flatnonzero(good):
+        a, b = float(span[si[n], 0]), float(span[si[n], 1])
+        rr, word = float(lo[n]), int(wi[n])
+        p = Pose(float(x0[si[n]]), float(y0[si[n]]), float(t0[si[n]]))
+
+        def make(a=a, b=b, p=p, word=word, rr=rr, lengths=pieces[n]):
+            mid_pieces = [(k, rr, float(ln)) for k, ln in zip(WORD_TURNS[word], lengths, strict=True)
+                          if ln > 0.0]
+            new_pieces = pieces_of(geom.slice(0.0, a)) + mid_pieces + pieces_of(geom.slice(b, total))
+            return new_pieces, rechain(p, mid_pieces)
+
+        # A stretch reshapes a whole span: rank it after the loops and bumps of the same rate,
+        # and prefer tight radii (a smaller detour).
+        out.append((float(rates[n]) * extra * (1.25 + 0.01 * rr / radius), make))
     return out

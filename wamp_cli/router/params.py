@@ -27,6 +27,9 @@ class RouterParams:
         every label already expanded there by this many cells (0: exact Pareto labels; 1 is
         several times faster on application grids for ~0.3% grid cost on average).
     tighten: extra A* runs with a tighter budget when smoothing made the leg late.
+    lookahead: after a failing leg, fly it at its minimum duration and go on with the rest of
+        the route (later by that much), reporting up to this many further failing legs with
+        the first, so that one timetable round learns several bounds (0: stop at the first).
     verify: on a failure, re-route the leg with the reported minimum duration to make sure it
         is honest (the timetable loop converges only if it is).
     """
@@ -42,6 +45,7 @@ class RouterParams:
     label_gap: float = 1.0
     tighten: int = 2
     repairs: int = 3
+    lookahead: int = 4
     verify: bool = True
 
     def __post_init__(self) -> None:
@@ -69,3 +73,5 @@ class RouterParams:
             raise ValueError("tighten must be >= 0.")
         if self.repairs < 0:
             raise ValueError("repairs must be >= 0.")
+        if self.lookahead < 0:
+            raise ValueError("lookahead must be >= 0.")

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import weakref
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -64,6 +64,9 @@ class Routes:
 _MEMO: dict[tuple[str, int], tuple[weakref.ref, object]] = {}
 
 
+STRETCH_CANDIDATES = 2
+
+
 def _memo(kind: str, obj: object, make):
     """A value derived from `obj`, kept while `obj` lives (objects here are not hashable)."""
     key = (kind, id(obj))
@@ -110,6 +113,7 @@ class _LegOk:
 class _LegFail:
     min_length: float
     reason: str
+    flown: list[Piece] | None = None  # the verified leg at min_length, when there is one
 
 
 class _VehicleRouter:
@@ -206,11 +210,14 @@ class _VehicleRouter:
     def try_pool(self, cs: CandidateSet, start: Pose, need: float, clr: Clearance,
                  limit: int | None = None) -> list[Piece] | None:
         """The best candidate of the pool that is clear and can be stretched to `need`."""
-        for b in cs.by_score(need, limit):
+        for i, b in enumerate(cs.by_score(need, limit)):
             extra = need - b.length
             if extra <= 0.0:
                 return b.pieces
-            ext = extend(b.pieces, start, extra, self.r, clr, self.field)
+            # Stretches (Dubins words of a larger radius) cost more to find than loops and
+            # bumps: only the best few candidates get them.
+            ext = extend(b.pieces, start, extra, self.r, clr, self.field,
+                         stretches=i < STRETCH_CANDIDATES)
             if ext is not None:
                 return ext
         return None
@@ -311,7 +318,7 @@ class _VehicleRouter:
             for want in (length * (1.0 + BOUND_PAD), length):
                 res = self.leg(start, want, j, nxt, next_need, verify=False)
                 if isinstance(res, _LegOk):
-                    return _LegFail(want, reason)
+                    return _LegFail(want, reason, res.pieces)
         return _LegFail(options[0], reason + " (not verified)")
 
 
@@ -387,6 +394,7 @@ def route_vehicle(
         del legs[k:]
         legs.append((pose, cum, res.pieces, segs))
 
+    fails: list[RouteFailure] = []
     k = 0
     while k < n:
         res = fly(k)
@@ -436,10 +444,30 @@ def route_vehicle(
                 continue
             legs[:] = saved
         node = v if k == 0 else V + int(route[k - 1])
-        return RouteFailure(
+        fails.append(RouteFailure(
             vehicle=v, leg=k, node=node, waypoint=int(route[k]),
             min_duration=first.min_length / router.speed, reason=first.reason,
-        )
+        ))
+        # Look ahead: fly this leg at its minimum and go on, everything after it that much later.
+        if len(fails) > params.lookahead or not math.isfinite(first.min_length):
+            break
+        pose, cum_k, _t = state(k)
+        shift = (first.min_length - (router.speed * times_f[k] - cum_k)) / router.speed
+        if not shift > 0.0:
+            break
+        for i in range(k, n):
+            times_f[i] += shift
+        if first.flown is not None:
+            late = _LegOk(first.flown)
+        else:
+            nxt, next_need = next_of(k)
+            late = router.leg(pose, first.min_length, int(route[k]), nxt, next_need, verify=False)
+            if not isinstance(late, _LegOk):
+                break
+        keep(k, late)
+        k += 1
+    if fails:
+        return replace(fails[0], later=tuple(fails[1:]))
     segs_all = [sg for leg in legs for sg in leg[3]]
     return VehicleRoute(tuple(segs_all), tuple(times_f), n, hits)
 

@@ -29,6 +29,9 @@ __all__ = ["SequencerParams", "SequencerResult", "sequence"]
 METHODS = ("tabu", "nn")
 
 
+WARM_START_WAYPOINTS = 100
+
+
 @dataclass(frozen=True)
 class SequencerParams:
     """Tunables of the sequencer; each value is checked on construction."""
@@ -43,6 +46,10 @@ class SequencerParams:
     tabu_tenure: int = 7  # paper: "7 in our experiments"
     free_rate: float = 0.0  # cost per unit of time beyond a leg's cheapest path (waiting)
     strong_moves: bool = True  # 2-opt besides the paper's five moves (moves.default_moves)
+    # Start from the nearest-neighbour routes instead of the paper's empty schedule: True, False,
+    # or None (auto: from WARM_START_WAYPOINTS waypoints on, where a cold start spends its
+    # budget just filling the schedule, one waypoint per iteration).
+    warm_start: bool | None = None
 
     def __post_init__(self) -> None:
         if self.surrogate not in SURROGATES:
@@ -98,6 +105,9 @@ def sequence(
     if params.method == "nn":
         state, steps, evals = nearest_neighbour(problem, start if initial is not None else None)
         return SequencerResult(state.to_assignment(), surrogate.value(state), steps, evals, time.perf_counter() - t0)
+    warm = params.warm_start if params.warm_start is not None else W >= WARM_START_WAYPOINTS
+    if initial is None and warm:
+        start = nearest_neighbour(problem)[0]
     end_time = t0 + params.time_limit
     if deadline is not None:
         end_time = min(end_time, deadline)

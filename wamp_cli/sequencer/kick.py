@@ -22,6 +22,7 @@ from .problem import Problem
 from .state import State
 
 ATTEMPTS = 20
+PLACES = 8  # insertion places an ejection kick tries for its waypoint
 
 
 def kick(problem: Problem, state: State, rng: np.random.Generator) -> tuple[State, list[int]] | None:
@@ -55,13 +56,27 @@ def _eject(problem: Problem, state: State, h: int, rng: np.random.Generator, lim
     v = int(vehicles[rng.integers(len(vehicles))])
     r = state.routes[v]
     n = _movable(problem, r)
-    k = len(r) if problem.pinned[h] else int(rng.integers(n + 1))
+    places = [len(r)] if problem.pinned[h] else [int(k) for k in rng.permutation(n + 1)]
+    for k in places[:PLACES]:
+        out = _eject_at(problem, state, h, v, k, rng, limit)
+        if out is not None:
+            return out
+    return None
+
+
+def _eject_at(problem: Problem, state: State, h: int, v: int, k: int, rng: np.random.Generator,
+              limit: int) -> tuple[State, list[int]] | None:
+    r = state.routes[v]
     cand = state.with_routes({v: r[:k] + (h,) + r[k:]}, state.holding_without(h))
     moved = [h]
     partners = {r.a if r.b == h else r.b for r in (problem.relative[i] for i in problem.rel_of[h])}
     for _ in range(limit + 1):
         res = stn.check(problem, cand)
         if res.consistent:
+            # The ejected waypoints go straight to a consistent place elsewhere when there is
+            # one: a count-neutral chain of moves the step-by-step search rarely walks.
+            for x in moved[1:]:
+                cand = _reinsert(problem, cand, x, rng) or cand
             return cand, moved
         out = res.culprit
         if out == h:  # h itself is late: drop what comes before it on its vehicle
@@ -77,6 +92,21 @@ def _eject(problem: Problem, state: State, h: int, rng: np.random.Generator, lim
         ro = cand.routes[ov]
         cand = cand.with_routes({ov: ro[:ok] + ro[ok + 1 :]}, cand.holding_with(out))
         moved.append(out)
+    return None
+
+
+def _reinsert(problem: Problem, state: State, x: int, rng: np.random.Generator) -> State | None:
+    """`state` with holding-list waypoint x in a random STN-consistent place, or None."""
+    vehicles = np.flatnonzero(problem.allowed[:, x])
+    for v in rng.permutation(vehicles):
+        r = state.routes[int(v)]
+        n = _movable(problem, r)
+        places = [len(r)] if problem.pinned[x] else list(rng.permutation(n + 1))
+        for k in places:
+            k = int(k)
+            cand = state.with_routes({int(v): r[:k] + (x,) + r[k:]}, state.holding_without(x))
+            if stn.consistent(problem, cand):
+                return cand
     return None
 
 

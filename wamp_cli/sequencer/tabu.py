@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import interrupt
 from . import stn
 from .kick import kick
 from .moves import Batch, Move, Neighbourhood
@@ -53,6 +54,8 @@ class Stopping:
     stall_iterations: int
 
     def done(self, it: int, full: bool, last_it: int, last_time: float) -> bool:
+        if interrupt.requested() is not None:
+            return True
         if self.max_iterations is not None:
             return it >= self.max_iterations or (full and it - last_it >= self.stall_iterations)
         now = time.perf_counter()
@@ -124,7 +127,10 @@ class TabuSearch:
         it = last_it = last_kick = 0
         last_time = time.perf_counter() if stopping.max_iterations is None else 0.0
         while not stopping.done(it, best.n_assigned >= n_full, last_it, last_time):
-            if self.kick_after and it - max(last_it, last_kick) >= self.kick_after:
+            # A search still short of a full schedule is kicked twice as often: the ejection
+            # kicks are what gets the last waypoints in.
+            patience = self.kick_after if best.n_assigned >= n_full else max(1, self.kick_after // 2)
+            if self.kick_after and it - max(last_it, last_kick) >= patience:
                 last_kick = it
                 jump = kick(self.problem, best, self.rng)
                 if jump is not None:
