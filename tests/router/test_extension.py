@@ -107,3 +107,22 @@ def test_bump_alpha_inverts(extra):
     a = bump_alpha(extra, 1.0)
     assert 0 < a < math.pi
     assert bump_extra(a, 1.0) == pytest.approx(extra, rel=1e-13)
+
+
+def test_stretch_lengthens_a_leg_of_arcs_only():
+    # Three arcs, no straight piece and less than a loop to add: neither a loop nor an S-bump
+    # fits; re-flying a span as a Dubins word of a larger radius does, exactly.
+    instance = inst()
+    clr = Clearance(instance, 1e-3)
+    arcs = [(1, R, R * 2.0), (-1, R, R * 2.5), (1, R, R * 1.5)]
+    extra = 5.0
+    assert extra < TWO_PI_R
+    assert extend(arcs, START, extra, R, clr, Field(instance.cost), stretches=False) is None
+    out = extend(arcs, START, extra, R, clr, Field(instance.cost))
+    assert out is not None
+    segs = check(out, START, R * 6.0 + extra, instance)
+    e0 = end_pose(START, rechain(START, arcs))
+    e1 = end_pose(START, segs)
+    assert math.hypot(e0.x - e1.x, e0.y - e1.y) <= 1e-9
+    assert abs(math.remainder(e0.theta - e1.theta, 2 * math.pi)) <= 1e-9
+    assert any(s.k and s.radius > R * (1 + 1e-6) for s in segs)  # the stretched span

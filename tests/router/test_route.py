@@ -212,3 +212,27 @@ def test_early_by_less_than_a_loop_asks_for_loop_time():
     ok = route_vehicle(inst, est, 0, [0], [res.min_duration])
     assert isinstance(ok, VehicleRoute)
     assert violations(plan_for(inst, {0: ([0], [res.min_duration], ok)})) == []
+
+
+def test_lookahead_reports_later_failing_legs(planted_worlds):
+    inst, plan, est = planted_worlds[0]
+    V = len(inst.vehicles)
+    seen_later = 0
+    for v in range(V):
+        route, times = planted_schedule(plan, inst, v)
+        tight = [0.85 * t for t in times]
+        first_only = route_vehicle(inst, est, v, route, tight, params=RouterParams(lookahead=0))
+        res = route_vehicle(inst, est, v, route, tight, params=RouterParams(lookahead=4))
+        assert isinstance(res, RouteFailure) and isinstance(first_only, RouteFailure)
+        assert first_only.later == ()
+        assert (res.leg, res.waypoint) == (first_only.leg, first_only.waypoint)
+        assert len(res.later) <= 4
+        legs = [f.leg for f in res.later]
+        assert legs == sorted(legs) and all(k > res.leg for k in legs)
+        for f in res.later:
+            # Each later leg, flown (later) from where the look-ahead got to, needs more than the
+            # scheduled duration, and names its from-node as the route does.
+            assert f.min_duration > tight[f.leg] - tight[f.leg - 1]
+            assert f.node == V + route[f.leg - 1] and f.waypoint == route[f.leg]
+        seen_later += len(res.later)
+    assert seen_later > 0
