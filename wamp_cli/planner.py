@@ -159,6 +159,8 @@ class Planner:
         self.free_rate = self.instance.cost.base if params.free_rate == "base" else 0.0
         self.dropped: dict[int, str] = {}  # waypoint -> why the router gave it up
         self.router_params = RouterParams()
+        # The last routing round that reached every vehicle: (assignment, timetable, routes, failures).
+        self._last: tuple[Assignment, Timetable, list[VehicleRoute | None], list[RouteFailure]] | None = None
         self._allowance_key: tuple | None = None
         self._allowance: tuple[tuple[float, ...], ...] = ()
         # Time kept back at the end for routing prefixes and writing the plan.
@@ -294,6 +296,8 @@ class Planner:
             if tt.status is not LPStatus.OPTIMAL:
                 # Paper: the updated LP is infeasible, so the ordering is invalid: restart the sequencer.
                 if self._out_of_time():
+                    if self._last is not None:
+                        return self._assemble(est, *self._anytime(est, *self._last))
                     break
                 self.stats.restarts += 1
                 asg = self._sequence(est, bounds, asg)
@@ -303,8 +307,8 @@ class Planner:
                 return self._assemble(est, asg, routed)
             if self._out_of_time():
                 # Anytime answer: keep each failed vehicle's routed prefix, on the same timetable.
-                asg, routed = self._prefixes(est, asg, tt, routed, failures)
-                return self._assemble(est, asg, routed)
+                return self._assemble(est, *self._anytime(est, asg, tt, routed, failures))
+            self._last = (asg, tt, routed, failures)
             # Paper, "When Routing Fails": the true minimum durations become new bounds.
             self.stats.replans += 1
             for f in (g for first in failures for g in (first, *first.later)):
@@ -312,6 +316,16 @@ class Planner:
                 bounds = bounds.with_bound(f.vehicle, f.node, f.waypoint, f.min_duration)
         routed, asg = self._route_dropping(est, asg, bounds)
         return self._assemble(est, asg, routed)
+
+    def _anytime(
+        self, est: Estimates, asg: Assignment, tt: Timetable, routed: list[VehicleRoute | None], failures: list[RouteFailure]
+    ) -> tuple[Assignment, list[VehicleRoute]]:
+        """The answer at the deadline: routed prefixes of this round, or of the last round that
+        reached every vehicle when this one was cut short before some (its legs are cached)."""
+        cut_short = any(r is None for r in routed) and len(failures) < sum(r is None for r in routed)
+        if cut_short and self._last is not None:
+            asg, tt, routed, failures = self._last
+        return self._prefixes(est, asg, tt, routed, failures)
 
     def _prefixes(
         self, est: Estimates, asg: Assignment, tt: Timetable, routed: list[VehicleRoute | None], failures: list[RouteFailure]
@@ -351,7 +365,7 @@ class Planner:
                 if not failures and None not in routed:
                     return routed, asg
                 if self._out_of_time():
-                    asg, routed = self._prefixes(est, asg, tt, routed, failures)
+                    asg, routed = self._anytime(est, asg, tt, routed, failures)
                     return routed, asg
                 for f in failures:
                     self.dropped[f.waypoint] = f.reason or "the router could not fly this leg in time"

@@ -17,11 +17,14 @@ def test_c101():
     inst = vrptw(DATA / "C101.txt", 10)
     assert len(inst.vehicles) == 10 and len(inst.waypoints) == 100
     for v in inst.vehicles:
-        assert v.start == (40.0, 50.0) and v.heading == 0.0 and v.speed == 1.0
+        # C101 has customers at x = 0: everything moves 5 % of the extent (95 -> 4.75) inside.
+        assert v.start == (44.75, 50.0) and v.heading == 0.0 and v.speed == 1.0
         assert 0 < v.turn_radius <= 1e-3 * max(inst.size) + 1e-12
     w = {x.id: x for x in inst.waypoints}
     # first rows of C101: 1 45 68 ... 912 967, 5 42 65 ... 15 67
-    assert w["c1"].center == (45.0, 68.0) and w["c1"].window == (912.0, 967.0)
+    assert w["c1"].center == (49.75, 68.0) and w["c1"].window == (912.0, 967.0)
+    assert "shifted by [4.75, 0]" in inst.name
+    assert min(x.center[0] for x in inst.waypoints) >= 4.75 and min(x.center[1] for x in inst.waypoints) >= 4.75
     assert w["c5"].window == (15.0, 67.0)
     assert all(x.radius == 0.0 for x in inst.waypoints)
     assert inst.relative == () and inst.keepouts == () and inst.cost.gaussians == ()

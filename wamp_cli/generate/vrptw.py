@@ -6,9 +6,10 @@ customer is a waypoint of radius 0 (id `c<number>`) whose window is [READY TIME,
 WAMP the window bounds the *arrival*, which matches Solomon's due dates for the start of service.
 Capacities, demands and service times are dropped (the reduction assumes infinite capacity), and
 routes end at their last customer (no return to the depot). The map is
-[0, max x + margin] x [0, max y + margin] with a margin of 5 % of the larger extent; Solomon
-coordinates are non-negative, so no shift is needed (a file with negative coordinates is shifted,
-and the shift is recorded in `name`).
+[0, max x + margin] x [0, max y + margin] with a margin of 5 % of the larger extent; a file with
+a coordinate closer than the margin to 0 (Solomon's C and RC files have customers at x = 0 or
+y = 0) is shifted so that every customer lies at least a margin inside, and the shift is
+recorded in `name` (distances, and so every tour length, are unchanged).
 """
 
 from __future__ import annotations
@@ -85,8 +86,10 @@ def vrptw(path: str | Path, vehicles: int, *, turn_radius: float | None = None) 
     ys = [r[2] for r in rows]
     extent = max(max(xs) - min(min(xs), 0.0), max(ys) - min(min(ys), 0.0), 1.0)
     margin = 0.05 * extent
-    dx = -min(xs) + margin if min(xs) < 0 else 0.0
-    dy = -min(ys) + margin if min(ys) < 0 else 0.0
+    # Every customer at least a margin inside the map: one on the edge (Solomon's C1/C2 files
+    # have customers at x = 0, RC1/RC2 at y = 0) can only be passed tangentially.
+    dx = margin - min(xs) if min(xs) < margin else 0.0
+    dy = margin - min(ys) if min(ys) < margin else 0.0
     size = (math.ceil(max(xs) + dx + margin), math.ceil(max(ys) + dy + margin))
     size = (float(size[0]), float(size[1]))
     r = turn_radius if turn_radius is not None else 1e-3 * max(size)

@@ -150,11 +150,22 @@ def target_points(goal: LegGoal, ax: float, ay: float, n: int,
     return np.array(pts, dtype=float)
 
 
+CHORD_SAMPLES_MAX = 64
+
+
 def _approx_cost(fld: RateField, length: np.ndarray, x0, y0, x1, y1) -> np.ndarray:
-    """Length x mean rate at the two ends and the chord midpoint."""
+    """Length x mean rate at points along the chord, about one per grid cell (3 to 64).
+
+    Three points (ends and midpoint) were once enough on smooth fields, but on a maze they can
+    all fall between the walls, scoring a straight line through every wall as cheap.
+    """
     x0, y0, x1, y1 = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (x0, y0, x1, y1)))
-    xs = np.stack([x0, x1, 0.5 * (x0 + x1)])
-    ys = np.stack([y0, y1, 0.5 * (y0 + y1)])
+    cell = getattr(fld, "cell", None)
+    chord = float(np.max(np.hypot(x1 - x0, y1 - y0), initial=0.0))
+    m = 3 if not cell else int(min(CHORD_SAMPLES_MAX, max(3, math.ceil(chord / cell) + 1)))
+    t = np.linspace(0.0, 1.0, m).reshape((m,) + (1,) * x0.ndim)
+    xs = x0[None] + (x1 - x0)[None] * t
+    ys = y0[None] + (y1 - y0)[None] * t
     return length * fld.rate(xs, ys).mean(axis=0)
 
 

@@ -24,7 +24,7 @@ from ._geom import Clearance, GridRate, Piece, end_pose, rechain
 from .cache import CachedLeg, LegCache
 from .connect import LEN_RTOL, CandidateSet, Egress, LegGoal
 from .extension import TWO_PI, extend
-from .grid_astar import GridSearch
+from .grid_astar import AStarStatus, GridSearch
 from .params import RouterParams
 from .smoothing import SmoothContext, Smoothed, smooth
 
@@ -65,6 +65,7 @@ _MEMO: dict[tuple[str, int], tuple[weakref.ref, object]] = {}
 
 
 STRETCH_CANDIDATES = 2
+LIMIT_RETRY = 16  # label cap multiple for the one retry of an A* that hit its cap
 
 
 def _memo(kind: str, obj: object, make):
@@ -91,6 +92,7 @@ class _Rows:
         self.goals: dict[int, frozenset[int]] = {}
         self.egress: dict[tuple, Egress | None] = {}  # (j, next, radius) -> egress points
         self.fastest: dict[tuple[int, int], object] = {}  # (start cell, j) -> GridPath
+        self.cheapest: dict[tuple[int, int], object] = {}  # (start cell, j) -> GridPath
 
     def d(self, j: int) -> np.ndarray:
         return self.est.dist_to[j]
@@ -255,6 +257,12 @@ class _VehicleRouter:
         for _round in range(1 + p.tighten):
             gp = self.search.astar(start_cell, goals, cost_j, dist_j, budget, self.cap,
                                    delta=p.label_gap * grid.cell)
+            if gp.status is AStarStatus.LIMIT and _round == 0:
+                # A budget close to the cheapest path's length makes the label search wide;
+                # falling back to the fastest path can cost many times more (a straight line
+                # through a maze's walls), so search once more with a larger cap.
+                gp = self.search.astar(start_cell, goals, cost_j, dist_j, budget,
+                                       LIMIT_RETRY * self.cap, delta=p.label_gap * grid.cell)
             if not gp.found or gp.cells in seen:
                 break
             seen.add(gp.cells)
@@ -269,7 +277,18 @@ class _VehicleRouter:
             budget = min(budget, gp.length) - over - 0.5 * grid.cell
             if not budget > dist_j[start_cell]:
                 break
-        # 2. The fastest grid path (following dist_to downhill) and direct Dubins curves; these
+        # 2. The cheapest grid path (cost_to downhill): what A* looks for, when its label cap
+        #    stopped it first (a budget at the path's exact length makes it search widely).
+        cp = self.rows.cheapest.get((start_cell, j))
+        if cp is None:
+            cp = self.search.descend(start_cell, goals, cost_j, by_cost=True)
+            self.rows.cheapest[(start_cell, j)] = cp
+        if cp.found and cp.cells not in seen:
+            seen.add(cp.cells)
+            got = self.try_pool(pool_for(cp.cells), start, need, clr)
+            if got is not None:
+                return _LegOk(got)
+        # 3. The fastest grid path (following dist_to downhill) and direct Dubins curves; these
         #    do not depend on the schedule, which keeps the reported minimum honest.
         fp = self.rows.fastest.get((start_cell, j))
         if fp is None:
