@@ -162,10 +162,12 @@ def make_config(args: argparse.Namespace) -> Config:
 
 def rel(path: Path | str) -> str:
     p = Path(path).resolve()
-    try:
-        return p.relative_to(ROOT).as_posix()
-    except ValueError:
-        return str(path)
+    for base in (ROOT, Path.cwd().resolve()):
+        try:
+            return p.relative_to(base).as_posix()
+        except ValueError:
+            pass
+    return str(path)
 
 
 def log(msg: str) -> None:
@@ -657,7 +659,10 @@ def sec_vrptw(cfg: Config) -> Section:
         inst = load_instance(raw / f"{name}-m{m}.yaml")
         edge[name] = [w.id for w in inst.waypoints
                       if min(w.center[0], w.center[1]) <= 0.0 or w.center[0] >= inst.size[0] or w.center[1] >= inst.size[1]]
-        (folder / f"{name}-m{m}.yaml").write_text(instance_yaml(shifted_vrptw(inst)), encoding="utf-8")
+        if edge[name]:  # a generator that leaves customers on the map's edge: move them inside
+            (folder / f"{name}-m{m}.yaml").write_text(instance_yaml(shifted_vrptw(inst)), encoding="utf-8")
+        else:  # as written by `wamp generate vrptw`
+            shutil.copyfile(raw / f"{name}-m{m}.yaml", folder / f"{name}-m{m}.yaml")
         files.append(folder / f"{name}-m{m}.yaml")
     solved = bench(cfg, folder, ("greedy",), 0, plans)
     sec.solved = [("vrptw", s) for s in solved]
@@ -723,7 +728,16 @@ def sec_vrptw(cfg: Config) -> Section:
         peer_note = "\n**The peers were not run (`--no-peers`).**\n"
     elif missing:
         peer_note = f"\n**Not installed, so not run: {', '.join(missing)}** (`pip install -e '.[bench]'`).\n"
-    edge_note = "; ".join(f"{n}: {', '.join(ids)}" for n, ids in edge.items() if ids) or "none"
+    edge_note = "; ".join(f"{n}: {', '.join(ids)}" for n, ids in edge.items() if ids)
+    if edge_note:
+        shift_text = f"""Then, in the files where the generator left customers on the map's edge ({edge_note}),
+every point is moved by the generator's margin (5% of the larger extent, rounded up) in x and y
+and the map grown by it on each side (`shifted_vrptw` in `scripts/paper.py`): a radius-0
+waypoint on the edge can only be passed tangentially, and the router finds no flyable leg to
+it. The shift changes no distance, window or objective."""
+    else:
+        shift_text = """The files are used as written (no customer lies on the map's edge; the
+generator keeps every customer a margin inside)."""
     rsum = []
     for k in ("ortools", "pyvrp"):
         peer = "OR-Tools" if k == "ortools" else "PyVRP"
@@ -736,12 +750,8 @@ def sec_vrptw(cfg: Config) -> Section:
     sec.body = f"""
 Instances: {", ".join(cfg.vrptw_names)} from `instances/solomon/`, each converted with the
 fleet size M of its best-known solution (`instances/solomon/best_known.csv`):
-{"; ".join(f"`{c}`" for c in gen_cmds)}. Then every point is moved by the generator's margin
-(5% of the larger extent, rounded up) in x and y and the map grown by it on each side
-(`shifted_vrptw` in `scripts/paper.py`): the generator adds its margin only on the high side,
-so customers at x = 0 or y = 0 sit on the map's edge, where the router finds no flyable leg
-(on the unshifted files `wamp solve` leaves them unassigned; customers on the edge here:
-{edge_note}). The shift changes no distance, window or objective.
+{"; ".join(f"`{c}`" for c in gen_cmds)}.
+{shift_text}
 
 The problem (identical for all three, read from the WAMP instance by `scripts/peers.py`):
 M vehicles leave the depot at time 0, speed 1; open routes (no return); no capacities, no
@@ -927,14 +937,10 @@ def maze_note(ratios: list[float]) -> str:
     if not bad:
         return ""
     return f"""
-**{len(bad)} of {len(ratios)} legs cost more than 1.5 x the cheapest grid path.** The pictures
-show why: on those legs the router flies a direct curve straight through the walls and then
-loiters next to the waypoint to use up the scheduled time, instead of threading the gaps. This
-is a router defect, not a property of the method: the router scores its direct candidates
-(`wamp_cli/router/connect.py`, `_approx_cost`) from the cost rate at the two ends and the
-midpoint of the chord only, and on these mazes all three points fall between walls, so the
-straight line looks as cheap as open ground. No routing failure is raised, so no feedback
-happens either. (The paper's router visibly found its way through its mazes.)
+**{len(bad)} of {len(ratios)} legs cost more than 1.5 x the cheapest grid path**: look at the
+pictures for those legs; a path straight through a wall followed by a loiter loop means the
+router preferred a direct curve to the grid path. (Before commit 5d38d58 every maze leg did
+that: the router scored direct candidates from the cost rate at three points of the chord.)
 """
 
 
@@ -1183,7 +1189,11 @@ def astar_figure(cfg: Config, fail: dict[int, tuple[float, float]]) -> None:
 # ============================================================================ the document
 
 
-def machine() -> dict[str, str]:
+def machine(commit_override: str | None = None) -> dict[str, str]:
+    """CPU, cores, Python, and the code under test: its commit and any uncommitted changes.
+    Taken at the start of the run (others may commit while it runs)."""
+    import wamp_cli
+
     cpu = platform.processor() or ""
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -1192,15 +1202,23 @@ def machine() -> dict[str, str]:
                 break
     except OSError:
         pass
+    commit, dirty = "?", ""
     try:
-        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT, capture_output=True,
-                               text=True).stdout.strip()
+        got = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True)
+        if got.returncode == 0:
+            commit = got.stdout.strip()
+            dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
+                                   capture_output=True, text=True).stdout
     except OSError:
-        commit, dirty = "?", ""
+        pass
+    if commit_override:
+        commit = (f"{commit_override} (run from a clean export of it, `git archive {commit_override}`, so that "
+                  "edits made by others during the run could not change the code under test)")
+        dirty = ""
+    changed = [line[3:] for line in dirty.splitlines() if len(line) > 3]
     return {"cpu": cpu, "cores": str(os.cpu_count()), "python": platform.python_version(),
-            "commit": commit + (" with uncommitted changes to " + ", ".join(
-                f"`{line[3:]}`" for line in dirty.splitlines()) if dirty else "")}
+            "commit": commit + (" with uncommitted changes to " + ", ".join(f"`{c}`" for c in changed) if changed else ""),
+            "package": str(Path(wamp_cli.__file__).resolve().parent)}
 
 
 def load() -> float:
@@ -1255,10 +1273,10 @@ def summary(cfg: Config, done: dict[str, Section]) -> str:
     return "\n".join(lines)
 
 
-def write_document(cfg: Config, done: list[Section], started: str, seconds: float, loads: tuple[float, float]) -> None:
+def write_document(cfg: Config, done: list[Section], started: str, seconds: float, loads: tuple[float, float],
+                   info: dict[str, str]) -> None:
     from wamp_cli.files import write_text_atomic
 
-    info = machine()
     by_key = {s.key: s for s in done}
     loaded = max(loads) > 0.5
     quick = ("\n> **Quick mode (`--quick`)**: tiny subsets and a 0.5 s time limit, for development and tests. "
@@ -1319,6 +1337,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default=str(ROOT / "docs" / "results.md"))
     ap.add_argument("--fig-dir", default=str(ROOT / "docs" / "results"))
     ap.add_argument("--work", default=str(ROOT / "out" / "paper"))
+    ap.add_argument("--commit", default=None,
+                    help="name the commit under test (for a run from an exported tree without git)")
     args = ap.parse_args(argv)
     if args.jobs < 1:
         ap.error("--jobs must be at least 1")
@@ -1327,6 +1347,7 @@ def main(argv: list[str] | None = None) -> int:
     cfg.work.mkdir(parents=True, exist_ok=True)
     started = datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC")
     load0 = load()
+    info = machine(args.commit)
     t_all = time.perf_counter()
     fns: dict[str, Callable[[], Section]] = {
         "scaling": lambda: sec_scaling(cfg),
@@ -1346,7 +1367,7 @@ def main(argv: list[str] | None = None) -> int:
         log(f"== {key}: {sec.seconds:.1f} s")
         done.append(sec)
     seconds = time.perf_counter() - t_all
-    write_document(cfg, done, started, seconds, (load0, load()))
+    write_document(cfg, done, started, seconds, (load0, load()), info)
     log(f"wrote {rel(cfg.out)} and {rel(cfg.fig_dir)}/ in {seconds / 60:.1f} min")
     return 0
 
