@@ -50,6 +50,9 @@ def _angle_diff_deg(a: float, b: float) -> float:
 
 
 def _close(reported: float, true: float) -> bool:
+    """Reported agrees with recomputed; never for a recomputed number that is not finite."""
+    if not math.isfinite(true):
+        return False
     if true == 0.0:
         return abs(reported) <= COST_ATOL
     return abs(reported - true) <= COST_RTOL * abs(true) + COST_ATOL
@@ -63,7 +66,16 @@ class _VehicleResult:
 
 
 def validate_plan(plan: Plan) -> list[Violation]:
-    """Every violation of the plan contract; empty when the plan is valid."""
+    """Every violation of the plan contract; empty when the plan is valid.
+
+    Every comparison fails closed: a recomputed number that is not finite (a path flown to
+    astronomical lengths, say) is a violation, never a pass.
+    """
+    with np.errstate(all="ignore"):
+        return _validate(plan)
+
+
+def _validate(plan: Plan) -> list[Violation]:
     inst = plan.instance
     out: list[Violation] = []
     field = Field(inst.cost)
@@ -125,7 +137,7 @@ def validate_plan(plan: Plan) -> list[Violation]:
     for i, rel in enumerate(inst.relative):
         if rel.from_ in times and rel.to in times:
             d = times[rel.to] - times[rel.from_]
-            if d < rel.lo - ttol or d > rel.hi + ttol:
+            if not (rel.lo - ttol <= d <= rel.hi + ttol):
                 out.append(Violation(
                     "relative", f"instance.relative[{i}]",
                     f"t({rel.to}) - t({rel.from_}) = {d:.9g} is outside [{rel.lo:g}, {rel.hi:g}]",
@@ -137,7 +149,7 @@ def validate_plan(plan: Plan) -> list[Violation]:
     true_objective = true_cost + inst.objective.makespan_weight * true_makespan
     if not _close(plan.cost, true_cost):
         out.append(Violation("cost", "cost", f"reported {plan.cost:.9g}, recomputed {true_cost:.9g}"))
-    if abs(plan.makespan - true_makespan) > ttol:
+    if not abs(plan.makespan - true_makespan) <= ttol:
         out.append(Violation("makespan", "makespan", f"reported {plan.makespan:.9g}, recomputed {true_makespan:.9g}"))
     if not _close(plan.objective, true_objective):
         out.append(Violation("objective", "objective", f"reported {plan.objective:.9g}, recomputed {true_objective:.9g}"))
@@ -169,9 +181,9 @@ def _check_vehicle(inst: Instance, field: Field, vi: int, vp: Any, vehicle: Any,
         gap = math.hypot(s.start[0] - prev[0], s.start[1] - prev[1])
         turn = _angle_diff_deg(s.start[2], prev[2])
         what = "the vehicle's start pose" if k == 0 else "the end of the previous segment"
-        if gap > ptol:
+        if not gap <= ptol:
             out.append(Violation("gap", where, f"starts {gap:.6g} away from {what}"))
-        if turn > HEADING_TOL:
+        if not turn <= HEADING_TOL:
             out.append(Violation("heading-jump", where, f"heading differs by {turn:.6g} deg from {what}"))
         if s.type == "arc" and s.radius < vehicle.turn_radius * (1.0 - 1e-9):
             out.append(Violation("turn-radius", where, f"arc radius {s.radius:g} is below the turn radius {vehicle.turn_radius:g}"))
@@ -182,6 +194,15 @@ def _check_vehicle(inst: Instance, field: Field, vi: int, vp: Any, vehicle: Any,
             out.append(Violation("map", where, f"{s.type} leaves the map [0, {inst.size[0]:g}] x [0, {inst.size[1]:g}]"))
         end = seg.end()
         prev = (end.x, end.y, math.degrees(end.theta))
+        if not all(math.isfinite(c) for c in prev):
+            out.append(Violation("numeric", where, f"{s.type} ends at a pose that is not finite {list(prev)}"))
+
+    if vp.visits and not segs:
+        # A vehicle that achieves something without moving is still at its start pose.
+        start_seg = Seg(vehicle.start[0], vehicle.start[1], math.radians(vehicle.heading), 0.0)
+        for t, tri in enumerate(inst.keepouts):
+            if segment_hits_triangle(start_seg, tri, ptol):
+                out.append(Violation("keepout", f"{base}.path", f"the start pose lies inside keepouts[{t}]"))
 
     # An empty path still has a pose: the start, at arc length 0.
     start = Seg(vehicle.start[0], vehicle.start[1], math.radians(vehicle.heading), 0.0)
@@ -207,26 +228,26 @@ def _check_vehicle(inst: Instance, field: Field, vi: int, vp: Any, vehicle: Any,
         if t < -ttol:
             out.append(Violation("time", where, f"time {t:.9g} is before the start at 0"))
             continue
-        if s > length + ptol:
+        if not s <= length + ptol:
             out.append(Violation("path-short", where, f"the path ({length:.9g} long) ends before arc length {s:.9g} of this visit"))
             continue
         x, y, th = geom.at(np.array([s]))
         x, y, h = float(x[0]), float(y[0]), math.degrees(float(th[0]))
         dist = math.hypot(x - w.center[0], y - w.center[1])
-        if dist > w.radius + ptol:
+        if not dist <= w.radius + ptol:
             out.append(Violation("circle", where, f"pose ({x:.6g}, {y:.6g}) is {dist:.6g} from {w.id}'s centre, radius {w.radius:g}"))
         if not heading_in_range_deg(h, w.heading[0], w.heading[1], HEADING_TOL):
             out.append(Violation("heading", where, f"heading {norm_deg(h):.6g} is outside {w.id}'s range [{w.heading[0]:g}, {w.heading[1]:g}]"))
         px, py, ph = visit.pose
-        if math.hypot(px - x, py - y) > ptol or _angle_diff_deg(ph, h) > HEADING_TOL:
+        if not (math.hypot(px - x, py - y) <= ptol and _angle_diff_deg(ph, h) <= HEADING_TOL):
             out.append(Violation("pose", where, f"reported pose {list(visit.pose)} differs from the flown pose [{x:.9g}, {y:.9g}, {norm_deg(h):.9g}]"))
 
     makespan = max((v.time for v in vp.visits), default=0.0)
     makespan = max(makespan, 0.0)
-    if length < vehicle.speed * makespan - ptol:
+    if not length >= vehicle.speed * makespan - ptol:
         out.append(Violation("path-short", f"{base}.path", f"path length {length:.9g} is below speed x makespan {vehicle.speed * makespan:.9g}"))
     cost = path_integral(field, segs, vehicle.speed * makespan) / vehicle.speed if segs else 0.0
-    if abs(vp.makespan - makespan) > ttol:
+    if not abs(vp.makespan - makespan) <= ttol:
         out.append(Violation("makespan", f"{base}.makespan", f"reported {vp.makespan:.9g}, last visit at {makespan:.9g}"))
     if not _close(vp.cost, cost):
         out.append(Violation("cost", f"{base}.cost", f"reported {vp.cost:.9g}, recomputed {cost:.9g}"))

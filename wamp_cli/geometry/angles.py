@@ -10,7 +10,9 @@ TWO_PI = 2.0 * math.pi
 
 
 def norm_deg(a: float) -> float:
-    """A heading in degrees, normalised to [0, 360)."""
+    """A heading in degrees, normalised to [0, 360); NaN for a heading that is not finite."""
+    if not math.isfinite(a):
+        return math.nan
     r = math.fmod(a, 360.0)
     if r < 0:
         r += 360.0
