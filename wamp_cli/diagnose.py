@@ -1,9 +1,16 @@
 """Reasons, in words a person can act on, for waypoints a plan leaves unassigned.
 
-Checked in order, the first that applies wins: every vehicle forbidden; no allowed vehicle can
-reach the waypoint at all (keep-outs); the window closes before the earliest allowed vehicle can
-arrive; its relative constraints contradict each other or the windows; the router gave it up;
-otherwise it did not fit into any schedule beside the others.
+Checked in order, the first that applies wins: every vehicle forbidden; every allowed vehicle
+starts inside a keep-out (it cannot fly at all); the waypoint's circle lies inside a keep-out;
+no allowed vehicle can reach the waypoint (keep-outs enclose it or its approach); the window
+closes before the earliest allowed vehicle can arrive (the pre-computed fastest leg, never less
+than the straight line); its relative constraints contradict each other or the windows; the router gave it
+up; otherwise it did not fit into any schedule beside the others.
+
+Each reason starts with the waypoint's own id. Relative constraints bind achieved waypoints
+only, so contradictions are looked for among the waypoints that could each be achieved on
+their own: a cycle of constraints t(b) - t(a) <= w (windows tie each waypoint to time zero)
+whose weights sum below zero, with the validator's time tolerance granted on every edge.
 """
 
 from __future__ import annotations
@@ -12,101 +19,156 @@ import math
 from collections.abc import Mapping, Sequence
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import NegativeCycleError, bellman_ford
 
+from .geometry.keepout import point_in_triangle
 from .model import Instance
 from .precompute import Estimates
+
+_MAX_IDS = 5  # waypoint ids named in one relative-constraint reason
 
 
 def _fmt_time(t: float, unit: str | None) -> str:
     return f"{t:.3g} {unit}" if unit else f"{t:.3g}"
 
 
+def _starts_in_keepouts(instance: Instance) -> dict[int, int]:
+    """Vehicles (by index) whose start lies strictly inside a keep-out, with that keep-out."""
+    tol = instance.pos_tol
+    out: dict[int, int] = {}
+    for v, veh in enumerate(instance.vehicles):
+        for t, tri in enumerate(instance.keepouts):
+            if point_in_triangle(veh.start[0], veh.start[1], tri, tol):
+                out[v] = t
+                break
+    return out
+
+
+def _straight_line_time(instance: Instance, v: int, j: int) -> float:
+    """A lower bound on vehicle v's arrival at waypoint j's circle: the straight line."""
+    veh, w = instance.vehicles[v], instance.waypoints[j]
+    gap = math.hypot(w.center[0] - veh.start[0], w.center[1] - veh.start[1]) - w.radius
+    return max(gap, 0.0) / veh.speed
+
+
+def _alone(instance: Instance, est: Estimates, j: int, trapped: Mapping[int, int], unit: str | None) -> str | None:
+    """Why waypoint j cannot be achieved even on its own, or None when it might be."""
+    w = instance.waypoints[j]
+    vids = [v.id for v in instance.vehicles]
+    allowed = [v for v, vid in enumerate(vids) if vid not in w.forbidden_vehicles]
+    if not allowed:
+        return f"{w.id}: every vehicle is forbidden ({', '.join(vids)})"
+    free = [v for v in allowed if v not in trapped]
+    if not free:
+        inside = ", ".join(f"{vids[v]} in keepouts[{trapped[v]}]" for v in allowed)
+        return f"{w.id}: every allowed vehicle starts inside a keep-out ({inside}), so none can fly"
+    for t, tri in enumerate(instance.keepouts):
+        if point_in_triangle(w.center[0], w.center[1], tri, w.radius + instance.pos_tol):
+            return f"{w.id}: its circle lies inside a keep-out (keepouts[{t}]), where no vehicle may fly"
+    # The estimate, but never below the straight line (it may reach a grid cell short of the circle).
+    earliest = min(max(est.leg(v, v, j).t_min, _straight_line_time(instance, v, j)) for v in free)
+    if not math.isfinite(earliest):
+        return f"{w.id}: no allowed vehicle can reach it (keep-outs enclose it or its approach)"
+    if earliest > w.t_end + instance.time_tol:
+        return (
+            f"{w.id}: window closes at {_fmt_time(w.t_end, unit)}; "
+            f"the earliest allowed vehicle arrives at {_fmt_time(earliest, unit)}"
+        )
+    return None
+
+
 def explain_unassigned(
     instance: Instance, est: Estimates, unassigned: Sequence[int], dropped: Mapping[int, str]
 ) -> dict[int, str]:
     unit = instance.units.time if instance.units else None
-    vids = [v.id for v in instance.vehicles]
-    conflicts = _relative_conflicts(instance)
+    trapped = _starts_in_keepouts(instance)
+    alone = {j: _alone(instance, est, j, trapped, unit) for j in range(len(instance.waypoints))}
+    conflicts = relative_conflicts(instance, {j for j, why in alone.items() if why is None})
     out: dict[int, str] = {}
     for j in unassigned:
         w = instance.waypoints[j]
-        allowed = [v for v, vid in enumerate(vids) if vid not in w.forbidden_vehicles]
-        if not allowed:
-            out[j] = f"{w.id}: every vehicle is forbidden ({', '.join(vids)})"
-            continue
-        earliest = min(est.leg(v, v, j).t_min for v in allowed)
-        if not math.isfinite(earliest):
-            out[j] = f"{w.id}: no allowed vehicle can reach it (keep-outs enclose it or its approach)"
-            continue
-        if earliest > w.t_end + instance.time_tol:
-            out[j] = (
-                f"{w.id}: window closes at {_fmt_time(w.t_end, unit)}; "
-                f"the earliest allowed vehicle arrives at {_fmt_time(earliest, unit)}"
-            )
-            continue
-        if j in conflicts:
+        if alone[j] is not None:
+            out[j] = alone[j]
+        elif j in conflicts:
             out[j] = conflicts[j]
-            continue
-        if j in dropped:
+        elif j in dropped:
             out[j] = f"{w.id}: {dropped[j]}"
-            continue
-        out[j] = f"{w.id}: could not be fitted into any allowed vehicle's schedule with the other waypoints"
+        else:
+            out[j] = f"{w.id}: could not be fitted into any allowed vehicle's schedule with the other waypoints"
     return out
 
 
-def _relative_conflicts(instance: Instance) -> dict[int, str]:
-    """Waypoints whose relative constraints and windows alone are contradictory (a negative cycle)."""
-    if not instance.relative:
-        return {}
+def relative_conflicts(instance: Instance, possible: set[int]) -> dict[int, str]:
+    """Reasons for the waypoints (of `possible`) on a contradictory cycle of constraints.
+
+    Nodes: time zero and every possible waypoint on a relative constraint between possible
+    waypoints. Edges a -> b of weight w mean t(b) - t(a) <= w + tol: windows (time zero to the
+    waypoint, t <= end; back, t >= max(start, 0)) and relative constraints (t(to) - t(from) <=
+    max; t(from) - t(to) <= -min). A node on a negative closed walk cannot be achieved together
+    with the other waypoints of that walk; the reason names them, this waypoint first.
+    """
     idx = instance.waypoint_index()
-    n = len(instance.waypoints) + 1  # node 0 is time zero
-    rows: list[int] = []
-    cols: list[int] = []
-    vals: list[float] = []
-
-    def edge(a: int, b: int, w: float) -> None:  # t_b - t_a <= w
-        if math.isfinite(w):
-            rows.append(a)
-            cols.append(b)
-            vals.append(w)
-
-    for j, w in enumerate(instance.waypoints):
-        edge(0, j + 1, w.t_end)
-        edge(j + 1, 0, -max(w.t_start, 0.0))
-    for r in instance.relative:
-        a, b = idx[r.from_] + 1, idx[r.to] + 1
-        edge(a, b, r.hi)
-        edge(b, a, -r.lo)
-    graph = coo_matrix((np.array(vals) + 0.0, (rows, cols)), shape=(n, n)).tocsr()
-    # csgraph drops explicit zeros; shift zero weights to a tiny value of the right sign.
-    graph.data[graph.data == 0.0] = 1e-300
-    try:
-        bellman_ford(graph, directed=True, indices=0)
+    rels = [
+        (idx[r.from_], idx[r.to], r)
+        for r in instance.relative
+        if idx[r.from_] in possible and idx[r.to] in possible
+    ]
+    if not rels:
         return {}
-    except NegativeCycleError:
-        pass
-    # Find the waypoints on contradictory relative constraints, pairwise.
+    nodes = sorted({a for a, _, _ in rels} | {b for _, b, _ in rels})
+    pos = {j: i + 1 for i, j in enumerate(nodes)}  # node 0 is time zero
+    n = len(nodes) + 1
+    tol = instance.time_tol
+    dist = np.full((n, n), np.inf)
+    np.fill_diagonal(dist, 0.0)
+
+    def edge(a: int, b: int, w: float) -> None:
+        if w < math.inf:
+            dist[a, b] = min(dist[a, b], w + tol)
+
+    for j in nodes:
+        wp = instance.waypoints[j]
+        edge(0, pos[j], wp.t_end)
+        edge(pos[j], 0, -max(wp.t_start, 0.0))
+    for a, b, r in rels:
+        edge(pos[a], pos[b], r.hi)
+        edge(pos[b], pos[a], -r.lo)
+    # Floyd-Warshall with next hops; values are floored so a negative cycle cannot reach -inf.
+    hop = np.where(np.isfinite(dist), np.arange(n)[None, :], -1)
+    for k in range(n):
+        via = dist[:, k : k + 1] + dist[k : k + 1, :]
+        better = via < dist
+        if better.any():
+            dist = np.maximum(np.where(better, via, dist), -1e300)
+            hop = np.where(better, hop[:, k : k + 1], hop)
     out: dict[int, str] = {}
-    for r in instance.relative:
-        a, b = idx[r.from_], idx[r.to]
-        wa, wb = instance.waypoints[a], instance.waypoints[b]
-        lo = max(r.lo, wb.t_start - wa.t_end)
-        hi = min(r.hi, wb.t_end - max(wa.t_start, 0.0))
-        others = [q for q in instance.relative if q is not r and {q.from_, q.to} == {r.from_, r.to}]
-        for q in others:
-            if q.from_ == r.from_:
-                lo, hi = max(lo, q.lo), min(hi, q.hi)
-            else:
-                lo, hi = max(lo, -q.hi), min(hi, -q.lo)
-        if lo > hi + instance.time_tol:
-            msg = f"{wa.id} and {wb.id}: relative constraints contradict each other or their windows"
-            out.setdefault(a, msg)
-            out.setdefault(b, msg)
-    if not out:
-        # A longer cycle: name every waypoint on a relative constraint as suspect.
-        for r in instance.relative:
-            for k in (idx[r.from_], idx[r.to]):
-                out.setdefault(k, f"{instance.waypoints[k].id}: its relative constraints form a contradictory cycle")
+    order = {p: j for j, p in pos.items()}
+    for p in range(1, n):
+        if not dist[p, p] < 0.0:
+            continue
+        walk, seen, cur = [], set(), p
+        for _ in range(2 * n):  # follow next hops from p back to p (or until they repeat)
+            cur = int(hop[cur, p])
+            if cur < 0 or cur in seen:
+                break
+            seen.add(cur)
+            walk.append(cur)
+            if cur == p:
+                break
+        others = [order[q] for q in walk if q not in (0, p)]
+        ids = [instance.waypoints[order[p]].id] + list(dict.fromkeys(instance.waypoints[q].id for q in others))
+        windows = 0 in seen
+        out[order[p]] = _conflict_reason(ids, windows)
     return out
+
+
+def _conflict_reason(ids: list[str], windows: bool) -> str:
+    what = "relative constraints contradict each other" + (" or their windows" if windows else "")
+    if len(ids) == 1:  # the walk could not be traced; say what is known
+        return f"{ids[0]}: its {what}"
+    shown = ids[:_MAX_IDS]
+    more = len(ids) - len(shown)
+    if more:
+        names = f"{', '.join(shown)} and {more} more"
+    else:
+        names = f"{', '.join(shown[:-1])} and {shown[-1]}"
+    return f"{names}: {what}, so not all of them can be achieved"
