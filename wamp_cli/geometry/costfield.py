@@ -19,7 +19,6 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-from scipy.special import erf, erfc
 
 from ..model import CostField
 from .segments import Seg
@@ -127,6 +126,8 @@ class Field:
         out = self.base * length
         if self.uniform or length.size == 0:
             return out
+        # Imported here: scipy.special costs ~0.1 s, and every command line start loads this module.
+        from scipy.special import erf, erfc
         with np.errstate(all="ignore"):
             c = np.where(length > 0, (x1 - x0) / length, 1.0)
             s = np.where(length > 0, (y1 - y0) / length, 0.0)
