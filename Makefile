@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 WAMP   := $(BIN)/wamp
 OUT    := out
 
-.PHONY: run test lint bench paper clean
+.PHONY: run test lint bench paper fuzz clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -27,7 +27,7 @@ run: $(VENV)/.installed
 	@echo "plan: $(OUT)/example.plan.json  picture: $(OUT)/example.png"
 
 test: $(VENV)/.installed-dev
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n 2
 
 lint: $(VENV)/.installed-dev
 	$(BIN)/ruff check wamp_cli tests scripts
@@ -40,6 +40,11 @@ bench: $(VENV)/.installed
 paper: $(VENV)/.installed
 	$(BIN)/python -c "import ortools, pyvrp" 2>/dev/null || $(BIN)/pip install -q -e '.[bench]'
 	$(BIN)/python scripts/paper.py --jobs 1
+
+# Thousands of random instances through solve, thousands of mutated plans through validate
+# (scripts/fuzz.py; arguments in FUZZ_ARGS, e.g. make fuzz FUZZ_ARGS="--examples 500 --jobs 4").
+fuzz: $(VENV)/.installed-dev
+	$(BIN)/python scripts/fuzz.py $(FUZZ_ARGS)
 
 clean:
 	rm -rf $(VENV) $(OUT) .pytest_cache
