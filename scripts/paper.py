@@ -132,8 +132,8 @@ def make_config(args: argparse.Namespace) -> Config:
     if unknown:
         raise SystemExit(f"--sections: unknown {', '.join(sorted(unknown))}; choose from {', '.join(SECTIONS)}")
     common = dict(
-        quick=args.quick, jobs=args.jobs, out=Path(args.out), fig_dir=Path(args.fig_dir),
-        work=Path(args.work), peers=not args.no_peers, progress=not args.no_progress, sections=sections,
+        quick=args.quick, jobs=args.jobs, out=Path(args.out).resolve(), fig_dir=Path(args.fig_dir).resolve(),
+        work=Path(args.work).resolve(), peers=not args.no_peers, progress=not args.no_progress, sections=sections,
     )
     if args.quick:
         return Config(
