@@ -390,6 +390,9 @@ HUGE_PLANS = {
     "cost_huge": ((["vehicles", 0, "cost"], 1e300), "[cost]"),
     "objective_huge": ((["objective"], -1e300), "[objective]"),
     "makespan_huge": ((["makespan"], 1e300), "[makespan]"),
+    "segment_start_huge": ((["vehicles", 0, "path", 1, "start", 0], 5e9), "[gap]"),
+    "pose_huge": ((["vehicles", 0, "visits", 0, "pose", 1], -1e300), "[pose]"),
+    "pose_heading_huge": ((["vehicles", 0, "visits", 0, "pose", 2], 1e300), "[heading-range]"),
 }
 
 

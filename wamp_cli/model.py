@@ -217,7 +217,8 @@ def _unique(field: str, ids: list[str]) -> None:
 
 # ----------------------------------------------------------------------------- plan
 
-Pose = tuple[Num, Num, Num]
+# Poses in a plan are computed too: a valid path may touch a 1e9 map's edge within tolerance.
+Pose = tuple[Real, Real, Real]
 
 
 class LineSegment(_Frozen):
