@@ -440,8 +440,13 @@ def m_visit_time_huge(rng, d):
 
 
 def m_segment_length_huge(rng, d):
+    """A line flown far off the map. (Not an arc: a huge arc after the last visit is a loiter
+    circle, valid when the whole circle stays on the map and clear of the keep-outs.)"""
     vi = _pick_vehicle(rng, d, "path")
-    rng.choice(d["vehicles"][vi]["path"])["length"] = rng.choice(_HUGE)
+    lines = [s for s in d["vehicles"][vi]["path"] if s["type"] == "line"]
+    if not lines:
+        raise Skip
+    rng.choice(lines)["length"] = rng.choice(_HUGE)
 
 
 def m_reported_number_huge(rng, d):
@@ -605,3 +610,25 @@ def test_visit_without_moving_is_checked_at_the_start_pose() -> None:
         bad["vehicles"][0]["path"] = path
         bad["instance"]["keepouts"] = [[[4.0, 4.0], [7.0, 5.0], [5.0, 7.0]]]
         assert [v.rule for v in validate_plan(plan_from_data(bad))] == ["keepout"], path
+
+
+def test_endless_loiter_after_the_last_visit_is_valid() -> None:
+    """An arc of length 1e300 after the last visit circles on the map forever: valid, costs nothing."""
+    inst = {
+        "size": [20.0, 20.0],
+        "vehicles": [{"id": "v", "start": [10.0, 10.0], "heading": 0.0, "speed": 2.0, "turn_radius": 1.0}],
+        "waypoints": [{"id": "w", "center": [11.0, 11.0], "radius": 0.01}],
+        "cost": {"base": 1.0, "gaussians": [{"center": [10.0, 11.0], "height": 3.0, "sigma": 0.5}]},
+    }
+    t = (math.pi / 2) / 2.0  # a quarter turn at speed 2 reaches (11, 11) heading 90
+    cost = (1.0 * math.pi / 2 + 3.0 * math.exp(-0.5 * 4.0) * math.pi / 2) / 2.0
+    plan = {
+        "format": "wamp-plan/1", "instance": inst, "status": "complete", "objective": cost, "cost": cost,
+        "makespan": t, "unassigned": [],
+        "vehicles": [{"id": "v", "visits": [{"waypoint": "w", "time": t, "pose": [11.0, 11.0, 90.0]}],
+                      "path": [{"type": "arc", "start": [10.0, 10.0, 0.0], "turn": "left", "radius": 1.0,
+                                "length": 1e300}], "cost": cost, "makespan": t}],
+    }
+    assert validate_plan(plan_from_data(plan)) == []
+    plan["instance"]["keepouts"] = [[[8.5, 10.5], [9.5, 10.0], [9.5, 11.0]]]  # on the far side of the circle
+    assert [v.rule for v in validate_plan(plan_from_data(plan))] == ["keepout"]
