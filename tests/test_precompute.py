@@ -375,8 +375,7 @@ def test_line_integrals_match_geometry():
     got = line_integrals(field, p[:, 0], p[:, 1], p[:, 2], p[:, 3])
     for (x0, y0, x1, y1), val in zip(p, got, strict=True):
         seg = line(Pose(x0, y0, math.atan2(y1 - y0, x1 - x0)), math.hypot(x1 - x0, y1 - y0))
-        # Estimates: 4 nodes on two-sigma pieces (precompute._GL_X) are good to a few 1e-6.
-        assert val == pytest.approx(segment_integral(field, seg), rel=2e-5)
+        assert val == pytest.approx(segment_integral(field, seg), rel=1e-8)
 
 
 def test_segments_hit_matches_geometry():

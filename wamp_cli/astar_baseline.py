@@ -81,6 +81,7 @@ from .model import Instance, Plan, Unassigned
 
 QUARTER = math.pi / 4.0
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(4)
+MAX_PIECES = 64
 _SAMPLES = 8  # points spread along a primitive when looking for a visit
 _REACH_SIGMAS = 10.0  # a Gaussian is ignored beyond this many (largest) standard deviations
 # Memory of one stored state (node lists, duplicate table, open list), measured on CPython as
@@ -200,7 +201,10 @@ def _primitives(theta0: float, radius: float, step: float, piece: float) -> list
         row = []
         for turn, length in ((0, step), (1, radius * QUARTER), (-1, radius * QUARTER)):
             dx, dy, _ = _point(theta, turn, radius, length)
-            n = 1 if not math.isfinite(piece) else max(1, math.ceil(length / piece))
+            # Pieces of half the smallest sigma, at most MAX_PIECES: a valid sigma can be as
+            # small as 1e-300, and the search only ranks with these sums (the plan's cost is
+            # integrated exactly when it is assembled).
+            n = 1 if not math.isfinite(piece) else int(min(MAX_PIECES, max(1, math.ceil(length / piece))))
             h = length / n
             nodes = []
             for p in range(n):

@@ -31,7 +31,7 @@ def _fmt_time(t: float, unit: str | None) -> str:
     return f"{t:.3g} {unit}" if unit else f"{t:.3g}"
 
 
-def _starts_in_keepouts(instance: Instance) -> dict[int, int]:
+def starts_in_keepouts(instance: Instance) -> dict[int, int]:
     """Vehicles (by index) whose start lies strictly inside a keep-out, with that keep-out."""
     tol = instance.pos_tol
     out: dict[int, int] = {}
@@ -80,7 +80,7 @@ def explain_unassigned(
     instance: Instance, est: Estimates, unassigned: Sequence[int], dropped: Mapping[int, str]
 ) -> dict[int, str]:
     unit = instance.units.time if instance.units else None
-    trapped = _starts_in_keepouts(instance)
+    trapped = starts_in_keepouts(instance)
     alone = {j: _alone(instance, est, j, trapped, unit) for j in range(len(instance.waypoints))}
     conflicts = relative_conflicts(instance, {j for j, why in alone.items() if why is None})
     out: dict[int, str] = {}

@@ -179,12 +179,6 @@ OCTILE_MAX = math.sqrt(4.0 - 2.0 * SQRT2)
 # Weight of the edges from a waypoint's virtual source to its goal cells: csgraph drops exact
 # zeros, and x + 1e-300 == x for every real distance.
 _TINY = 1e-300
-# Gauss-Legendre rule for the batched straight-line integrals (estimates, not the validator's
-# integral): 4 nodes on pieces no longer than twice the field's smallest standard deviation.
-# Against 6 nodes on one-sigma pieces, on every start/waypoint pair of the application set and
-# of the large instance: relative error at most 2e-6, five times fewer field evaluations.
-_GL_X, _GL_W = np.polynomial.legendre.leggauss(4)
-_PIECE_SIGMAS = 2.0
 _PARALLEL_MIN_WORK = 400_000  # cells x waypoints above which half the searches are forked
 _MAX_POINTS = 2_000_000  # points evaluated at once by the vectorised integrals and cell costs
 
@@ -722,29 +716,14 @@ def _moved_vertices(nrm: np.ndarray, off: np.ndarray) -> np.ndarray:
 
 
 def line_integrals(field_: Field, x0, y0, x1, y1) -> np.ndarray:
-    """Cost integrals along many straight segments at once (composite Gauss-Legendre)."""
-    x0, y0, x1, y1 = (np.asarray(v, dtype=float).ravel() for v in (x0, y0, x1, y1))
-    length = np.hypot(x1 - x0, y1 - y0)
-    if field_.uniform or length.size == 0:
-        return field_.base * length
-    pieces = np.maximum(1, np.ceil(length / (_PIECE_SIGMAS * field_.scale))).astype(np.int64)
-    out = np.zeros(length.size)
-    per = _GL_X.size
-    start = 0
-    while start < length.size:  # chunks of at most _MAX_POINTS points
-        csum = np.cumsum(pieces[start:]) * per
-        stop = start + max(1, int(np.searchsorted(csum, _MAX_POINTS, side="right")))
-        seg = np.repeat(np.arange(start, stop), pieces[start:stop])
-        first = np.repeat(np.cumsum(pieces[start:stop]) - pieces[start:stop], pieces[start:stop])
-        local = np.arange(seg.size) - first
-        frac_h = 1.0 / pieces[seg]
-        t = ((local + 0.5)[:, None] + 0.5 * _GL_X[None, :]) * frac_h[:, None]  # (P, per) in [0,1]
-        x = x0[seg, None] + (x1 - x0)[seg, None] * t
-        y = y0[seg, None] + (y1 - y0)[seg, None] * t
-        vals = field_.rate(x, y) @ _GL_W * 0.5 * (length[seg] * frac_h)
-        out[start:stop] = np.bincount(seg - start, weights=vals, minlength=stop - start)
-        start = stop
-    return out
+    """Cost integrals along many straight segments at once.
+
+    The field's exact closed form (`Field.line_integrals`): bounded work per segment whatever
+    the sigmas. Gauss-Legendre on sigma-long pieces, used before, needed length / sigma pieces,
+    so a valid sigma of 1e-6 ran out of memory; on the large instance the closed form is also
+    six times faster (0.11 s against 0.63 s for every start/waypoint pair) and agrees to 2e-6.
+    """
+    return field_.line_integrals(x0, y0, x1, y1)
 
 
 def _visibility(instance: Instance, px: np.ndarray, py: np.ndarray, eps: float):

@@ -17,6 +17,7 @@ from functools import cached_property
 
 import numpy as np
 
+from ..diagnose import starts_in_keepouts
 from ..model import Instance
 from ..precompute import Estimates
 from ..stages import Bounds
@@ -159,6 +160,10 @@ def build_problem(
     for v in range(V):
         earliest = _earliest_from(tmin[v, : V + W, : V + W], v)
         allowed[v] &= earliest[V:] <= e[V : V + W] + TIME_TOL
+    # A vehicle that starts strictly inside a keep-out cannot fly at all (no point of a path may
+    # lie inside one, its first included); diagnose says so for the waypoints this leaves out.
+    for v in starts_in_keepouts(instance):
+        allowed[v] = False
     possible = allowed.any(axis=0)
 
     windex = instance.waypoint_index()
