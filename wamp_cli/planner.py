@@ -31,6 +31,7 @@ SURROGATES = ("min", "greedy", "lp")
 CELL_RATE = 5e6  # grid cells one Dijkstra run settles per second, conservatively, on one core
 MIN_CELLS = 2_500
 ROUTE_SECONDS_PER_WAYPOINT = 0.02  # what a routing round with its replans takes, roughly
+ASSEMBLE_SECONDS_PER_WAYPOINT = 0.006  # assembling and self-validating a plan, per waypoint
 
 
 @dataclass(frozen=True)
@@ -163,8 +164,11 @@ class Planner:
         self._last: tuple[Assignment, Timetable, list[VehicleRoute | None], list[RouteFailure]] | None = None
         self._allowance_key: tuple | None = None
         self._allowance: tuple[tuple[float, ...], ...] = ()
-        # Time kept back at the end for routing prefixes and writing the plan.
-        self.reserve = min(0.5, 0.1 * params.time_limit)
+        # Time kept back at the end for routing prefixes, assembling the plan (its exact cost
+        # integrals) and validating it: about ASSEMBLE_SECONDS_PER_WAYPOINT each on this
+        # 2-core machine under load, plus half a second, at most a quarter of the limit.
+        T = params.time_limit
+        self.reserve = min(0.25 * T, min(0.5, 0.1 * T) + ASSEMBLE_SECONDS_PER_WAYPOINT * len(instance.waypoints))
 
     # -- stages ---------------------------------------------------------------------------
 

@@ -361,6 +361,17 @@ def _graded(g: _ArcGauss, peak: float, other: float) -> float:
     return float((vals @ GL_WEIGHTS) @ half)
 
 
+NEGLIGIBLE = 1e-15
+
+
+def _q_reach(field: Field, i: int) -> float:
+    """Exponent q beyond which Gaussian i's rate is below NEGLIGIBLE x the base rate."""
+    ratio = float(field.h[i]) / float(field.base) / NEGLIGIBLE
+    if not (ratio > 1.0 and math.isfinite(ratio)):
+        return Q_ZERO if not ratio <= 1.0 else 0.0
+    return min(Q_ZERO, 2.0 * math.log(ratio))
+
+
 def _arc_turn_integral(g: _ArcGauss, sweep: float) -> float:
     """Integral over phi in [0, sweep] (sweep <= 2 pi) of h exp(-q / 2) dphi."""
     crit = sorted(p for p in g.critical_angles() if 0.0 < p < sweep)
@@ -383,8 +394,12 @@ def _arc_gaussian(field: Field, i: int, seg: Seg, length: float) -> float:
     sweep = length / r
     if not math.isfinite(sweep):
         return 0.0
-    # Nothing to add when the arc stays beyond the exact-zero reach of the Gaussian.
-    reach = math.sqrt(Q_ZERO) * g.s1
+    # Nothing to add when the arc stays beyond the reach of the Gaussian: where its rate is
+    # below NEGLIGIBLE x the base rate (every valid field has base > 0), so that what is left
+    # out is at most that fraction of the path's base cost, far below the contract's 1e-3.
+    # (The exact-zero reach, Q_ZERO, is ~38 sigmas: on application maps nearly every arc is
+    # within it of every Gaussian, which made validation three times slower.)
+    reach = math.sqrt(_q_reach(field, i)) * g.s1
     d_circle = abs(math.hypot(g.e1, g.e2) - r)
     if d_circle > reach:
         return 0.0
