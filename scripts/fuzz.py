@@ -65,8 +65,8 @@ def draw_instances(args: argparse.Namespace) -> list[tuple[dict, dict]]:
     """`args.examples` (instance, solver parameters) pairs, the same for the same seed."""
     make = scaled_instance_dicts if args.scaled else instance_dicts
     kw: dict[str, Any] = {"max_vehicles": args.max_vehicles, "max_waypoints": args.max_waypoints}
-    if args.starts_in_keepouts and not args.scaled:
-        kw["starts_in_keepouts"] = True
+    if args.no_starts_in_keepouts and not args.scaled:
+        kw["starts_in_keepouts"] = False
     params = st.fixed_dictionaries({
         "surrogate": st.sampled_from(["min", "greedy", "lp"]),
         "sequencer": st.sampled_from(["tabu", "nn"]),
@@ -267,8 +267,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--max-vehicles", type=int, default=4)
     ap.add_argument("--max-waypoints", type=int, default=15)
     ap.add_argument("--scaled", action="store_true", help="rescale distances, times and costs (1e-3 .. 1e5)")
-    ap.add_argument("--starts-in-keepouts", action="store_true",
-                    help="also draw keep-outs over vehicle starts (a known planner bug; see tests/test_properties.py)")
+    ap.add_argument("--no-starts-in-keepouts", action="store_true",
+                    help="draw no keep-outs over vehicle starts (vehicles that cannot fly at all)")
     ap.add_argument("--vary-params", action="store_true",
                     help="also draw surrogate, sequencer, timetable and seed (default: the test's fixed parameters)")
     args = ap.parse_args(argv)

@@ -4,10 +4,10 @@ Shared by `tests/test_properties.py` (a bounded run in CI) and `scripts/fuzz.py`
 examples). The strategy builds plain dicts in the instance schema, deliberately full of corner
 cases: zero-width and impossible windows, single-heading and wrapping heading ranges, waypoints
 forbidden to every vehicle, exact / one-sided / contradictory / cyclic relative constraints,
-keep-outs next to or over waypoints and right next to vehicle starts, radius-0 waypoints and
-centres on the map edge. Keep-outs over vehicle starts (a vehicle that cannot fly at all) only
-with `starts_in_keepouts=True`. Every dict is checked with `files.instance_from_data`, so only
-valid instances are produced.
+keep-outs next to or over waypoints, right next to vehicle starts and over them (a vehicle that
+cannot fly at all; left out with `starts_in_keepouts=False`), radius-0 waypoints and centres on
+the map edge. Every dict is checked with `files.instance_from_data`, so only valid instances
+are produced.
 """
 
 from __future__ import annotations
@@ -71,7 +71,7 @@ def _covers_a_start(tri: list[list[float]], vehicles: list[dict], margin: float)
 
 
 @st.composite
-def instance_dicts(draw: Any, max_vehicles: int = 4, max_waypoints: int = 15, starts_in_keepouts: bool = False) -> dict:
+def instance_dicts(draw: Any, max_vehicles: int = 4, max_waypoints: int = 15, starts_in_keepouts: bool = True) -> dict:
     xmax = draw(_num(20, 200))
     ymax = draw(_num(20, 200))
     side = min(xmax, ymax)
@@ -163,8 +163,8 @@ def instance_dicts(draw: Any, max_vehicles: int = 4, max_waypoints: int = 15, st
 
     keepouts: list[list[list[float]]] = []
     for _ in range(draw(st.integers(0, 3))):
-        kk = draw(st.sampled_from(["free", "over_waypoint", "next_to_waypoint",
-                                   "over_start" if starts_in_keepouts else "next_to_start"]))
+        kinds = ["free", "over_waypoint", "next_to_waypoint", "next_to_start"]
+        kk = draw(st.sampled_from(kinds + ["over_start"] if starts_in_keepouts else kinds))
         scale = draw(st.floats(0.5, max(1.0, side / 6)))
         if kk == "over_waypoint" and waypoints:
             w = draw(st.sampled_from(waypoints))

@@ -459,13 +459,9 @@ EXTREME_VALID = {
     "makespan_weight_1e9": _single(100, 10, 1, 1, 90, 1, objective={"makespan_weight": 1e9}),
     "gaussian_height_1e9": {**_single(100, 10, 1, 1, 90, 1), "cost": {"base": 1, "gaussians": [{"center": [50, 50], "height": 1e9, "sigma": 1e9}]}},
     "window_at_1e9": {**_single(100, 10, 1, 1, 90, 1), "waypoints": [{"id": "w", "center": [90, 90], "radius": 1, "window": [1e9, 1e9]}]},
+    # Pre-computation once cut lines into length / sigma pieces: MemoryError, int64 overflow.
     "gaussian_sigma_1e-6": {**_single(100, 10, 10, 1, 50, 1), "cost": {"base": 1, "gaussians": [{"center": [40, 40], "height": 5, "sigma": 1e-6}]}},
     "gaussian_sigma_1e-300": {**_single(100, 10, 10, 1, 50, 1), "cost": {"base": 1, "gaussians": [{"center": [40, 40], "height": 5, "sigma": 1e-300}]}},
-}
-# Valid instances the planner cannot answer yet (reproductions in /tmp/robust/PLANNER_BUGS.md).
-KNOWN_PLANNER_BUGS = {
-    "gaussian_sigma_1e-6": "planner bug: pre-computation cuts lines into length / sigma pieces (MemoryError)",
-    "gaussian_sigma_1e-300": "planner bug: pre-computation cuts lines into length / sigma pieces (int64 overflow)",
 }
 
 
@@ -486,11 +482,7 @@ def extreme_solves(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
     return run_many(jobs)
 
 
-@pytest.mark.parametrize("case", [
-    pytest.param(case, marks=pytest.mark.xfail(strict=False, reason=KNOWN_PLANNER_BUGS[case]))
-    if case in KNOWN_PLANNER_BUGS else case
-    for case in sorted(EXTREME_VALID)
-])
+@pytest.mark.parametrize("case", sorted(EXTREME_VALID))
 def test_solve_extreme_valid_instance(case: str, extreme_solves: dict[str, Any]) -> None:
     """Valid instances at the edge of the number range: the input is good, so the answer is a
     plan (exit 0 or 1) that `wamp validate --instance` accepts; never exit 2, an internal error

@@ -20,18 +20,14 @@ many, the rescaled one a third: 240 random instances in all, plus the explicit e
 a minute and a half on one core). `scripts/fuzz.py` (`make fuzz`) runs the same
 property for thousands.
 
-Vehicles that start inside a keep-out are left out of the random instances: the planner
-mishandles a waypoint at such a start (see `test_start_inside_keepout_waypoint_at_start`, an
-expected failure recorded for the planner's owners), and everything else about them is
-checked by the explicit tests below.
 """
 
 from __future__ import annotations
 
 import os
 
-import pytest
 from hypothesis import HealthCheck, example, given, note, settings
+from hypothesis.control import currently_in_test_context
 from strategies import by_category, check_plan, instance_dicts, scaled_instance_dicts, to_yaml
 
 from wamp_cli.files import instance_from_data
@@ -81,11 +77,16 @@ SETTINGS = {
 }
 
 
+def _note(text: str) -> None:
+    if currently_in_test_context():  # hypothesis notes exist only inside a @given test
+        note(text)
+
+
 def solve_and_check(data: dict) -> dict[str, list[str]]:
-    note("instance:\n" + to_yaml(data))
+    _note("instance:\n" + to_yaml(data))
     inst = instance_from_data(data)
     plan = solve(inst, SolveParams(max_iterations=30, time_limit=5))
-    note(f"status {plan.status}; unassigned: {[u.reason for u in plan.unassigned]}")
+    _note(f"status {plan.status}; unassigned: {[u.reason for u in plan.unassigned]}")
     return by_category(check_plan(inst, plan))
 
 
@@ -124,6 +125,7 @@ AGAINST_WINDOWS = {
 
 @settings(max_examples=EXAMPLES, **SETTINGS)
 @given(instance_dicts())
+@example(START_IN_KEEPOUT)
 @example(START_IN_KEEPOUT_FAR)
 @example(ONE_TRAPPED)
 @example(CONTRADICTORY_OPEN)
@@ -158,11 +160,11 @@ def test_reasons_name_the_cause() -> None:
     assert "relative constraints contradict each other or their windows" in why, why
 
 
-@pytest.mark.xfail(strict=False, reason="planner bug (see /tmp/robust/PLANNER_BUGS.md): a waypoint at the start of a "
-                   "vehicle that starts inside a keep-out is 'visited' by a zero-length path inside the keep-out; the "
-                   "planner's own validation then drops it with an 'internal:' reason")
 def test_start_inside_keepout_waypoint_at_start() -> None:
+    """Once 'visited' by a zero-length path inside the keep-out, which the planner's own
+    validation dropped with an 'internal:' reason; now the vehicle takes no waypoints."""
     assert_all_properties(START_IN_KEEPOUT)
+    assert _reasons(START_IN_KEEPOUT)["w1"].startswith("w1: every allowed vehicle starts inside a keep-out")
 
 
 @settings(max_examples=max(10, 2 * EXAMPLES // 3), **SETTINGS)
