@@ -30,7 +30,10 @@ from wamp_cli.files import load_instance, plan_to_json
 from wamp_cli.generate import planted
 
 ROOT = Path(__file__).resolve().parent.parent
-LIMIT = 5.0  # seconds a rejection may take (typically ~0.5 s: the interpreter start-up)
+# Wall-clock guard against a hang only (typically ~0.5 s: the interpreter start-up; under a
+# parallel test run on 2 cores several seconds). That reading and refusing take under a second
+# is checked on CPU time, in-process, below.
+LIMIT = 30.0
 # The many small CLI runs of one group go in parallel, one per core (each is timed on its own).
 WORKERS = max(2, os.cpu_count() or 2)
 
