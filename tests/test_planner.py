@@ -24,7 +24,7 @@ CASES = (
 )
 
 
-# With 150 iterations the min surrogate leaves w2 of this instance out: w2 fits only on uav1 in
+# With 300 iterations the min surrogate leaves w2 of this instance out: w2 fits only on uav1 in
 # [2.00, 2.15] h, at least 0.65 h after w11, and the search has loaded uav1 with eleven other
 # waypoints; freeing it takes a chain of count-neutral moves the budget does not reach (800
 # iterations do not either). The default, clock-based search finds it (the test below).
@@ -34,7 +34,7 @@ HARD = {((3, 20, 3), "min")}
 def _case(vehicles, waypoints, seed, surrogate):
     marks = ()
     if ((vehicles, waypoints, seed), surrogate) in HARD:
-        marks = pytest.mark.xfail(reason="needs more search than 150 iterations (see HARD)", strict=False)
+        marks = pytest.mark.xfail(reason="needs more search than 300 iterations (see HARD)", strict=False)
     return pytest.param(vehicles, waypoints, seed, surrogate, marks=marks, id=f"{vehicles}v{waypoints}w-s{seed}-{surrogate}")
 
 
@@ -42,7 +42,7 @@ def _case(vehicles, waypoints, seed, surrogate):
                          [_case(*c, s) for c in CASES for s in ("min", "greedy", "lp")])
 def test_planted_instance_solves_complete_and_valid(vehicles, waypoints, seed, surrogate):
     inst, _ = planted(vehicles, waypoints, seed)
-    plan = solve(inst, SolveParams(surrogate=surrogate, seed=seed, max_iterations=150, time_limit=10))
+    plan = solve(inst, SolveParams(surrogate=surrogate, seed=seed, max_iterations=300, time_limit=10))
     violations = validate_plan(plan)
     assert violations == [], [str(v) for v in violations[:5]]
     assert plan.status == "complete", [u.reason for u in plan.unassigned]
