@@ -450,3 +450,14 @@ def test_real_solver_end_to_end(tmp_path):
         assert r.status in ("complete", "partial") and r.seconds > 0
         assert math.isfinite(r.precompute_s) and math.isfinite(r.router_s)
     assert bench_exit_code(rows) == 0
+
+
+def test_real_solves_with_an_iteration_budget_match_across_jobs(tmp_path):
+    # Issue 5, determinism: the real planner, a budget instead of clocks, one or two workers.
+    for name in ("p-v1-wp4-s1", "p-v2-wp5-s2", "p-v2-wp6-s3"):
+        write_instance(tmp_path, name)
+    params = BenchParams(surrogates=("greedy",), max_iterations=40)
+    one = run_bench(tmp_path, params, progress=False)
+    two = run_bench(tmp_path, replace(params, jobs=2), progress=False)
+    assert [comparable(r) for r in two] == [comparable(r) for r in one]
+    assert all(r.valid for r in one)
