@@ -298,27 +298,45 @@ def inside_keepout(inst: Instance, j: int) -> bool:
 
 
 def on_contradictory_cycle(inst: Instance, excused: set[str] = frozenset()) -> set[str]:
-    """Waypoints on a cycle of relative constraints that contradict each other by a clear margin
-    (e.g. a->b min 1 and b->a min 1), whatever the windows: at most all but one can be achieved.
+    """Waypoints on a simple cycle of relative constraints that contradict each other by a clear
+    margin (e.g. a->b min 1 and b->a min 1), whatever the windows: not all of them can be achieved.
 
-    Relative constraints bind achieved waypoints only, so constraints that touch an `excused`
-    waypoint (one that cannot be achieved on its own) take no part."""
+    Only simple cycles count: a waypoint tied by an exact constraint to one of a contradictory
+    pair is not itself in contradiction (dropping the other of the pair frees it), though a
+    closed walk through it is negative. Relative constraints bind achieved waypoints only, so
+    constraints that touch an `excused` waypoint (one that cannot be achieved on its own) take
+    no part."""
     ids = [w.id for w in inst.waypoints]
-    n = len(ids)
     idx = {w: i for i, w in enumerate(ids)}
-    dist = [[0.0 if i == j else math.inf for j in range(n)] for i in range(n)]
-    for r in inst.relative:  # t_to - t_from <= hi and t_from - t_to <= -lo
+    weight: dict[tuple[int, int], float] = {}  # edge a -> b: t_b - t_a <= weight
+    for r in inst.relative:
         if r.from_ in excused or r.to in excused:
             continue
         a, b = idx[r.from_], idx[r.to]
-        dist[a][b] = min(dist[a][b], r.hi)
-        dist[b][a] = min(dist[b][a], -r.lo)
-    for k in range(n):
-        for i in range(n):
-            for j in range(n):
-                if dist[i][k] + dist[k][j] < dist[i][j]:
-                    dist[i][j] = dist[i][k] + dist[k][j]
-    return {ids[i] for i in range(n) if dist[i][i] < -1e-6}
+        for key, w in (((a, b), r.hi), ((b, a), -r.lo)):
+            if w < math.inf:
+                weight[key] = min(weight.get(key, math.inf), w)
+    succ: dict[int, list[int]] = {}
+    for a, b in weight:
+        succ.setdefault(a, []).append(b)
+    found: set[int] = set()
+    budget = [200_000]  # DFS steps; the strategy's instances need far fewer
+
+    def dfs(start: int, node: int, path: list[int], total: float) -> None:
+        for nxt in succ.get(node, ()):
+            budget[0] -= 1
+            if budget[0] < 0:
+                raise RuntimeError("too many cycles to enumerate")
+            w = total + weight[(node, nxt)]
+            if nxt == start:
+                if w < -1e-6:
+                    found.update(path)
+            elif nxt > start and nxt not in path:
+                dfs(start, nxt, [*path, nxt], w)
+
+    for start in sorted(succ):  # each simple cycle once, from its smallest node
+        dfs(start, start, [start], 0.0)
+    return {ids[i] for i in found}
 
 
 # Words of a reason that says a waypoint cannot be achieved even on its own.

@@ -28,7 +28,14 @@ import os
 
 from hypothesis import HealthCheck, example, given, note, settings
 from hypothesis.control import currently_in_test_context
-from strategies import by_category, check_plan, instance_dicts, scaled_instance_dicts, to_yaml
+from strategies import (
+    by_category,
+    check_plan,
+    instance_dicts,
+    on_contradictory_cycle,
+    scaled_instance_dicts,
+    to_yaml,
+)
 
 from wamp_cli.files import instance_from_data
 from wamp_cli.planner import SolveParams, solve
@@ -158,6 +165,18 @@ def test_reasons_name_the_cause() -> None:
     assert windows["c"].startswith("c: every vehicle is forbidden")
     (wid, why), = ((k, v) for k, v in windows.items() if k != "c")
     assert "relative constraints contradict each other or their windows" in why, why
+
+
+def test_contradiction_oracle_counts_simple_cycles_only() -> None:
+    """The check's own oracle: a and b contradict; c, tied exactly to a, is not in contradiction
+    (dropping a frees it) although a closed walk c -> a -> b -> a -> c is negative. make fuzz
+    found six plans that the first, Floyd-Warshall oracle wrongly failed this way."""
+    tied = {**CONTRADICTORY_OPEN,
+            "waypoints": [*CONTRADICTORY_OPEN["waypoints"], {"id": "c", "center": [20, 20], "radius": 1}],
+            "relative": [*CONTRADICTORY_OPEN["relative"], {"from": "c", "to": "a", "min": -2, "max": -2}]}
+    assert on_contradictory_cycle(instance_from_data(tied)) == {"a", "b"}
+    assert on_contradictory_cycle(instance_from_data(CYCLE_OF_THREE)) == {"a", "b", "c"}
+    assert on_contradictory_cycle(instance_from_data(tied), excused={"b"}) == set()
 
 
 def test_start_inside_keepout_waypoint_at_start() -> None:
