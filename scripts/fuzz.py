@@ -42,10 +42,8 @@ from hypothesis import seed as hypothesis_seed  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 from strategies import check_plan, instance_dicts, scaled_instance_dicts, to_yaml  # noqa: E402
 
-from wamp_cli.errors import PlanError  # noqa: E402
-from wamp_cli.files import instance_from_data, plan_from_data  # noqa: E402
+from wamp_cli.files import instance_from_data  # noqa: E402
 from wamp_cli.planner import SolveParams, solve  # noqa: E402
-from wamp_cli.validate import validate_plan  # noqa: E402
 
 FIXED = {"surrogate": "greedy", "sequencer": "tabu", "timetable": "lp", "seed": 0}
 
@@ -215,7 +213,7 @@ def fuzz_validate(args: argparse.Namespace, save) -> int:
             for p in rng.sample(nums, min(len(nums), rng.randint(1, 3))):
                 vf._set(d, p, vf._get(d, p) * (1 + vf._sign(rng) * 10.0 ** rng.uniform(-9, -1)))
             what = "noise"
-        why = _never_crashes(d)
+        why = vf._never_crashes(d)
         if why:
             junk_crashes += 1
             crashes[f"{what.split(' ')[0]}: {why[:100]}"] += 1
@@ -236,20 +234,6 @@ def fuzz_validate(args: argparse.Namespace, save) -> int:
     for k, n in crashes.most_common():
         print(f"    {n:5d}  crash: {k}")
     return sum(accepted.values()) + sum(crashes.values())
-
-
-def _never_crashes(d: dict) -> str | None:
-    try:
-        plan = plan_from_data(d)
-    except PlanError:
-        return None
-    except Exception as exc:  # noqa: BLE001
-        return f"plan_from_data raised {type(exc).__name__}: {exc}"
-    try:
-        validate_plan(plan)
-    except Exception as exc:  # noqa: BLE001
-        return f"validate_plan raised {type(exc).__name__}: {exc}"
-    return None
 
 
 # ----------------------------------------------------------------------------- main

@@ -63,6 +63,7 @@ import numpy as np  # noqa: E402
 from wamp_cli.bench import (  # noqa: E402
     BenchParams,
     BenchRow,
+    _fmt,
     collect_instances,
     mean_ci,
     plot_results,
@@ -175,17 +176,14 @@ def log(msg: str) -> None:
 
 
 def fmt(x: Any, spec: str = ".3g") -> str:
-    if x is None:
-        return "-"
-    if isinstance(x, float) and not math.isfinite(x):
-        return "-"
-    return format(x, spec)
+    """bench's number format, with the document's shorter default."""
+    return _fmt(x, spec)
 
 
 def pm(mean: float, ci: float, spec: str = ".3g") -> str:
     if not math.isfinite(mean):
         return "-"
-    return f"{mean:{spec}} ± {fmt(ci, '.2g')}"
+    return f"{mean:{spec}} ± {_fmt(ci, '.2g')}"
 
 
 def md_table(headers: Sequence[str], rows: Sequence[Sequence[Any]], right: Sequence[bool] | None = None) -> str:

@@ -80,7 +80,7 @@ def solve(
 
     Exit 0 complete, 1 partial or infeasible (the plan is still written), 2 bad input.
     """
-    from . import STARTED
+    from . import STARTED, interrupt
     from .files import load_instance, plan_to_json, write_text_atomic
     from .planner import SolveParams
     from .planner import solve as run_solver
@@ -108,8 +108,6 @@ def solve(
         typer.echo(f"astar: {result.status.value}: {result.message}", err=True)
         plan = result.plan
     else:
-        from . import interrupt
-
         try:
             with interrupt.handle_signals():
                 inst = load_instance(instance)
@@ -133,8 +131,6 @@ def solve(
     for u in plan.unassigned:
         typer.echo(f"unassigned {u.reason}", err=True)
     if method is not Method.astar:
-        from . import interrupt
-
         sig = interrupt.requested()
         if sig is not None:
             typer.echo(f"interrupted by {signal.Signals(sig).name}: wrote the best plan found so far", err=True)
