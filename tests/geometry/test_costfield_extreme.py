@@ -132,3 +132,36 @@ def test_vectorised_line_integrals_match_segment_integral() -> None:
             dx, dy = x1[i] - x0[i], y1[i] - y0[i]
             seg = Seg(float(x0[i]), float(y0[i]), math.atan2(dy, dx), math.hypot(dx, dy))
             assert got[i] == pytest.approx(segment_integral(field, seg), rel=1e-9, abs=1e-12), (sigma, i)
+
+
+def test_smooth_arc_path_agrees_with_the_graded_quadrature() -> None:
+    """Arcs against Gaussians wide enough for the equal-piece quadrature (the common case on
+    real maps): it is used for every Gaussian and agrees with the per-Gaussian graded one and
+    with a dense sum; narrower Gaussians are handed to the graded one."""
+    from wamp_cli.geometry import costfield as cf
+
+    rng = np.random.default_rng(11)
+    used = 0
+    for _ in range(60):
+        gs = []
+        for _ in range(int(rng.integers(1, 5))):
+            sigma = (10 ** rng.uniform(-0.3, 1.5), 10 ** rng.uniform(-0.3, 1.5))
+            rho = float(rng.choice([0.0, rng.uniform(-0.95, 0.95)]))
+            gs.append(((float(rng.uniform(0, 20)), float(rng.uniform(0, 20))), float(rng.uniform(0.5, 20)), sigma, rho))
+        field = _field(float(rng.uniform(0.1, 2.0)), *gs)
+        r = 10 ** rng.uniform(-0.5, 0.5)
+        k = int(rng.choice([-1, 1]))
+        a0 = float(rng.uniform(0, 2 * math.pi))
+        seg = Seg(float(rng.uniform(0, 20)), float(rng.uniform(0, 20)), a0,
+                  float(rng.uniform(0.01, 1.3)) * 2 * math.pi * r, k, r)
+        _, careful = cf._arc_smooth(field, seg, min(seg.length / r, 2 * math.pi))
+        used += careful.size == 0
+        graded = field.base * seg.length + sum(cf._arc_gaussian(field, i, seg, seg.length) for i in range(field.h.size))
+        assert segment_integral(field, seg) == pytest.approx(graded, rel=1e-9)
+        assert segment_integral(field, seg) == pytest.approx(_dense(field, seg, 200_001), rel=1e-7)
+    assert used == 60
+    # A spike far narrower than the turn radius is left to the graded quadrature.
+    field = _field(1.0, ((10.0, 10.0), 5.0, (1e-3, 1e-3), 0.0), ((12.0, 9.0), 5.0, (8.0, 8.0), 0.0))
+    seg = Seg(10.0, 9.0, 0.0, math.pi, 1, 1.0)
+    _, careful = cf._arc_smooth(field, seg, math.pi)
+    assert careful.tolist() == [0]

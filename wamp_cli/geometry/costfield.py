@@ -387,6 +387,93 @@ def _arc_turn_integral(g: _ArcGauss, sweep: float) -> float:
     return total
 
 
+# The smooth path: at most this many Gauss-Legendre pieces per turn-part of an arc.
+SMOOTH_PIECES_MAX = 64
+
+
+def _q_reaches(field: Field) -> np.ndarray:
+    """sqrt(_q_reach) per Gaussian (cached on the field)."""
+    got = getattr(field, "_reach_cache", None)
+    if got is None:
+        got = np.array([math.sqrt(_q_reach(field, i)) for i in range(field.h.size)])
+        field._reach_cache = got  # type: ignore[attr-defined]
+    return got
+
+
+def _arc_smooth(field: Field, seg: Seg, sweep: float) -> tuple[float, np.ndarray]:
+    """The Gaussians' integral over phi in [0, sweep] (sweep <= 2 pi) along the arc's circle,
+    by Gauss-Legendre on equal pieces, for every Gaussian smooth enough there; and the indices
+    of the Gaussians left for `_arc_gaussian` (too narrow for SMOOTH_PIECES_MAX pieces).
+
+    A piece of arc length L lies within L / 2 of its midpoint, so its Mahalanobis distances
+    to Gaussian g lie within rho = L / (2 sig_min) of the midpoint's, m, and q = m^2 varies
+    over it by at most 4 rho max(m, rho). The pieces are short enough that this is <= RISE_MAX
+    (the graded quadrature's own rule) wherever the Gaussian is within its reach (`_q_reach`,
+    plus one radius); a piece wholly beyond the reach holds less than NEGLIGIBLE of the base.
+    Gaussians whose whole circle is beyond the reach add nothing, as in `_arc_gaussian`.
+    """
+    r = seg.radius
+    acx, acy = seg.center()
+    dx, dy = acx - field.cx, acy - field.cy
+    smin = field.sig_min
+    with np.errstate(all="ignore"):
+        w1 = (dx * field.ct + dy * field.st) / field.sig_max
+        w2 = (-dx * field.st + dy * field.ct) / smin
+        m_c = np.hypot(w1, w2)
+        rho_c = r / smin
+        reach = _q_reaches(field)
+        ok_num = np.isfinite(m_c) & np.isfinite(rho_c) & ~field.narrow
+        near = ok_num & ~(m_c - rho_c > reach)
+    # Gaussians with a non-finite geometry go to the careful path, which is proof against it.
+    careful = np.flatnonzero(~ok_num & (field.h > 0))
+    idx = np.flatnonzero(near)
+    if idx.size == 0:
+        return 0.0, careful
+    big_m = np.minimum(m_c[idx], reach[idx]) + rho_c[idx]
+    rho_max = np.minimum(2.0 / np.maximum(big_m, 1e-300), math.sqrt(RISE_MAX / 4.0))
+    need = np.ceil(sweep * r / (2.0 * smin[idx] * rho_max))
+    n_min = max(1, math.ceil(sweep / (math.pi / 8.0)))
+    fits = need <= SMOOTH_PIECES_MAX
+    careful = np.concatenate([careful, idx[~fits]])
+    idx = idx[fits]
+    if idx.size == 0:
+        return 0.0, careful
+    n = int(max(n_min, need[fits].max()))
+    half = 0.5 * sweep / n
+    mids = (np.arange(n) + 0.5) * (sweep / n)
+    phi = (mids[:, None] + half * GL_NODES[None, :]).ravel()
+    ang = (seg.theta - seg.k * math.pi / 2.0) + seg.k * phi
+    px, py = acx + r * np.cos(ang), acy + r * np.sin(ang)
+    ex = px[None, :] - field.cx[idx, None]
+    ey = py[None, :] - field.cy[idx, None]
+    ct, st = field.ct[idx, None], field.st[idx, None]
+    with np.errstate(all="ignore"):
+        u1 = (ex * ct + ey * st) / field.sig_max[idx, None]
+        u2 = (-ex * st + ey * ct) / smin[idx, None]
+        vals = field.h[idx, None] * np.exp(-0.5 * (u1 * u1 + u2 * u2))
+    w = np.tile(GL_WEIGHTS, n) * half
+    return float(vals.sum(axis=0) @ w), careful
+
+
+def _arc_gaussians(field: Field, seg: Seg, length: float) -> float:
+    """Integral of every Gaussian along the arc `seg` from 0 to `length` (any number of turns)."""
+    r = seg.radius
+    sweep = length / r
+    if not math.isfinite(sweep):
+        return 0.0
+    turns = math.floor(sweep / _TWO_PI)
+    rest = sweep - turns * _TWO_PI
+    total = 0.0
+    for part, times in ((_TWO_PI, turns), (min(rest, _TWO_PI), 1)):
+        if times <= 0 or not part > 0.0:
+            continue
+        smooth, careful = _arc_smooth(field, seg, part)
+        for i in careful:
+            smooth += _arc_gaussian(field, int(i), seg, part * r) / r
+        total += times * smooth
+    return total * r
+
+
 def _arc_gaussian(field: Field, i: int, seg: Seg, length: float) -> float:
     """Integral of Gaussian i along the arc `seg` from 0 to `length` (any number of turns)."""
     g = _ArcGauss(field, i, seg)
@@ -431,12 +518,13 @@ def segment_integral(field: Field, seg: Seg, upto: float | None = None) -> float
     if not length > 0.0:
         return 0.0
     total = field.base * length
-    for i in range(field.h.size):
-        if seg.k == 0:
+    if field.uniform:
+        return total
+    if seg.k == 0:
+        for i in range(field.h.size):
             total += _line_gaussian(field, i, seg, length)
-        else:
-            total += _arc_gaussian(field, i, seg, length)
-    return total
+        return total
+    return total + _arc_gaussians(field, seg, length)
 
 
 def path_integral(field: Field, segs: Sequence[Seg], upto: float | None = None) -> float:
