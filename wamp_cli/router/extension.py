@@ -271,10 +271,15 @@ def _stretch_options(geom: ChainGeom, extra: float, radius: float, fld: RateFiel
     want = span[:, 1] - span[:, 0] + extra
     radii = radius * np.geomspace(1.0, STRETCH_MAX_R, STRETCH_GRID)
     col = (slice(None), None)
-    f = dubins_all_segments(x0[col], y0[col], t0[col], x1[col], y1[col], t1[col],
-                            radii[None, :]).sum(axis=-1) - want[:, None, None]  # (S, G, 6)
+    segs = dubins_all_segments(x0[col], y0[col], t0[col], x1[col], y1[col], t1[col], radii[None, :])
+    f = segs.sum(axis=-1) - want[:, None, None]  # (S, G, 6)
     ok = np.isfinite(f)
-    up = ok[:, :-1] & ok[:, 1:] & (f[:, :-1] <= 0.0) & (f[:, 1:] > 0.0)  # (S, G-1, 6)
+    # A word's length jumps by a full circle where one of its turn angles wraps past 2 pi:
+    # such a step is no bracket of a root (the search would only pin the jump).
+    with np.errstate(invalid="ignore"):
+        turn = segs[..., ::2] / radii[None, :, None, None]  # (S, G, 6, 2) first and last turns
+        wraps = (np.abs(np.diff(turn, axis=1)) > math.pi).any(axis=-1)  # (S, G-1, 6)
+    up = ok[:, :-1] & ok[:, 1:] & (f[:, :-1] <= 0.0) & (f[:, 1:] > 0.0) & ~wraps  # (S, G-1, 6)
     has = up.any(axis=1)  # (S, 6)
     si, wi = np.nonzero(has)
     if si.size == 0:
@@ -283,21 +288,27 @@ def _stretch_options(geom: ChainGeom, extra: float, radius: float, fld: RateFiel
     lo, hi = radii[gi], radii[gi + 1]
     flo, fhi = f[si, gi, wi], f[si, gi + 1, wi]
     args = (x0[si], y0[si], t0[si], x1[si], y1[si], t1[si])
-    rows = np.arange(si.size)
     side = np.zeros(si.size)
+    tol = 1e-12 * np.maximum(want[si], 1.0)
+    act = np.arange(si.size)  # brackets still being narrowed
     for _ in range(STRETCH_STEPS):
         # Illinois (regula falsi that halves the stale end's value): superlinear on a smooth
         # bracket, and the bracket [lo, hi] with f(lo) <= 0 < f(hi) is kept throughout.
-        mid = np.clip((lo * fhi - hi * flo) / (fhi - flo), lo, hi)
-        fm = dubins_all_segments(*args, mid)[rows, wi].sum(axis=-1) - want[si]
+        a_lo, a_hi, a_flo, a_fhi = lo[act], hi[act], flo[act], fhi[act]
+        mid = np.clip((a_lo * a_fhi - a_hi * a_flo) / (a_fhi - a_flo), a_lo, a_hi)
+        sub = tuple(v[act] for v in args)
+        fm = dubins_all_segments(*sub, mid)[np.arange(act.size), wi[act]].sum(axis=-1) - want[si[act]]
         below = fm <= 0.0
-        lo, flo = np.where(below, mid, lo), np.where(below, fm, flo)
-        hi, fhi = np.where(below, hi, mid), np.where(below, fhi, fm)
-        fhi = np.where(below & (side > 0), 0.5 * fhi, fhi)
-        flo = np.where(~below & (side < 0), 0.5 * flo, flo)
-        side = np.where(below, 1.0, -1.0)
+        a_side = side[act]
+        lo[act], flo[act] = np.where(below, mid, a_lo), np.where(below, fm, a_flo)
+        hi[act] = np.where(below, a_hi, mid)
+        fhi[act] = np.where(below, np.where(a_side > 0, 0.5 * a_fhi, a_fhi), fm)
+        flo[act] = np.where(~below & (a_side < 0), 0.5 * flo[act], flo[act])
+        side[act] = np.where(below, 1.0, -1.0)
         # Converged, or pinned at a jump of the word's length (a turn angle wrapping).
-        if np.all((np.abs(flo) <= 1e-12 * np.maximum(want[si], 1.0)) | (hi - lo <= 1e-13 * hi)):
+        done = (np.abs(flo[act]) <= tol[act]) | (hi[act] - lo[act] <= 1e-13 * hi[act])
+        act = act[~done]
+        if act.size == 0:
             break
     pieces = dubins_all_segments(*args, lo)[np.arange(si.size), wi]  # (n, 3)
     good = np.abs(pieces.sum(axis=-1) - want[si]) <= 1e-10 * np.maximum(want[si], 1.0)
