@@ -66,11 +66,15 @@ def _prepare(
     arrs = np.broadcast_arrays(
         *(np.asarray(v, dtype=float) for v in (x0, y0, t0, x1, y1, t1, radius))
     )
-    if not all(np.all(np.isfinite(a)) for a in arrs):
+    if not np.isfinite(np.stack(arrs)).all():
         raise ValueError("Dubins poses and radii must be finite")
-    if np.any(arrs[6] <= 0.0):
+    if (arrs[6] <= 0.0).any():
         raise ValueError("Dubins turning radius must be positive")
     return tuple(arrs)
+
+
+_INNER_SIDE = np.array([-2.0, 2.0])  # LSR: centre vector p e(h) + 2 e(h - pi/2); RSL: + pi/2
+_HALF_PI = 0.5 * math.pi
 
 
 def _all_words_normalised(
@@ -78,66 +82,53 @@ def _all_words_normalised(
 ) -> np.ndarray:
     """(t, p, q) of all six words in units of the radius, shape S + (6, 3); inf where absent.
 
-    The start is at the origin with heading t0, the end at (dx, dy) with heading t1.
+    The start is at the origin with heading t0, the end at (dx, dy) with heading t1. The four
+    circle pairs, and then the twelve turn angles, are each computed as one stacked array.
     """
     s0, c0, s1, c1 = np.sin(t0), np.cos(t0), np.sin(t1), np.cos(t1)
     # Circle centres: left of a pose is (x - sin t, y + cos t), right is (x + sin t, y - cos t).
-    ll = (dx - s1 + s0, dy + c1 - c0)  # start-left -> end-left
-    rr = (dx + s1 - s0, dy - c1 + c0)  # start-right -> end-right
-    lr = (dx + s1 + s0, dy - c1 - c0)  # start-left -> end-right
-    rl = (dx - s1 - s0, dy + c1 + c0)  # start-right -> end-left
-    d_ll, d_rr = np.hypot(*ll), np.hypot(*rr)
-    d_lr, d_rl = np.hypot(*lr), np.hypot(*rl)
+    # Pairs, in order: start-left -> end-left (ll), right -> right (rr), left -> right (lr),
+    # right -> left (rl).
+    vx = np.stack([dx - s1 + s0, dx + s1 - s0, dx + s1 + s0, dx - s1 - s0], axis=-1)
+    vy = np.stack([dy + c1 - c0, dy - c1 + c0, dy - c1 - c0, dy + c1 + c0], axis=-1)
+    d = np.hypot(vx, vy)
+    psi = np.arctan2(vy, vx)
+    d_ll, d_rr = d[..., 0], d[..., 1]
     # Where the two circles coincide, the tangent's direction is arbitrary: take the start heading
     # so the path is a single arc rather than a spurious extra loop.
-    psi_ll = np.where(d_ll < _DIST_EPS, t0, np.arctan2(ll[1], ll[0]))
-    psi_rr = np.where(d_rr < _DIST_EPS, t0, np.arctan2(rr[1], rr[0]))
-    psi_lr = np.arctan2(lr[1], lr[0])
-    psi_rl = np.arctan2(rl[1], rl[0])
-
+    psi_ll = np.where(d_ll < _DIST_EPS, t0, psi[..., 0])
+    psi_rr = np.where(d_rr < _DIST_EPS, t0, psi[..., 1])
+    # LSR, RSL: inner tangents of length sqrt(D^2 - 4), headings h.
+    d_in = d[..., 2:]
+    ok_in = d_in >= 2.0 - _DIST_EPS
+    p_in = np.sqrt(np.maximum((d_in - 2.0) * (d_in + 2.0), 0.0))
+    h_in = psi[..., 2:] - np.arctan2(_INNER_SIDE, p_in)
+    h_lr, h_rl = h_in[..., 0], h_in[..., 1]
+    # RLR (on the right circles), LRL (on the left ones): the middle circle touches both end
+    # circles on the side giving an arc pi + 2g > pi, with cos g = D / 4; h1, h2 are the
+    # headings at the two contacts.
+    d_out = d[..., 1::-1]  # (rr, ll)
+    ok_out = d_out <= 4.0 + _DIST_EPS
+    g = np.arccos(np.clip(d_out / 4.0, 0.0, 1.0))
+    g_r, g_l = g[..., 0], g[..., 1]
+    p_r, p_l = psi[..., 1], psi[..., 0]
+    ang = _mod2pi(np.stack([
+        psi_ll - t0, t1 - psi_ll,  # LSL
+        t0 - psi_rr, psi_rr - t1,  # RSR
+        h_lr - t0, h_lr - t1,  # LSR
+        t0 - h_rl, t1 - h_rl,  # RSL
+        t0 - (p_r - g_r - _HALF_PI), (p_r + g_r + _HALF_PI) - t1,  # RLR
+        (p_l + g_l + _HALF_PI) - t0, t1 - (p_l - g_l - _HALF_PI),  # LRL
+    ], axis=-1))
     out = np.empty(dx.shape + (6, 3), dtype=float)
-
-    # LSL: outer tangent parallel to the centre line.
-    out[..., 0, 0] = _mod2pi(psi_ll - t0)
+    out[..., :, 0] = ang[..., 0::2]
+    out[..., :, 2] = ang[..., 1::2]
     out[..., 0, 1] = d_ll
-    out[..., 0, 2] = _mod2pi(t1 - psi_ll)
-    # RSR
-    out[..., 1, 0] = _mod2pi(t0 - psi_rr)
     out[..., 1, 1] = d_rr
-    out[..., 1, 2] = _mod2pi(psi_rr - t1)
-
-    # LSR: inner tangent, heading h with centre vector = p e(h) + 2 e(h - pi/2).
-    ok = d_lr >= 2.0 - _DIST_EPS
-    p = np.sqrt(np.maximum((d_lr - 2.0) * (d_lr + 2.0), 0.0))
-    h = psi_lr - np.arctan2(-2.0, p)
-    out[..., 2, 0] = np.where(ok, _mod2pi(h - t0), np.inf)
-    out[..., 2, 1] = np.where(ok, p, np.inf)
-    out[..., 2, 2] = np.where(ok, _mod2pi(h - t1), np.inf)
-    # RSL: centre vector = p e(h) + 2 e(h + pi/2).
-    ok = d_rl >= 2.0 - _DIST_EPS
-    p = np.sqrt(np.maximum((d_rl - 2.0) * (d_rl + 2.0), 0.0))
-    h = psi_rl - np.arctan2(2.0, p)
-    out[..., 3, 0] = np.where(ok, _mod2pi(t0 - h), np.inf)
-    out[..., 3, 1] = np.where(ok, p, np.inf)
-    out[..., 3, 2] = np.where(ok, _mod2pi(t1 - h), np.inf)
-
-    # RLR: middle (left) circle at distance 2 from both right circles, on the side giving an arc
-    # pi + 2g > pi, with cos g = D / 4; h1, h2 are the headings at the two contacts.
-    ok = d_rr <= 4.0 + _DIST_EPS
-    g = np.arccos(np.clip(d_rr / 4.0, 0.0, 1.0))
-    psi = np.arctan2(rr[1], rr[0])
-    h1, h2 = psi - g - 0.5 * math.pi, psi + g + 0.5 * math.pi
-    out[..., 4, 0] = np.where(ok, _mod2pi(t0 - h1), np.inf)
-    out[..., 4, 1] = np.where(ok, math.pi + 2.0 * g, np.inf)
-    out[..., 4, 2] = np.where(ok, _mod2pi(h2 - t1), np.inf)
-    # LRL: the mirror image, middle circle right.
-    ok = d_ll <= 4.0 + _DIST_EPS
-    g = np.arccos(np.clip(d_ll / 4.0, 0.0, 1.0))
-    psi = np.arctan2(ll[1], ll[0])
-    h1, h2 = psi + g + 0.5 * math.pi, psi - g - 0.5 * math.pi
-    out[..., 5, 0] = np.where(ok, _mod2pi(h1 - t0), np.inf)
-    out[..., 5, 1] = np.where(ok, math.pi + 2.0 * g, np.inf)
-    out[..., 5, 2] = np.where(ok, _mod2pi(t1 - h2), np.inf)
+    out[..., 2:4, 1] = p_in
+    out[..., 4:, 1] = math.pi + 2.0 * g
+    absent = np.concatenate([~ok_in, ~ok_out], axis=-1)  # words 2..5
+    out[..., 2:, :][absent] = np.inf
     return out
 
 
