@@ -214,6 +214,27 @@ def test_early_by_less_than_a_loop_asks_for_loop_time():
     assert violations(plan_for(inst, {0: ([0], [res.min_duration], ok)})) == []
 
 
+def test_small_extra_time_flies_on_inside_the_circle():
+    # The same half-circle leg, but to a waypoint circle of radius 1: a little more time than
+    # the half circle is absorbed by flying on straight inside the circle (no loop, no S-bump
+    # fits), so the leg is flown at exactly the scheduled time and ends inside the circle.
+    r, speed = 1.0, 10.0
+    inst = Instance(
+        size=(40.0, 40.0),
+        vehicles=(Vehicle(id="a", start=(20.0, 20.0), heading=0.0, speed=speed, turn_radius=r),),
+        waypoints=(Waypoint(id="p", center=(20.0, 22.0), radius=1.0, heading=(180.0, 180.0)),),
+        cost=CostField(base=1.0),
+    )
+    est = estimates_for(inst)
+    for extra in (0.3, 0.8):  # miles beyond the half circle ending at the centre
+        t = (math.pi * r + extra) / speed
+        res = route_vehicle(inst, est, 0, [0], [t])
+        assert isinstance(res, VehicleRoute), res
+        assert sum(s.length for s in res.segs) == pytest.approx(speed * t, rel=1e-9)
+        assert res.segs[-1].k == 0  # ends on a straight
+        assert violations(plan_for(inst, {0: ([0], [t], res)})) == []
+
+
 def test_lookahead_reports_later_failing_legs(planted_worlds):
     inst, plan, est = planted_worlds[0]
     V = len(inst.vehicles)
