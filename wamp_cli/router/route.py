@@ -137,6 +137,7 @@ class _VehicleRouter:
         self.tw = params.time_weight * float(instance.cost.base)
         self.cap = int(params.max_expansions * est.grid.nx * est.grid.ny)
         self._smoothed: dict[tuple, Smoothed] = {}
+        self._pools: dict[tuple, CandidateSet] = {}
 
     # ------------------------------------------------------------------ pieces of a leg
 
@@ -271,8 +272,14 @@ class _VehicleRouter:
         seen: set[tuple[int, ...]] = set()
 
         def pool_for(cells: tuple[int, ...] | None) -> CandidateSet:
-            sm = [self.smoothed(ctx, start, cells)] if cells else []
-            cs = self.candidates(start, goal, sm, egress, clr)
+            # The same pool comes back when a failure is verified (the leg is routed again with
+            # more time) and in repairs: built once per route.
+            key = (start.x, start.y, start.theta, j, nxt, next_need, cells, id(clr))
+            cs = self._pools.get(key)
+            if cs is None:
+                sm = [self.smoothed(ctx, start, cells)] if cells else []
+                cs = self.candidates(start, goal, sm, egress, clr)
+                self._pools[key] = cs
             pools.append(cs)
             return cs
 
