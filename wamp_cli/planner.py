@@ -32,6 +32,11 @@ CELL_RATE = 5e6  # grid cells one Dijkstra run settles per second, conservativel
 MIN_CELLS = 2_500
 ROUTE_SECONDS_PER_WAYPOINT = 0.02  # what a routing round with its replans takes, roughly
 ASSEMBLE_SECONDS_PER_WAYPOINT = 0.006  # assembling and self-validating a plan, per waypoint
+# A restart (the timetable became infeasible under the router's bounds) starts from the last
+# schedule, repaired: it refines rather than searches afresh, so it stalls out sooner than the
+# paper's quarter second (and 200 iterations with an iteration budget).
+RESTART_STALL_SECONDS = 0.1
+RESTART_STALL_ITERATIONS = 80
 
 
 @dataclass(frozen=True)
@@ -199,6 +204,8 @@ class Planner:
             time_limit=min(remaining, p.time_limit),
             max_iterations=p.max_iterations,
             free_rate=self.free_rate,
+            **({} if initial is None else {"stall_seconds": RESTART_STALL_SECONDS,
+                                           "stall_iterations": RESTART_STALL_ITERATIONS}),
         )
         t0 = time.perf_counter()
         res = sequence(
