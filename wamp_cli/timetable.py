@@ -421,10 +421,17 @@ def turn_allowances(
 ) -> tuple[tuple[float, ...], ...]:
     """Extra time each leg likely needs to turn, beyond the straight-line estimate `t_min`.
 
-    Legs are chained as the router flies them: from the heading it arrived with, a Dubins curve
-    of the vehicle's turn radius to the next waypoint's centre, arriving at the best of a few
-    headings around the direct one (clipped into the waypoint's heading range); the allowance
-    is how much longer that is than the estimate, less the circle's radius it may cut.
+    Legs are chained as the router flies them: from where and with the heading it arrived, a
+    Dubins curve of the vehicle's turn radius to the next waypoint's centre, arriving at the
+    best of a few headings around the direct one (clipped into the waypoint's heading range);
+    the allowance is how much longer that is, less the circle's radius it may cut, than the
+    estimate. The leg is taken to arrive half a radius inside the circle (back along the
+    arrival heading from the centre), and the next leg starts there: the estimates run from
+    centre to circle, so a route passing straight through a circle is credited its radius
+    twice, once on arriving and once on leaving. Half a radius, not the whole: where the
+    schedule allows, the router arrives at points on the way to the next waypoint. (On the
+    application set at 300 iterations: 52 router failures against 62 from the centre, the same
+    mean objective; from the circle's edge, 38 failures but 1% more cost.)
     """
     n_v = estimates.n_vehicles
     out = []
@@ -442,6 +449,8 @@ def turn_allowances(
             flown = float(lengths[best]) - w.radius
             t_min = estimates.leg(v, assignment.node_before(v, k, n_v), j).t_min
             row.append(max(0.0, flown / veh.speed - t_min) if math.isfinite(t_min) else 0.0)
-            heading, (x, y) = float(finals[best]), w.center
+            heading = float(finals[best])
+            back = min(0.5 * float(w.radius), float(lengths[best]))
+            x, y = w.center[0] - back * math.cos(heading), w.center[1] - back * math.sin(heading)
         out.append(tuple(row))
     return tuple(out)
