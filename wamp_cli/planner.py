@@ -31,7 +31,7 @@ SURROGATES = ("min", "greedy", "lp")
 CELL_RATE = 5e6  # grid cells one Dijkstra run settles per second, conservatively, on one core
 MIN_CELLS = 2_500
 ROUTE_SECONDS_PER_WAYPOINT = 0.02  # what a routing round with its replans takes, roughly
-ASSEMBLE_SECONDS_PER_WAYPOINT = 0.006  # assembling and self-validating a plan, per waypoint
+ASSEMBLE_SECONDS_PER_WAYPOINT = 0.003  # assembling and self-validating a plan, per waypoint (~2x measured)
 # A restart (the timetable became infeasible under the router's bounds) starts from the last
 # schedule, repaired: it refines rather than searches afresh, so it stalls out sooner than the
 # paper's quarter second (and 200 iterations with an iteration budget).
@@ -170,8 +170,9 @@ class Planner:
         self._allowance_key: tuple | None = None
         self._allowance: tuple[tuple[float, ...], ...] = ()
         # Time kept back at the end for routing prefixes, assembling the plan (its exact cost
-        # integrals) and validating it: about ASSEMBLE_SECONDS_PER_WAYPOINT each on this
-        # 2-core machine under load, plus half a second, at most a quarter of the limit.
+        # integrals) and validating it: ASSEMBLE_SECONDS_PER_WAYPOINT each (twice what this
+        # 2-core machine measures), plus min(0.5 s, 10%), at most a quarter of the limit. The
+        # sequencer stops in time to leave the router `_routing_time()` before the reserve.
         T = params.time_limit
         self.reserve = min(0.25 * T, min(0.5, 0.1 * T) + ASSEMBLE_SECONDS_PER_WAYPOINT * len(instance.waypoints))
 
@@ -210,7 +211,7 @@ class Planner:
         t0 = time.perf_counter()
         res = sequence(
             self.instance, est, bounds, sp, initial=initial,
-            deadline=None if self.deterministic else self.deadline - self._routing_time(),
+            deadline=None if self.deterministic else self.deadline - self.reserve - self._routing_time(),
         )
         self.stats.clock("sequencer", t0)
         self.stats.sequencer_runs += 1
@@ -220,8 +221,8 @@ class Planner:
         return self._without_dropped(res.assignment)
 
     def _routing_time(self) -> float:
-        """Seconds kept from the sequencer for routing: 15% of the limit, more with many waypoints
-        (ROUTE_SECONDS_PER_WAYPOINT each), at most half."""
+        """Seconds kept from the sequencer for routing (besides the reserve): 15% of the limit,
+        more with many waypoints (ROUTE_SECONDS_PER_WAYPOINT each), at most half."""
         T = self.params.time_limit
         return min(0.5 * T, max(0.15 * T, ROUTE_SECONDS_PER_WAYPOINT * len(self.instance.waypoints)))
 
