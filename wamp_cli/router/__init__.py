@@ -7,14 +7,11 @@ smoothing (`smoothing`) with Dubins connections (`connect`), extension to the sc
 
 from .cache import LegCache
 from .params import RouterParams
-from .route import Routes, VehicleRoute, flown_vehicles, route_all, route_vehicle
+from .route import VehicleRoute, route_vehicle
 
 __all__ = [
     "LegCache",
     "RouterParams",
-    "Routes",
     "VehicleRoute",
-    "flown_vehicles",
-    "route_all",
     "route_vehicle",
 ]

@@ -15,11 +15,10 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..assemble import FlownVehicle
 from ..geometry.segments import Pose, Seg
 from ..model import Instance
 from ..precompute import Estimates
-from ..stages import Assignment, RouteFailure, Timetable
+from ..stages import RouteFailure
 from ._geom import Clearance, GridRate, Piece, end_pose, rechain
 from .cache import CachedLeg, LegCache
 from .connect import LEN_RTOL, Built, CandidateSet, Egress, LegGoal
@@ -42,21 +41,6 @@ class VehicleRoute:
     visit_times: tuple[float, ...]
     legs_routed: int
     cache_hits: int
-
-
-@dataclass(frozen=True)
-class Routes:
-    """Every vehicle's route, in instance order."""
-
-    vehicles: tuple[VehicleRoute, ...]
-
-    @property
-    def legs(self) -> int:
-        return sum(r.legs_routed for r in self.vehicles)
-
-    @property
-    def cache_hits(self) -> int:
-        return sum(r.cache_hits for r in self.vehicles)
 
 
 # ---------------------------------------------------------------------- per-object memos
@@ -523,33 +507,3 @@ def route_vehicle(
         return replace(fails[0], later=tuple(fails[1:]))
     segs_all = [sg for leg in legs for sg in leg[3]]
     return VehicleRoute(tuple(segs_all), tuple(times_f), n, hits)
-
-
-def route_all(
-    instance: Instance,
-    estimates: Estimates,
-    assignment: Assignment,
-    timetable: Timetable,
-    *,
-    params: RouterParams = RouterParams(),
-    cache: LegCache | None = None,
-) -> Routes | RouteFailure:
-    """Route every vehicle of an assignment on its timetable; the first failure is returned."""
-    out = []
-    for v, route in enumerate(assignment.routes):
-        times = timetable.times[v] if v < len(timetable.times) else ()
-        res = route_vehicle(instance, estimates, v, route, times, params=params, cache=cache)
-        if isinstance(res, RouteFailure):
-            return res
-        out.append(res)
-    return Routes(tuple(out))
-
-
-def flown_vehicles(instance: Instance, assignment: Assignment, routes: Routes) -> list[FlownVehicle]:
-    """The routes as `assemble.FlownVehicle`s (visits as waypoint ids and times)."""
-    out = []
-    for route, vr in zip(assignment.routes, routes.vehicles, strict=True):
-        visits = tuple((instance.waypoints[j].id, t) for j, t in zip(route, vr.visit_times,
-                                                                   strict=True))
-        out.append(FlownVehicle(vr.segs, visits) if visits else FlownVehicle())
-    return out
