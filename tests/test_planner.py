@@ -77,3 +77,13 @@ def test_stats_report_every_stage():
     assert stages["timetable"]["lp_solves"] >= 1
     assert stages["router"]["legs"] >= 8 - stages["router"]["cache_hits"]
     assert plan.solver["surrogate"] == "greedy" and plan.solver["seed"] == 0
+
+
+def test_a_limit_too_short_to_sequence_says_time_ran_out():
+    # 0.3 s for 41 waypoints: the sequencer's share is gone before it starts, so what it left
+    # waiting is blamed on the clock, not on the schedule (the plan is still valid).
+    inst, _ = planted(3, 41, 0)
+    plan = solve(inst, SolveParams(time_limit=0.3))
+    assert validate_plan(plan) == []
+    assert plan.unassigned
+    assert all("time ran out" in u.reason for u in plan.unassigned), plan.unassigned[0].reason

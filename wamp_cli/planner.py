@@ -164,6 +164,7 @@ class Planner:
         self.cache = LegCache()
         self.free_rate = self.instance.cost.base if params.free_rate == "base" else 0.0
         self.dropped: dict[int, str] = {}  # waypoint -> why the router gave it up
+        self.waiting: dict[int, str] = {}  # waypoint -> why the sequencer left it unassigned
         self.router_params = RouterParams()
         # The last routing round that reached every vehicle: (assignment, timetable, routes, failures).
         self._last: tuple[Assignment, Timetable, list[VehicleRoute | None], list[RouteFailure]] | None = None
@@ -209,11 +210,13 @@ class Planner:
                                            "stall_iterations": RESTART_STALL_ITERATIONS}),
         )
         t0 = time.perf_counter()
-        res = sequence(
-            self.instance, est, bounds, sp, initial=initial,
-            deadline=None if self.deterministic else self.deadline - self.reserve - self._routing_time(),
-        )
+        stop_by = None if self.deterministic else self.deadline - self.reserve - self._routing_time()
+        res = sequence(self.instance, est, bounds, sp, initial=initial, deadline=stop_by)
         self.stats.clock("sequencer", t0)
+        if stop_by is not None and time.perf_counter() >= stop_by:
+            # Stopped by the clock, not by the stall rule: what it left waiting may have fitted.
+            for j in res.assignment.unassigned:
+                self.waiting[j] = "time ran out before the sequencer could schedule it"
         self.stats.sequencer_runs += 1
         self.stats.iterations += res.iterations
         self.stats.evaluations += res.evaluations
@@ -392,7 +395,7 @@ class Planner:
             visits = tuple((inst.waypoints[j].id, float(t)) for j, t in zip(route, vr.visit_times, strict=True))
             flown.append(FlownVehicle(tuple(vr.segs), visits))
         unassigned_idx = sorted(set(range(len(inst.waypoints))) - {j for r in asg.routes for j in r})
-        reasons = explain_unassigned(inst, est, unassigned_idx, self.dropped)
+        reasons = explain_unassigned(inst, est, unassigned_idx, {**self.waiting, **self.dropped})
         unassigned = [Unassigned(waypoint=inst.waypoints[j].id, reason=reasons[j]) for j in unassigned_idx]
         plan = assemble_plan(inst, flown, unassigned, stats=None, solver=self._solver_info())
         violations = validate_plan(plan)
