@@ -1,8 +1,7 @@
 """Routed legs, kept for re-use (paper, "When Routing Fails": "the router caches the route for
 each successful leg ... re-used from the cache").
 
-A leg is identified by (vehicle, start pose rounded, waypoint, start time, scheduled time); the
-value is the leg's pieces `(k, radius, length)`, re-flown from the exact start pose on a hit, or
+A leg is identified by (vehicle, start pose rounded, waypoint, scheduled duration); the value is the leg's pieces `(k, radius, length)`, re-flown from the exact start pose on a hit, or
 the failure it produced (so a failing leg is not searched again either). One cache serves one
 instance and one set of router parameters.
 """
@@ -15,7 +14,7 @@ from dataclasses import dataclass, field
 from ..geometry.segments import Pose
 from ._geom import Piece
 
-LegKey = tuple[int, float, float, float, int, float, float]
+LegKey = tuple[int, float, float, float, int, float]
 
 
 @dataclass(frozen=True)
@@ -27,7 +26,7 @@ class CachedLeg:
 
 @dataclass
 class LegCache:
-    """Legs by (vehicle, start pose, waypoint, start time, scheduled time); counts hits."""
+    """Legs by (vehicle, start pose, waypoint, duration); counts hits."""
 
     digits: int = 9
     hits: int = 0
@@ -39,8 +38,11 @@ class LegCache:
         th = math.fmod(pose.theta, 2.0 * math.pi)
         if th < 0:
             th += 2.0 * math.pi
+        # Only the duration matters: a leg starts where the last one ended, after it has flown
+        # exactly speed x t_start, so the length to fly is speed x (t_end - t_start), whenever
+        # in the timetable the leg falls.
         return (int(v), round(pose.x, d), round(pose.y, d), round(th, d), int(j),
-                round(float(t_start), d + 3), round(float(t_end), d + 3))
+                round(float(t_end) - float(t_start), d + 3))
 
     def get(self, key: LegKey) -> CachedLeg | None:
         leg = self._legs.get(key)
