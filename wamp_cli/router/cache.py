@@ -1,8 +1,9 @@
 """Routed legs, kept for re-use (paper, "When Routing Fails": "the router caches the route for
 each successful leg ... re-used from the cache").
 
-A leg is identified by (vehicle, start pose rounded, waypoint, scheduled duration); the value is the leg's pieces `(k, radius, length)`, re-flown from the exact start pose on a hit, or
-the failure it produced (so a failing leg is not searched again either). One cache serves one
+A leg is identified by (vehicle, start pose rounded, waypoint, scheduled duration); the value
+is the leg's pieces `(k, radius, length)`, re-flown from the exact start pose on a hit, or the
+failure it produced (so a failing leg is not searched again either). One cache serves one
 instance and one set of router parameters.
 """
 
