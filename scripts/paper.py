@@ -1276,7 +1276,8 @@ def write_document(cfg: Config, done: list[Section], started: str, seconds: floa
     from wamp_cli.files import write_text_atomic
 
     by_key = {s.key: s for s in done}
-    loaded = max(loads) > 0.5
+    # The end reading includes this run's own jobs (one each): only more than that is others'.
+    loaded = loads[0] > 0.5 or loads[1] > cfg.jobs + 0.5
     quick = ("\n> **Quick mode (`--quick`)**: tiny subsets and a 0.5 s time limit, for development and tests. "
              "These numbers mean nothing; `make paper` makes the real document.\n") if cfg.quick else ""
     toc = "\n".join(f"{k + 1}. [{s.title}](#{anchor(s.title)}) ({s.seconds:.0f} s)" for k, s in enumerate(done))
