@@ -36,6 +36,7 @@ ASSEMBLE_SECONDS_PER_WAYPOINT = 0.003  # assembling and self-validating a plan, 
 # schedule, repaired: it refines rather than searches afresh, so it stalls out sooner than the
 # paper's quarter second (and 200 iterations with an iteration budget).
 RESTART_STALL_SECONDS = 0.1
+MIN_SEQUENCER_SHARE = 0.05
 RESTART_STALL_ITERATIONS = 80
 
 
@@ -210,7 +211,13 @@ class Planner:
                                            "stall_iterations": RESTART_STALL_ITERATIONS}),
         )
         t0 = time.perf_counter()
-        stop_by = None if self.deterministic else self.deadline - self.reserve - self._routing_time()
+        stop_by = None
+        if not self.deterministic:
+            # A short limit can be spent on start-up and pre-computation before the sequencer's
+            # share begins: it still gets MIN_SEQUENCER_SHARE of the limit, enough for a first
+            # full schedule of a few dozen waypoints, so that the router has something to fly.
+            stop_by = max(self.deadline - self.reserve - self._routing_time(),
+                          time.perf_counter() + MIN_SEQUENCER_SHARE * p.time_limit)
         res = sequence(self.instance, est, bounds, sp, initial=initial, deadline=stop_by)
         self.stats.clock("sequencer", t0)
         if stop_by is not None and time.perf_counter() >= stop_by:
