@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..geometry.angles import heading_in_range_deg, range_width_deg
-from ..geometry.dubins import WORD_TURNS, dubins_all_segments, dubins_shortest
+from ..geometry.dubins import WORD_TURNS, dubins_all_segments
 from ..geometry.segments import Pose, Seg
 from ._geom import Clearance, Piece, RateField, pieces_of, rechain
 from .smoothing import Smoothed
@@ -257,8 +257,8 @@ class CandidateSet:
         te = np.broadcast_to(np.concatenate([e.theta, [0.0]]), (x.size, q + 1)).copy()
         if check_late:
             te[:, q] = np.arctan2(e.next_cy - y, e.next_cx - x)
-        ln = dubins_shortest(x[:, None], y[:, None], th[:, None], xe[None, :], ye[None, :], te,
-                             self.r).length
+        ln = dubins_all_segments(x[:, None], y[:, None], th[:, None], xe[None, :], ye[None, :], te,
+                                 self.r).sum(axis=-1).min(axis=-1)
         out = np.zeros(x.size)
         if self.nw > 0.0:
             c = _approx_cost(self.fld, ln[:, :q], x[:, None], y[:, None], e.x[None, :],
