@@ -36,8 +36,9 @@ ASSEMBLE_SECONDS_PER_WAYPOINT = 0.003  # assembling and self-validating a plan, 
 # schedule, repaired: it refines rather than searches afresh, so it stalls out sooner than the
 # paper's quarter second (and 200 iterations with an iteration budget).
 RESTART_STALL_SECONDS = 0.1
-MIN_SEQUENCER_SHARE = 0.05
 RESTART_STALL_ITERATIONS = 80
+# The sequencer's least share of the limit, even when start-up and pre-computation used its own.
+MIN_SEQUENCER_SHARE = 0.05
 
 
 @dataclass(frozen=True)

@@ -187,17 +187,23 @@ def test_params_check_themselves(bad):
         RouterParams(**bad)
 
 
+def _half_circle_leg(r: float, speed: float, waypoint_radius: float) -> Instance:
+    """A vehicle heading east and a waypoint 2r to its left, to be reached heading west."""
+    return Instance(
+        size=(40.0, 40.0),
+        vehicles=(Vehicle(id="a", start=(20.0, 20.0), heading=0.0, speed=speed, turn_radius=r),),
+        waypoints=(Waypoint(id="p", center=(20.0, 20.0 + 2 * r), radius=waypoint_radius,
+                            heading=(180.0, 180.0)),),
+        cost=CostField(base=1.0),
+    )
+
+
 def test_early_by_less_than_a_loop_asks_for_loop_time():
     # The waypoint is a point straight to the left at 2r, to be reached heading back: the fastest
     # leg is a half circle (no straight piece, so no S-bump fits). Given a little more time than
     # that, the router asks for enough time to fly a loop, and that much time then works.
     r, speed = 1.0, 10.0
-    inst = Instance(
-        size=(40.0, 40.0),
-        vehicles=(Vehicle(id="a", start=(20.0, 20.0), heading=0.0, speed=speed, turn_radius=r),),
-        waypoints=(Waypoint(id="p", center=(20.0, 22.0), radius=0.0, heading=(180.0, 180.0)),),
-        cost=CostField(base=1.0),
-    )
+    inst = _half_circle_leg(r, speed, waypoint_radius=0.0)
     est = estimates_for(inst)
     fastest = math.pi * r / speed
     exact = route_vehicle(inst, est, 0, [0], [fastest])
@@ -219,12 +225,7 @@ def test_small_extra_time_flies_on_inside_the_circle():
     # the half circle is absorbed by flying on straight inside the circle (no loop, no S-bump
     # fits), so the leg is flown at exactly the scheduled time and ends inside the circle.
     r, speed = 1.0, 10.0
-    inst = Instance(
-        size=(40.0, 40.0),
-        vehicles=(Vehicle(id="a", start=(20.0, 20.0), heading=0.0, speed=speed, turn_radius=r),),
-        waypoints=(Waypoint(id="p", center=(20.0, 22.0), radius=1.0, heading=(180.0, 180.0)),),
-        cost=CostField(base=1.0),
-    )
+    inst = _half_circle_leg(r, speed, waypoint_radius=1.0)
     est = estimates_for(inst)
     for extra in (0.3, 0.8):  # miles beyond the half circle ending at the centre
         t = (math.pi * r + extra) / speed

@@ -29,6 +29,8 @@ GL_NODES, GL_WEIGHTS = np.polynomial.legendre.leggauss(8)
 Q_ZERO = 1490.0
 # Along an arc, q rises by at most this much over one Gauss-Legendre piece (a factor e^-4).
 RISE_MAX = 8.0
+# A Gaussian's rate below this fraction of the base rate is left out of path integrals.
+NEGLIGIBLE = 1e-15
 # Whitened coordinates are clipped here: q >= U_MAX**2 / 2 already makes exp(-q / 2) zero.
 U_MAX = 1e100
 # A Gaussian narrower than this (smallest sigma) gets the overflow-proof rate formula.
@@ -82,6 +84,14 @@ class Field:
         self.ct = np.where(rho == 0.0, np.where(sx >= sy, 1.0, 0.0), np.cos(angle))
         self.st = np.where(rho == 0.0, np.where(sx >= sy, 0.0, 1.0), np.sin(angle))
         self.narrow = np.minimum(sx, sy) < SIG_SAFE
+        # Per Gaussian, the Mahalanobis distance sqrt(q) beyond which its rate is below
+        # NEGLIGIBLE x the base rate (every valid field has base > 0; at most sqrt(Q_ZERO)).
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            ratio = self.h / self.base / NEGLIGIBLE
+            q = np.where(ratio <= 1.0, 0.0, Q_ZERO)
+            ok = (ratio > 1.0) & np.isfinite(ratio)
+            q[ok] = np.minimum(Q_ZERO, 2.0 * np.log(ratio[ok]))
+        self.reach = np.sqrt(q)
         # Smallest principal standard deviation over the Gaussians: the field's length scale.
         self.scale = float(self.sig_min.min()) if self.h.size else math.inf
 
@@ -361,17 +371,6 @@ def _graded(g: _ArcGauss, peak: float, other: float) -> float:
     return float((vals @ GL_WEIGHTS) @ half)
 
 
-NEGLIGIBLE = 1e-15
-
-
-def _q_reach(field: Field, i: int) -> float:
-    """Exponent q beyond which Gaussian i's rate is below NEGLIGIBLE x the base rate."""
-    ratio = float(field.h[i]) / float(field.base) / NEGLIGIBLE
-    if not (ratio > 1.0 and math.isfinite(ratio)):
-        return Q_ZERO if not ratio <= 1.0 else 0.0
-    return min(Q_ZERO, 2.0 * math.log(ratio))
-
-
 def _arc_turn_integral(g: _ArcGauss, sweep: float) -> float:
     """Integral over phi in [0, sweep] (sweep <= 2 pi) of h exp(-q / 2) dphi."""
     crit = sorted(p for p in g.critical_angles() if 0.0 < p < sweep)
@@ -391,15 +390,6 @@ def _arc_turn_integral(g: _ArcGauss, sweep: float) -> float:
 SMOOTH_PIECES_MAX = 64
 
 
-def _q_reaches(field: Field) -> np.ndarray:
-    """sqrt(_q_reach) per Gaussian (cached on the field)."""
-    got = getattr(field, "_reach_cache", None)
-    if got is None:
-        got = np.array([math.sqrt(_q_reach(field, i)) for i in range(field.h.size)])
-        field._reach_cache = got  # type: ignore[attr-defined]
-    return got
-
-
 def _arc_smooth(field: Field, seg: Seg, sweep: float) -> tuple[float, np.ndarray]:
     """The Gaussians' integral over phi in [0, sweep] (sweep <= 2 pi) along the arc's circle,
     by Gauss-Legendre on equal pieces, for every Gaussian smooth enough there; and the indices
@@ -408,7 +398,7 @@ def _arc_smooth(field: Field, seg: Seg, sweep: float) -> tuple[float, np.ndarray
     A piece of arc length L lies within L / 2 of its midpoint, so its Mahalanobis distances
     to Gaussian g lie within rho = L / (2 sig_min) of the midpoint's, m, and q = m^2 varies
     over it by at most 4 rho max(m, rho). The pieces are short enough that this is <= RISE_MAX
-    (the graded quadrature's own rule) wherever the Gaussian is within its reach (`_q_reach`,
+    (the graded quadrature's own rule) wherever the Gaussian is within its reach (`Field.reach`,
     plus one radius); a piece wholly beyond the reach holds less than NEGLIGIBLE of the base.
     Gaussians whose whole circle is beyond the reach add nothing, as in `_arc_gaussian`.
     """
@@ -421,11 +411,11 @@ def _arc_smooth(field: Field, seg: Seg, sweep: float) -> tuple[float, np.ndarray
         w2 = (-dx * field.st + dy * field.ct) / smin
         m_c = np.hypot(w1, w2)
         rho_c = r / smin
-        reach = _q_reaches(field)
+        reach = field.reach
         ok_num = np.isfinite(m_c) & np.isfinite(rho_c) & ~field.narrow
         near = ok_num & ~(m_c - rho_c > reach)
     # Gaussians with a non-finite geometry go to the careful path, which is proof against it.
-    careful = np.flatnonzero(~ok_num & (field.h > 0))
+    careful = np.flatnonzero(~ok_num)
     idx = np.flatnonzero(near)
     if idx.size == 0:
         return 0.0, careful
@@ -486,7 +476,7 @@ def _arc_gaussian(field: Field, i: int, seg: Seg, length: float) -> float:
     # out is at most that fraction of the path's base cost, far below the contract's 1e-3.
     # (The exact-zero reach, Q_ZERO, is ~38 sigmas: on application maps nearly every arc is
     # within it of every Gaussian, which made validation three times slower.)
-    reach = math.sqrt(_q_reach(field, i)) * g.s1
+    reach = float(field.reach[i]) * g.s1
     d_circle = abs(math.hypot(g.e1, g.e2) - r)
     if d_circle > reach:
         return 0.0

@@ -2,8 +2,9 @@
 
 A leg that arrives early (length L below the required length L* = speed x D) is lengthened by
 E = L* - L, so the waypoint is reached exactly at its scheduled time; this is what lets exact
-relative constraints (min == max) hold. Two constructions, both keeping everything else of the
-path in place (the rest of the leg and the visit pose do not move):
+relative constraints (min == max) hold. Loops, stretches and S-bumps keep everything else of
+the path in place (the rest of the leg and the visit pose do not move); the run-on moves the
+visit further into the waypoint's circle:
 
 * Loops (E >= 2 pi r): n full circles of radius r' = E / (2 pi n) >= r, tangent to the path at
   one of its poses, on either side; a full circle returns to the same pose, so it can be
@@ -20,6 +21,10 @@ path in place (the rest of the leg and the visit pose do not move):
   4 r (alpha - sin(alpha)), which grows continuously from 0 (alpha -> 0) to 4 pi r (alpha -> pi);
   alpha is solved to machine precision. The bump may sit at the start, middle or end of the line,
   on either side.
+
+* Run-on (any E, `run_on`): when the leg's end, moved E further along its final heading,
+  is still inside the waypoint's circle, the leg simply flies on straight; tried first for
+  E < 2 pi r, as it needs no room beside the path.
 
 Candidate places are ranked by an estimate of the extra cost (E x the mean cost rate on the
 loop's circle, or at the bump's apex); the cheapest one whose new arcs pass the exact keep-out
@@ -148,6 +153,26 @@ def extend(
         # piece long enough for a bump): stretches cost more to find.
         got = _first_clear(_stretch_options(geom, extra, radius, fld), clearance, want, max_tries)
     return got
+
+
+def run_on(pieces: list[Piece], end: Pose, extra: float, circle: tuple[float, float, float],
+           slack: float, clearance: Clearance) -> list[Piece] | None:
+    """The leg flown on straight for `extra` past its end pose `end`, when the new end is still
+    inside `circle` (cx, cy, radius) by `slack` and the added line is clear (None otherwise)."""
+    cx, cy, radius = circle
+    if not radius > 0.0:
+        return None
+    ex, ey = end.x + extra * math.cos(end.theta), end.y + extra * math.sin(end.theta)
+    if math.hypot(ex - cx, ey - cy) > radius - slack:
+        return None
+    if not clearance.line_ok(end.x, end.y, ex, ey):
+        return None
+    out = list(pieces)
+    if out and out[-1][0] == 0:
+        out[-1] = (0, 0.0, out[-1][2] + extra)
+    else:
+        out.append((0, 0.0, extra))
+    return out
 
 
 def _first_clear(options, clearance: Clearance, want: float, max_tries: int) -> list[Piece] | None:

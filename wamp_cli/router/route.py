@@ -21,8 +21,8 @@ from ..precompute import Estimates
 from ..stages import RouteFailure
 from ._geom import Clearance, GridRate, Piece, end_pose, rechain
 from .cache import CachedLeg, LegCache
-from .connect import LEN_RTOL, Built, CandidateSet, Egress, LegGoal
-from .extension import TWO_PI, extend
+from .connect import LEN_RTOL, CandidateSet, Egress, LegGoal
+from .extension import TWO_PI, extend, run_on
 from .grid_astar import AStarStatus, GridSearch
 from .params import RouterParams
 from .smoothing import SmoothContext, Smoothed, smooth
@@ -194,27 +194,6 @@ class _VehicleRouter:
             pos_tol=self.pos_tol, max_checks=p.max_checks,
         )
 
-    def run_on(self, b: Built, start: Pose, extra: float, goal: LegGoal,
-               clr: Clearance) -> list[Piece] | None:
-        """The candidate flown on straight for `extra` past its end, when that end is still
-        inside the waypoint's circle (with the position tolerance to spare) and clear: the
-        simplest extension, and one that works on any leg (no room for a loop or bump needed).
-        """
-        if not goal.radius > 0.0:
-            return None
-        end = end_pose(start, b.segs)
-        ex, ey = end.x + extra * math.cos(end.theta), end.y + extra * math.sin(end.theta)
-        if math.hypot(ex - goal.cx, ey - goal.cy) > goal.radius - 2.0 * self.pos_tol:
-            return None
-        if not clr.line_ok(end.x, end.y, ex, ey):
-            return None
-        pieces = list(b.pieces)
-        if pieces and pieces[-1][0] == 0:
-            pieces[-1] = (0, 0.0, pieces[-1][2] + extra)
-        else:
-            pieces.append((0, 0.0, extra))
-        return pieces
-
     def try_pool(self, cs: CandidateSet, start: Pose, need: float, clr: Clearance,
                  limit: int | None = None) -> list[Piece] | None:
         """The best candidate of the pool that is clear and can be stretched to `need`."""
@@ -223,7 +202,9 @@ class _VehicleRouter:
             if extra <= 0.0:
                 return b.pieces
             if extra < TWO_PI * self.r:
-                on = self.run_on(b, start, extra, cs.goal, clr)
+                g = cs.goal
+                on = run_on(b.pieces, end_pose(start, b.segs), extra, (g.cx, g.cy, g.radius),
+                            2.0 * self.pos_tol, clr)
                 if on is not None:
                     return on
             # Stretches (Dubins words of a larger radius) cost more to find than loops and
