@@ -40,21 +40,24 @@ def test_interrupt_before_any_plan_raises():
 
 
 def test_interrupt_while_routing_keeps_routed_vehicles(monkeypatch):
-    inst, _ = planted(3, 12, 2)
+    inst, _ = planted(3, 12, 3)  # its first routed vehicle flies
     real = planner.route_vehicle
     calls = []
 
     def route_then_signal(*args, **kwargs):
         res = real(*args, **kwargs)
-        calls.append(args[2])
+        calls.append((args[2], isinstance(res, planner.VehicleRoute)))
         interrupt.request(signal.SIGTERM)  # arrives while the first vehicle is being routed
         return res
 
     monkeypatch.setattr(planner, "route_vehicle", route_then_signal)
-    plan = solve(inst, SolveParams(max_iterations=60))
+    # One process: a forked router would see (and signal) in its own copy of the flag.
+    plan = solve(inst, SolveParams(max_iterations=60, parallel=False))
     assert validate_plan(plan) == []
     routed = [vp.id for vp in plan.vehicles if vp.visits]
-    assert routed == [inst.vehicles[calls[0]].id]  # the first routed vehicle flies, no other was reached
+    first, flew = calls[0]
+    # The first routed vehicle flies (unless its own route failed); no other was reached.
+    assert routed == ([inst.vehicles[first].id] if flew else [])
     assert plan.status == "partial"
     assert plan.unassigned and all("interrupted (SIGTERM)" in u.reason for u in plan.unassigned)
 

@@ -267,7 +267,7 @@ def test_estimates_consistent(seed):
 def test_parallel_equals_serial(monkeypatch):
     import wamp_cli.precompute as pre
 
-    monkeypatch.setattr(pre, "_busy", lambda: False)  # fork even on a loaded machine
+    monkeypatch.setattr("wamp_cli.parallel.busy", lambda: False)  # fork even on a loaded machine
     i = random_instance(11, size=100.0, n_w=41, n_v=3)  # 10,000 cells x 41: big enough to fork
     assert pre._fork_split(41, 10_000, True) == 20
     a = precompute(i, PrecomputeParams(parallel=True))

@@ -21,7 +21,8 @@ from .assemble import FlownVehicle, assemble_plan
 from .diagnose import explain_unassigned
 from .model import Instance, Objective, Plan, Unassigned
 from .precompute import Estimates, PrecomputeParams, precompute
-from .router import LegCache, RouterParams, VehicleRoute, route_vehicle
+from .parallel import Worker, can_fork
+from .router import LegCache, RouterParams, VehicleRoute, cached_legs, route_vehicle
 from .sequencer import SequencerParams, sequence
 from .stages import Assignment, Bounds, LPStatus, RouteFailure, Timetable
 from .timetable import solve_timetable, turn_allowances
@@ -55,6 +56,7 @@ class SolveParams:
     cell_size: float | None = None
     max_replans: int = 30
     free_rate: str = "base"  # "base": waiting costs the base rate; "zero": the paper's free time
+    parallel: bool = True  # use a free second core (pre-computation, routing); never changes the plan
 
     def __post_init__(self) -> None:
         if self.surrogate not in SURROGATES:
@@ -172,6 +174,9 @@ class Planner:
         self._last: tuple[Assignment, Timetable, list[VehicleRoute | None], list[RouteFailure]] | None = None
         self._allowance_key: tuple | None = None
         self._allowance: tuple[tuple[float, ...], ...] = ()
+        # A forked child routing a likely answer of the running sequencer: (routes, bounds,
+        # vehicle order, worker); see `_speculate`.
+        self._spec: tuple[tuple[tuple[int, ...], ...], Bounds, list[int], Worker] | None = None
         # Time kept back at the end for routing prefixes, assembling the plan (its exact cost
         # integrals) and validating it: ASSEMBLE_SECONDS_PER_WAYPOINT each (twice what this
         # 2-core machine measures), plus min(0.5 s, 10%), at most a quarter of the limit. The
@@ -192,7 +197,8 @@ class Planner:
 
     def _precompute(self) -> Estimates:
         t0 = time.perf_counter()
-        est = precompute(self.instance, PrecomputeParams(cell_size=self.params.cell_size, max_cells=self._cell_cap()))
+        est = precompute(self.instance, PrecomputeParams(cell_size=self.params.cell_size, max_cells=self._cell_cap(),
+                                                       parallel=self.params.parallel))
         self.stats.clock("precompute", t0)
         g = est.grid
         self.stats.precompute_info = {"cells": g.n_cells, "cell_size": g.cell, "warnings": list(est.warnings)}
@@ -219,7 +225,8 @@ class Planner:
             # full schedule of a few dozen waypoints, so that the router has something to fly.
             stop_by = max(self.deadline - self.reserve - self._routing_time(),
                           time.perf_counter() + MIN_SEQUENCER_SHARE * p.time_limit)
-        res = sequence(self.instance, est, bounds, sp, initial=initial, deadline=stop_by)
+        steady = (lambda a: self._speculate(est, bounds, a)) if self.params.parallel else None
+        res = sequence(self.instance, est, bounds, sp, initial=initial, deadline=stop_by, on_steady=steady)
         self.stats.clock("sequencer", t0)
         if stop_by is not None and time.perf_counter() >= stop_by:
             # Stopped by the clock, not by the stall rule: what it left waiting may have fitted.
@@ -263,31 +270,103 @@ class Planner:
             self.stats.timetable_objective = tt.objective
         return tt
 
-    def _route(self, est: Estimates, asg: Assignment, tt: Timetable) -> tuple[list[VehicleRoute | None], list[RouteFailure]]:
-        """Route every vehicle; failures are collected (the first of each vehicle), not fatal."""
+    def _speculate(self, est: Estimates, bounds: Bounds, asg: Assignment) -> None:
+        """The sequencer's incumbent has stood a while: most likely it is the answer, so a
+        forked child starts its timetable and routing round now, while the search goes on
+        (the stall rule waits a quarter second after the last incumbent). `_route` takes the
+        child over when the sequencer's answer is this assignment under these bounds;
+        otherwise the child is stopped. Routing it here or there gives the same legs."""
+        self._drop_speculation()
+        if not can_fork():
+            return
+        routes = asg.routes
+        order = sorted((v for v, route in enumerate(routes) if route), key=lambda v: -len(routes[v]))
+        if len(order) < 2:
+            return
+        memo: list[Timetable] = []
+
+        def task(v: int):
+            if not memo:
+                memo.append(self._timetable(est, asg, bounds))
+            tt = memo[0]
+            if tt.status is not LPStatus.OPTIMAL:
+                return None
+            return self._route_one(est, v, routes[v], tt.times[v], journal=True), tt.times[v]
+
+        self._spec = (routes, bounds, order, Worker(order, task))
+
+    def _drop_speculation(self) -> None:
+        if self._spec is not None:
+            self._spec[3].close()
+            self._spec = None
+
+    def _route(self, est: Estimates, asg: Assignment, tt: Timetable, bounds: Bounds) -> tuple[list[VehicleRoute | None], list[RouteFailure]]:
+        """Route every vehicle; failures are collected (the first of each vehicle), not fatal.
+
+        With a second core free, a forked child (`parallel.Worker`) routes the vehicles with the
+        most legs left to fly (legs not in the cache) while this process takes the others, from
+        the other end of the list. A vehicle's route depends only on its own legs in the cache,
+        which the child sends back, so the plan is the same either way.
+        """
         t0 = time.perf_counter()
+        routes = asg.routes
+        results: dict[int, VehicleRoute | RouteFailure | None] = {}
+        todo = [v for v, route in enumerate(routes) if route]
+        spec, self._spec = self._spec, None
+        if spec is not None and spec[0] == routes and spec[1] is bounds:
+            order, worker = spec[2], spec[3]
+        else:
+            if spec is not None:
+                spec[3].close()
+            left = {v: len(routes[v]) - cached_legs(self.instance, v, routes[v], tt.times[v], self.cache) for v in todo}
+            order = sorted(todo, key=lambda v: -left[v])
+            worker = None
+            if self.params.parallel and sum(1 for v in todo if left[v]) >= 2 and can_fork():
+                worker = Worker(order, lambda v: (self._route_one(est, v, routes[v], tt.times[v], journal=True), tt.times[v]))
+        try:
+            for i in reversed(range(len(order))):
+                v = order[i]
+                if worker is not None and not worker.claim(i):
+                    deadline = None if self.deterministic else self.deadline - self.reserve
+                    ok, got = worker.take(i, deadline, stop=lambda: interrupt.requested() is not None)
+                    if ok and got is not None and got[1] == tt.times[v]:
+                        (res, journal), _times = got
+                        for key, leg in journal:
+                            self.cache.put(key, leg)
+                        results[v] = res
+                        continue
+                    if not (ok or worker.dead):
+                        results[v] = None  # out of time or interrupted: not reached
+                        continue
+                if interrupt.requested() is not None or self._out_of_time():
+                    results[v] = None  # not reached: `_prefixes` gives its waypoints up
+                    continue
+                results[v] = self._route_one(est, v, routes[v], tt.times[v])
+        finally:
+            if worker is not None:
+                worker.close()
+            self.stats.clock("router", t0)
         out: list[VehicleRoute | None] = []
         failures: list[RouteFailure] = []
-        try:
-            for v, route in enumerate(asg.routes):
-                if route and (interrupt.requested() is not None or self._out_of_time()):
-                    out.append(None)  # not reached: `_prefixes` gives its waypoints up
-                    continue
-                if not route:
-                    out.append(VehicleRoute(segs=(), visit_times=(), legs_routed=0, cache_hits=0))
-                    continue
-                res = route_vehicle(self.instance, est, v, route, tt.times[v], params=self.router_params, cache=self.cache)
-                if isinstance(res, RouteFailure):
-                    self.stats.failures += 1
-                    failures.append(res)
-                    out.append(None)
-                    continue
+        for v, route in enumerate(routes):
+            res = results.get(v) if route else VehicleRoute(segs=(), visit_times=(), legs_routed=0, cache_hits=0)
+            if isinstance(res, RouteFailure):
+                self.stats.failures += 1
+                failures.append(res)
+                res = None
+            elif res is not None and route:
                 self.stats.legs += res.legs_routed
                 self.stats.cache_hits += res.cache_hits
-                out.append(res)
-            return out, failures
-        finally:
-            self.stats.clock("router", t0)
+            out.append(res)
+        return out, failures
+
+    def _route_one(self, est: Estimates, v: int, route: tuple[int, ...], times: tuple[float, ...],
+                   journal: bool = False):
+        """One vehicle through the router; with `journal`, also the cache entries it added."""
+        if journal:
+            self.cache.journal = []
+        res = route_vehicle(self.instance, est, v, route, times, params=self.router_params, cache=self.cache)
+        return (res, self.cache.journal) if journal else res
 
     def _out_of_time(self) -> bool:
         if interrupt.requested() is not None:
@@ -309,6 +388,12 @@ class Planner:
     # -- the loop -------------------------------------------------------------------------
 
     def run(self) -> Plan:
+        try:
+            return self._run()
+        finally:
+            self._drop_speculation()
+
+    def _run(self) -> Plan:
         est = self._precompute()
         self._check_interrupt("pre-computation")
         bounds = Bounds()
@@ -325,7 +410,7 @@ class Planner:
                 self.stats.restarts += 1
                 asg = self._sequence(est, bounds, asg)
                 continue
-            routed, failures = self._route(est, asg, tt)
+            routed, failures = self._route(est, asg, tt, bounds)
             if not failures and None not in routed:
                 return self._assemble(est, asg, routed)
             if self._out_of_time():
@@ -384,7 +469,7 @@ class Planner:
                 v = max(range(len(asg.routes)), key=lambda i: len(asg.routes[i]))
                 self.dropped[asg.routes[v][-1]] = "no timetable meets every constraint with the router's leg durations"
             else:
-                routed, failures = self._route(est, asg, tt)
+                routed, failures = self._route(est, asg, tt, bounds)
                 if not failures and None not in routed:
                     return routed, asg
                 if self._out_of_time():

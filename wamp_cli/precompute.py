@@ -14,16 +14,13 @@ straight segment when it is clear of keep-outs, else the Euclidean shortest path
 from __future__ import annotations
 
 import math
-import mmap
-import os
-import sys
-import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
+from .parallel import can_fork, forked
 from .geometry.costfield import Field
 from .model import Instance
 
@@ -232,7 +229,7 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
     if split:
         k = px.size
         specs = [((split, n), np.float64), ((split, n), np.int32)] * 2 + [((split, k), np.float64)] * 4
-        head, (tail, geo) = _forked(
+        head, (tail, geo) = forked(
             specs, lambda: block(np.arange(split)), lambda: (block(np.arange(split, n_w)), geometry())
         )
         if head is None:  # pragma: no cover - the child died; do its share here
@@ -499,69 +496,9 @@ def _fork_split(n_w: int, n_cells: int, parallel: bool) -> int:
     for free. The child takes half of the waypoints (rounded down: writing its maps to shared
     memory costs about what the parent's line-of-sight geometry does).
     """
-    if (
-        not parallel
-        or n_w < 4
-        or n_cells * n_w < _PARALLEL_MIN_WORK
-        or not sys.platform.startswith("linux")  # fork without exec is only safe enough here
-        or (os.cpu_count() or 1) < 2
-        or _busy()
-    ):
+    if not parallel or n_w < 4 or n_cells * n_w < _PARALLEL_MIN_WORK or not can_fork():
         return 0
     return n_w // 2
-
-
-def _busy() -> bool:
-    """Is another process already keeping the other cores busy? Then a fork only adds cost.
-
-    The one-minute load average counts this process too, so on two cores a load above 1.5
-    means the second core is mostly taken.
-    """
-    try:
-        load = os.getloadavg()[0]
-    except OSError:  # pragma: no cover
-        return False
-    return load > (os.cpu_count() or 1) - 0.5
-
-
-def _forked(specs, child_fn, parent_fn):
-    """Run `child_fn` in a forked child and `parent_fn` here at the same time.
-
-    The child writes the arrays it returns (shapes and dtypes `specs`) into anonymous shared
-    memory and leaves with os._exit, running no Python clean-up. Returns (the child's arrays,
-    or None when it failed, and parent_fn's result).
-    """
-    offsets, total = [], 0
-    for shape, dtype in specs:
-        offsets.append(total)
-        size = int(np.prod(shape)) * np.dtype(dtype).itemsize
-        total += (size + 7) // 8 * 8
-    buf = mmap.mmap(-1, max(total, 8))  # MAP_SHARED | MAP_ANONYMOUS: shared across the fork
-
-    def views() -> list[np.ndarray]:
-        return [
-            np.frombuffer(buf, dtype, int(np.prod(shape)), o).reshape(shape)
-            for (shape, dtype), o in zip(specs, offsets, strict=True)
-        ]
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)  # "multi-threaded fork" (3.12+)
-        pid = os.fork()
-    if pid == 0:  # the child
-        code = 1
-        try:
-            for view, value in zip(views(), child_fn(), strict=True):
-                view[...] = value
-            code = 0
-        finally:
-            os._exit(code)
-    try:
-        mine = parent_fn()
-    finally:
-        _, status = os.waitpid(pid, 0)
-    theirs = [v.copy() for v in views()] if status == 0 else None
-    buf.close()
-    return theirs, mine
 
 
 # ----------------------------------------------------------------------------- node values

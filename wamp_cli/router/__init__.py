@@ -7,11 +7,12 @@ smoothing (`smoothing`) with Dubins connections (`connect`), extension to the sc
 
 from .cache import LegCache
 from .params import RouterParams
-from .route import VehicleRoute, route_vehicle
+from .route import VehicleRoute, cached_legs, route_vehicle
 
 __all__ = [
     "LegCache",
     "RouterParams",
     "VehicleRoute",
+    "cached_legs",
     "route_vehicle",
 ]

@@ -33,6 +33,8 @@ class LegCache:
     hits: int = 0
     misses: int = 0
     _legs: dict[LegKey, CachedLeg] = field(default_factory=dict)
+    # When a list: every `put` is also appended to it (a forked router sends these home).
+    journal: list[tuple[LegKey, CachedLeg]] | None = None
 
     def key(self, v: int, pose: Pose, j: int, t_start: float, t_end: float) -> LegKey:
         d = self.digits
@@ -53,8 +55,14 @@ class LegCache:
             self.hits += 1
         return leg
 
+    def peek(self, key: LegKey) -> CachedLeg | None:
+        """The entry for `key`, without counting a hit or a miss."""
+        return self._legs.get(key)
+
     def put(self, key: LegKey, leg: CachedLeg) -> None:
         self._legs[key] = leg
+        if self.journal is not None:
+            self.journal.append((key, leg))
 
     def __len__(self) -> int:
         return len(self._legs)

@@ -338,6 +338,22 @@ class _VehicleRouter:
         return _LegFail(options[0], reason + " (not verified)")
 
 
+def cached_legs(instance: Instance, v: int, route: Sequence[int], times: Sequence[float],
+                cache: LegCache) -> int:
+    """How many legs of the route, from its start, the cache already holds as flown (a
+    measure of the work `route_vehicle` has left; nothing is counted as a hit)."""
+    veh = instance.vehicles[v]
+    pose = Pose(float(veh.start[0]), float(veh.start[1]), math.radians(veh.heading))
+    t_prev = 0.0
+    for k, (j, t) in enumerate(zip(route, times, strict=True)):
+        leg = cache.peek(cache.key(v, pose, int(j), t_prev, float(t)))
+        if leg is None or leg.pieces is None:
+            return k
+        pose = end_pose(pose, rechain(pose, list(leg.pieces)))
+        t_prev = float(t)
+    return len(route)
+
+
 def route_vehicle(
     instance: Instance,
     estimates: Estimates,

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..model import Instance
@@ -30,6 +31,9 @@ METHODS = ("tabu", "nn")
 
 
 WARM_START_WAYPOINTS = 100
+# Iterations an incumbent must stand before `on_steady` hears of it (about 20 ms here: the
+# stall rule then waits a quarter second more, most of it spent routing it on the other core).
+STEADY_ITERATIONS = 10
 
 
 @dataclass(frozen=True)
@@ -89,13 +93,16 @@ def sequence(
     *,
     initial: Assignment | None = None,
     deadline: float | None = None,
+    on_steady: Callable[[Assignment], None] | None = None,
 ) -> SequencerResult:
     """Assign and order the waypoints (paper, "Sequencer").
 
     `initial` seeds the search (repaired to be STN-consistent under `bounds`); otherwise the
     search starts, as in the paper, with every waypoint in the holding list. `deadline` is an
     absolute `time.perf_counter()` value; the stage stops by `min(start + time_limit, deadline)`,
-    unless `params.max_iterations` is set, when no clock is read at all.
+    unless `params.max_iterations` is set, when no clock is read at all. `on_steady` (tabu
+    only) hears of each full schedule that has stood as the incumbent for STEADY_ITERATIONS
+    iterations: the likely answer, which the planner starts routing on the other core.
     """
     t0 = time.perf_counter()
     problem = build_problem(instance, estimates, bounds, free_rate=params.free_rate)
@@ -113,5 +120,6 @@ def sequence(
         end_time = min(end_time, deadline)
     stopping = Stopping(end_time, params.stall_seconds, params.max_iterations, params.stall_iterations)
     search = TabuSearch(problem, surrogate, default_moves(params.strong_moves), tenure=params.tabu_tenure, seed=params.seed)
-    out = search.run(start, stopping)
+    steady = None if on_steady is None else (lambda st: on_steady(st.to_assignment()))
+    out = search.run(start, stopping, steady, STEADY_ITERATIONS)
     return SequencerResult(out.state.to_assignment(), out.value, out.iterations, out.evaluations, time.perf_counter() - t0)

@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 import time
 from collections import OrderedDict, deque
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -119,7 +120,13 @@ class TabuSearch:
                 return True
         return False
 
-    def run(self, start: State, stopping: Stopping) -> Outcome:
+    def run(self, start: State, stopping: Stopping, on_steady: Callable[[State], None] | None = None,
+            steady_after: int = 10) -> Outcome:
+        """The search from `start` until `stopping` says so; the incumbent.
+
+        `on_steady(best)` is called once per full-schedule incumbent that has stood for
+        `steady_after` iterations: a likely final answer that the planner may start routing.
+        """
         state, value = start, self.surrogate.value(start)
         best, best_value = state, value
         n_full = self.problem.n_possible
@@ -149,6 +156,8 @@ class TabuSearch:
                 last_it = it
                 if stopping.max_iterations is None:
                     last_time = time.perf_counter()
+            elif on_steady is not None and it - last_it == steady_after and best.n_assigned >= n_full:
+                on_steady(best)
         return Outcome(best, best_value, it, self.evaluations)
 
     def step(self, state: State, tabu: deque[int], best_n: int = -1, best_value: float = math.inf) -> tuple[State, float, list[int]] | None:

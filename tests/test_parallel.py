@@ -1,0 +1,92 @@
+"""The second core: the forked worker's protocol, and plans that do not depend on it."""
+
+from __future__ import annotations
+
+import json
+import mmap
+import os
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from wamp_cli import parallel, planner
+from wamp_cli.files import load_instance
+from wamp_cli.parallel import Worker
+from wamp_cli.planner import SolveParams, solve
+from wamp_cli.validate import validate_plan
+
+pytestmark = pytest.mark.skipif(
+    not sys.platform.startswith("linux") or (os.cpu_count() or 1) < 2, reason="no fork")
+
+APPLICATION = Path(__file__).parent.parent / "instances" / "application" / "application-s2.yaml"
+
+
+def test_worker_results_and_claims():
+    seen = mmap.mmap(-1, 6)  # which tasks the child computed, shared across the fork
+
+    def slow_square(x: int) -> int:
+        seen[x] = 1
+        time.sleep(0.05)
+        return x * x
+
+    with Worker(list(range(6)), slow_square) as w:
+        # The child starts at task 0 and needs ~0.25 s to reach task 5: the parent takes it.
+        assert w.claim(5)
+        for i in range(5):
+            ok, got = w.take(i, deadline=time.perf_counter() + 5.0)
+            assert ok and got == i * i
+    assert seen[5] == 0 and all(seen[i] for i in range(5))
+
+
+def test_worker_claim_fails_once_the_child_started():
+    with Worker([0.3], lambda s: time.sleep(s) or "done") as w:
+        time.sleep(0.1)
+        assert not w.claim(0)
+        assert w.take(0, deadline=time.perf_counter() + 5.0) == (True, "done")
+
+
+def test_worker_death_and_deadlines_are_reported():
+    def boom(_x):
+        raise RuntimeError("child fails")
+
+    with Worker([1], boom) as w:
+        ok, got = w.take(0, deadline=time.perf_counter() + 5.0)
+        assert (ok, got) == (False, None) and w.dead
+    with Worker([5.0], time.sleep) as w:
+        t = time.perf_counter()
+        ok, _ = w.take(0, deadline=t + 0.1)
+        assert not ok and not w.dead and time.perf_counter() - t < 1.0
+        stopped = w.take(0, stop=lambda: True)
+        assert stopped == (False, None)
+    # close() killed the sleeping child: it is reaped, not left behind.
+    with pytest.raises(ChildProcessError):
+        os.waitpid(w.pid, os.WNOHANG)
+
+
+def _plan_text(plan) -> str:
+    data = plan.model_dump(mode="json")
+    data.pop("stats", None)
+    return json.dumps(data, sort_keys=True)
+
+
+def test_parallel_routing_gives_the_same_plan(monkeypatch):
+    """Speculative routing during the sequencer's stall and the forked half of each routing
+    round change only who computes what: the plan is the one a single process writes."""
+    monkeypatch.setattr(parallel, "busy", lambda: False)  # fork even on a loaded machine
+    forks = []
+
+    class Counting(Worker):
+        def __init__(self, tasks, fn):
+            forks.append(len(tasks))
+            super().__init__(tasks, fn)
+
+    monkeypatch.setattr(planner, "Worker", Counting)
+    inst = load_instance(APPLICATION)
+    one = solve(inst, SolveParams(seed=1, max_iterations=300, parallel=False))
+    assert forks == []
+    two = solve(inst, SolveParams(seed=1, max_iterations=300, parallel=True))
+    assert len(forks) >= 2  # at least the speculation and one routing round
+    assert validate_plan(two) == []
+    assert _plan_text(one) == _plan_text(two)

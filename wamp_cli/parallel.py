@@ -1,0 +1,205 @@
+"""The second core: forked helpers for pre-computation and routing (Linux only).
+
+scipy's Dijkstra and the router's NumPy work hold the GIL, so threads do not help; a child made
+by `os.fork` shares every array of the parent for free (copy on write) and needs nothing
+pickled to start. Two helpers:
+
+- `forked(specs, child_fn, parent_fn)`: the child computes arrays into anonymous shared memory
+  while the parent runs `parent_fn` (half the pre-computation's Dijkstra searches).
+- `Worker(tasks, fn)`: the child runs `fn` on the tasks in order, skipping those the parent has
+  claimed, and streams each result back pickled through a pipe; the parent takes tasks from the
+  other end (`claim`) and collects the child's results (`take`). A task both sides start (a
+  claim race) is computed twice, harmlessly: `fn` must be a pure function of its task and of
+  what the parent held at the fork, so both copies agree. Routing a round's vehicles uses it.
+
+`can_fork()` says whether forking is worth it here: Linux, two cores or more, and no other
+process already keeping them busy. Whether a child ran never changes a result, only how soon
+it is ready.
+"""
+
+from __future__ import annotations
+
+import mmap
+import os
+import pickle
+import select
+import signal
+import struct
+import sys
+import time
+import warnings
+from collections.abc import Callable, Sequence
+from typing import Any
+
+_HEADER = struct.Struct("<iQ")  # task index, payload bytes
+
+
+def can_fork() -> bool:
+    """Fork here? Linux (fork without exec is only safe enough there), 2+ cores, not busy."""
+    return sys.platform.startswith("linux") and (os.cpu_count() or 1) >= 2 and not busy()
+
+
+def busy() -> bool:
+    """Is another process already keeping the other cores busy? Then a fork only adds cost.
+
+    Reads how many tasks are runnable right now (`procs_running` of /proc/stat, this process
+    included); the one-minute load average, the fallback, lags and counts this process's own
+    earlier children.
+    """
+    cores = os.cpu_count() or 1
+    try:
+        with open("/proc/stat", "rb") as f:
+            for line in f:
+                if line.startswith(b"procs_running"):
+                    return int(line.split()[1]) > cores - 1
+    except (OSError, ValueError, IndexError):  # pragma: no cover - no /proc
+        pass
+    try:
+        return os.getloadavg()[0] > cores - 0.5
+    except OSError:  # pragma: no cover
+        return False
+
+
+def _fork() -> int:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # "multi-threaded fork" (3.12+)
+        return os.fork()
+
+
+def forked(specs, child_fn, parent_fn):
+    """Run `child_fn` in a forked child and `parent_fn` here at the same time.
+
+    The child writes the arrays it returns (shapes and dtypes `specs`) into anonymous shared
+    memory and leaves with os._exit, running no Python clean-up. Returns (the child's arrays,
+    or None when it failed, and parent_fn's result).
+    """
+    import numpy as np
+
+    offsets, total = [], 0
+    for shape, dtype in specs:
+        offsets.append(total)
+        size = int(np.prod(shape)) * np.dtype(dtype).itemsize
+        total += (size + 7) // 8 * 8
+    buf = mmap.mmap(-1, max(total, 8))  # MAP_SHARED | MAP_ANONYMOUS: shared across the fork
+
+    def views() -> list[np.ndarray]:
+        return [
+            np.frombuffer(buf, dtype, int(np.prod(shape)), o).reshape(shape)
+            for (shape, dtype), o in zip(specs, offsets, strict=True)
+        ]
+
+    pid = _fork()
+    if pid == 0:  # the child
+        code = 1
+        try:
+            for view, value in zip(views(), child_fn(), strict=True):
+                view[...] = value
+            code = 0
+        finally:
+            os._exit(code)
+    try:
+        mine = parent_fn()
+    finally:
+        _, status = os.waitpid(pid, 0)
+    theirs = [v.copy() for v in views()] if status == 0 else None
+    buf.close()
+    return theirs, mine
+
+
+class Worker:
+    """A forked child working through `tasks` in order; the parent works from the other end.
+
+    Claims live in shared memory, one byte per task and side. The child skips a task the
+    parent claimed and marks each one it starts; `claim(i)` succeeds unless the child has
+    started task i. The child ignores SIGINT and SIGTERM (the terminal sends them to the whole
+    process group): the parent decides when to stop, and `close` kills the child.
+    """
+
+    def __init__(self, tasks: Sequence[Any], fn: Callable[[Any], Any]):
+        self.n = len(tasks)
+        self._claims = mmap.mmap(-1, max(2 * self.n, 1))  # [parent's..., child's...]
+        self._done: dict[int, Any] = {}
+        self._buf = b""
+        self._eof = False
+        r, w = os.pipe()
+        pid = _fork()
+        if pid == 0:  # the child
+            code = 1
+            try:
+                os.close(r)
+                signal.signal(signal.SIGINT, signal.SIG_IGN)
+                signal.signal(signal.SIGTERM, signal.SIG_IGN)
+                for i, task in enumerate(tasks):
+                    if self._claims[i]:
+                        continue
+                    self._claims[self.n + i] = 1
+                    data = pickle.dumps(fn(task), protocol=pickle.HIGHEST_PROTOCOL)
+                    view = memoryview(_HEADER.pack(i, len(data)) + data)
+                    while view:
+                        view = view[os.write(w, view):]
+                code = 0
+            finally:
+                os._exit(code)
+        os.close(w)
+        self.pid, self._r = pid, r
+
+    def claim(self, i: int) -> bool:
+        """Take task i here, unless the child has started it (then `take` it)."""
+        if self._claims[self.n + i]:
+            return False
+        self._claims[i] = 1
+        return True
+
+    def take(self, i: int, deadline: float | None = None, stop: Callable[[], bool] | None = None):
+        """The child's result for task i: (True, result), or (False, None) when the child died
+        first, the `time.perf_counter()` deadline passed, or `stop()` said so (checked every
+        50 ms)."""
+        while i not in self._done:
+            if self._eof:
+                return False, None
+            if stop is not None and stop():
+                return False, None
+            wait = 0.05
+            if deadline is not None:
+                wait = min(wait, deadline - time.perf_counter())
+                if wait <= 0.0:
+                    return False, None
+            ready, _, _ = select.select([self._r], [], [], wait)
+            if ready:
+                self._read()
+        return True, self._done.pop(i)
+
+    @property
+    def dead(self) -> bool:
+        """The child has gone (its pipe is closed): what it had not sent will not come."""
+        return self._eof
+
+    def _read(self) -> None:
+        chunk = os.read(self._r, 1 << 20)
+        if not chunk:
+            self._eof = True
+            return
+        self._buf += chunk
+        while len(self._buf) >= _HEADER.size:
+            i, size = _HEADER.unpack_from(self._buf)
+            if len(self._buf) < _HEADER.size + size:
+                break
+            payload = self._buf[_HEADER.size : _HEADER.size + size]
+            self._buf = self._buf[_HEADER.size + size :]
+            self._done[i] = pickle.loads(payload)
+
+    def close(self) -> None:
+        """Stop the child (if still working) and reap it."""
+        try:
+            os.kill(self.pid, signal.SIGKILL)
+        except ProcessLookupError:  # pragma: no cover - already gone
+            pass
+        os.waitpid(self.pid, 0)
+        os.close(self._r)
+        self._claims.close()
+
+    def __enter__(self) -> Worker:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
