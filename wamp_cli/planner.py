@@ -20,8 +20,8 @@ from . import __version__, interrupt
 from .assemble import FlownVehicle, assemble_plan
 from .diagnose import explain_unassigned
 from .model import Instance, Objective, Plan, Unassigned
-from .precompute import Estimates, PrecomputeParams, precompute
 from .parallel import Worker, can_fork
+from .precompute import Estimates, PrecomputeParams, precompute
 from .router import LegCache, RouterParams, VehicleRoute, cached_legs, route_vehicle
 from .sequencer import SequencerParams, sequence
 from .stages import Assignment, Bounds, LPStatus, RouteFailure, Timetable

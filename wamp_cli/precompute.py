@@ -20,9 +20,9 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
-from .parallel import can_fork, forked
 from .geometry.costfield import Field
 from .model import Instance
+from .parallel import can_fork, forked
 
 
 @dataclass(frozen=True)
