@@ -372,3 +372,20 @@ def test_turn_allowance_for_a_route_straight_through_circles():
     back = inst((12, 50))  # behind the start: a U-turn after w0
     allow = turn_allowances(back, precompute(back), Assignment(((0, 1),), ()))[0]
     assert allow[1] > 2.0
+
+
+def test_a_router_bound_is_not_given_the_turn_allowance_again():
+    """The allowance is time beyond the estimate t_min; a router bound already includes the
+    turn. With time worth something (makespan weight), a leg bounded above t_min + allowance
+    gets exactly the bound, and one bounded below it gets t_min + allowance."""
+    inst = make_instance(1, [(0, 1e6), (0, 1e6)], makespan_weight=1.0)
+    est = make_estimates(1, 2, {(0, 0): (2.0, 2.0, 2.0, 2.0), (1, 1): (3.0, 3.0, 3.0, 3.0)})
+    asg = Assignment(((0, 1),), ())
+    allowance = ((0.5, 0.4),)
+    free = solve_timetable(inst, est, asg, allowance=allowance)
+    assert free.times[0] == pytest.approx((2.5, 5.9))
+    bounds = Bounds().with_bound(0, 0, 0, 3.0).with_bound(0, 1, 1, 3.1)
+    tt = solve_timetable(inst, est, asg, bounds, allowance=allowance)
+    assert tt.status is LPStatus.OPTIMAL
+    # Leg 0: bound 3.0 > 2.0 + 0.5, so 3.0 (not 3.5); leg 1: bound 3.1 < 3.0 + 0.4, so 3.4.
+    assert tt.times[0] == pytest.approx((3.0, 6.4))

@@ -210,7 +210,9 @@ def _solve_lp(
     use_m = weight > 0.0
     want = [0.0] * n_legs
     if allowance is not None:
-        want = [max(0.0, float(allowance[leg.vehicle][leg.index])) for leg in legs]
+        # The allowance is time beyond the estimate t_min; a router bound is an honest minimum
+        # that already includes the turning, so only what the estimate wants beyond it counts.
+        want = [max(0.0, leg.est.t_min + float(allowance[leg.vehicle][leg.index]) - leg.t_bound) for leg in legs]
     soft = [i for i in range(n_legs) if want[i] > 0.0]
     n_base = 2 * n_legs + len(soft)  # [red_0, free_0, ..., short_s...]
     n_var = n_base + (1 if use_m else 0)  # then M

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import pytest
@@ -258,3 +259,25 @@ def test_lookahead_reports_later_failing_legs(planted_worlds):
             assert f.node == V + route[f.leg - 1] and f.waypoint == route[f.leg]
         seen_later += len(res.later)
     assert seen_later > 0
+
+
+def test_look_ahead_legs_are_cached_for_the_next_timetable(planted_worlds):
+    """Each failing leg, flown at its reported minimum, is cached under that duration: when the
+    next timetable gives the failing legs exactly their minima and keeps the other durations,
+    every leg comes from the cache instead of being routed again."""
+    inst, plan, est = planted_worlds[0]
+    for v in range(len(inst.vehicles)):
+        route, times = planted_schedule(plan, inst, v)
+        tight = [0.85 * t for t in times]
+        cache = LegCache()
+        res = route_vehicle(inst, est, v, route, tight, cache=cache)
+        assert isinstance(res, RouteFailure)
+        durations = [t - (tight[i - 1] if i else 0.0) for i, t in enumerate(tight)]
+        for f in (res, *res.later):
+            assert f.min_duration > durations[f.leg]
+            durations[f.leg] = f.min_duration
+        again = list(itertools.accumulate(durations))
+        before = cache.hits
+        redo = route_vehicle(inst, est, v, route, again, cache=cache)
+        assert isinstance(redo, VehicleRoute), redo
+        assert redo.cache_hits == len(route) == cache.hits - before

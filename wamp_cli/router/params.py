@@ -45,7 +45,7 @@ class RouterParams:
     label_gap: float = 1.0
     tighten: int = 2
     repairs: int = 3
-    lookahead: int = 4
+    lookahead: int = 16
     verify: bool = True
 
     def __post_init__(self) -> None:

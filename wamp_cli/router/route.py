@@ -498,6 +498,12 @@ def route_vehicle(
             late = router.leg(pose, first.min_length, int(route[k]), nxt, next_need, verify=False)
             if not isinstance(late, _LegOk):
                 break
+        if cache is not None:
+            # The next timetable most likely gives this leg exactly the reported minimum: then
+            # this leg, and the look-ahead legs flown after it, are found in the cache.
+            t_prev = state(k)[2]
+            cache.put(cache.key(v, pose, int(route[k]), t_prev, t_prev + first.min_length / router.speed),
+                      CachedLeg(tuple(late.pieces)))
         keep(k, late)
         k += 1
     if fails:
