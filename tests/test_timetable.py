@@ -389,3 +389,13 @@ def test_a_router_bound_is_not_given_the_turn_allowance_again():
     assert tt.status is LPStatus.OPTIMAL
     # Leg 0: bound 3.0 > 2.0 + 0.5, so 3.0 (not 3.5); leg 1: bound 3.1 < 3.0 + 0.4, so 3.4.
     assert tt.times[0] == pytest.approx((3.0, 6.4))
+
+
+def test_waiting_goes_on_the_earliest_leg_it_can():
+    """Waiting for a window costs the same on any leg before it; the LP's tie-break puts it on
+    the first, the same way on every re-solve (HiGHS alone puts it on the last one here)."""
+    inst = make_instance(1, [(0, 1e6), (0, 1e6), (0, 1e6), (30.0, 1e6)])
+    est = make_estimates(1, 4, {(n, n): (1.0, 1.0, 1.0, 1.0) for n in range(4)})
+    tt = solve_timetable(inst, est, Assignment(((0, 1, 2, 3),), ()), free_rate=1.0)
+    assert tt.status is LPStatus.OPTIMAL
+    assert tt.times[0] == pytest.approx((27.0, 28.0, 29.0, 30.0))
