@@ -90,3 +90,35 @@ def test_parallel_routing_gives_the_same_plan(monkeypatch):
     assert len(forks) >= 2  # at least the speculation and one routing round
     assert validate_plan(two) == []
     assert _plan_text(one) == _plan_text(two)
+
+
+def test_worker_drain_returns_what_has_arrived_without_waiting():
+    with Worker([0.0, 0.0, 5.0], lambda s: time.sleep(s) or s) as w:
+        deadline = time.perf_counter() + 5.0
+        got: dict = {}
+        while len(got) < 2 and time.perf_counter() < deadline:
+            got.update(w.drain())
+            time.sleep(0.01)
+        t = time.perf_counter()
+        assert got == {0: 0.0, 1: 0.0}
+        assert w.drain() == {} and time.perf_counter() - t < 0.5  # task 2 still sleeping
+
+
+def test_cache_version_names_a_vehicles_entries():
+    from wamp_cli.geometry.segments import Pose
+    from wamp_cli.router import LegCache
+    from wamp_cli.router.cache import CachedLeg
+
+    def filled(puts):
+        c = LegCache()
+        for v, j, length in puts:
+            c.put(c.key(v, Pose(1.0, 2.0, 0.5), j, 0.0, 1.0), CachedLeg(((0, 1.0, length),)))
+        return c
+
+    a = filled([(0, 1, 2.0), (1, 1, 3.0), (0, 2, 4.0)])
+    b = filled([(1, 1, 3.0), (0, 1, 2.0), (0, 2, 4.0), (1, 5, 1.0)])
+    assert a.version(0) == b.version(0) != 0  # the same entries of vehicle 0, in the same order
+    assert a.version(1) != b.version(1)
+    assert filled([(0, 1, 2.0), (0, 2, 4.5)]).version(0) != a.version(0)  # another leg
+    assert filled([(0, 2, 4.0), (0, 1, 2.0)]).version(0) != a.version(0)  # another order
+    assert LegCache().version(0) == 0

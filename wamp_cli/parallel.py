@@ -169,6 +169,14 @@ class Worker:
                 self._read()
         return True, self._done.pop(i)
 
+    def drain(self) -> dict[int, Any]:
+        """The results that have arrived so far, by task, without waiting (then forgotten
+        here: `take` will not see them)."""
+        while not self._eof and select.select([self._r], [], [], 0)[0]:
+            self._read()
+        out, self._done = self._done, {}
+        return out
+
     @property
     def dead(self) -> bool:
         """The child has gone (its pipe is closed): what it had not sent will not come."""

@@ -177,6 +177,8 @@ class Planner:
         # A forked child routing a likely answer of the running sequencer: (routes, bounds,
         # vehicle order, worker); see `_speculate`.
         self._spec: tuple[tuple[tuple[int, ...], ...], Bounds, list[int], Worker] | None = None
+        # Vehicles routed by children, by their inputs (`_key`): (result, cache entries added).
+        self._routed: dict[tuple, tuple[VehicleRoute | RouteFailure, list]] = {}
         # Time kept back at the end for routing prefixes, assembling the plan (its exact cost
         # integrals) and validating it: ASSEMBLE_SECONDS_PER_WAYPOINT each (twice what this
         # 2-core machine measures), plus min(0.5 s, 10%), at most a quarter of the limit. The
@@ -270,70 +272,110 @@ class Planner:
             self.stats.timetable_objective = tt.objective
         return tt
 
+    # -- routing on the second core -------------------------------------------------------
+    #
+    # `route_vehicle` is a pure function of (vehicle, route, times) and of that vehicle's
+    # entries in the leg cache (`LegCache.version`): a result computed by a forked child for
+    # the same four things is the result this process would compute, and replaying the child's
+    # cache entries leaves the cache as routing here would. So children route ahead (during the
+    # sequencer) and beside (during a routing round), and the plan never depends on it.
+
+    def _key(self, v: int, route: tuple[int, ...], times: tuple[float, ...]) -> tuple:
+        return (v, tuple(route), tuple(times), self.cache.version(v))
+
     def _speculate(self, est: Estimates, bounds: Bounds, asg: Assignment) -> None:
-        """The sequencer's incumbent has stood a while: most likely it is the answer, so a
-        forked child starts its timetable and routing round now, while the search goes on
-        (the stall rule waits a quarter second after the last incumbent). `_route` takes the
-        child over when the sequencer's answer is this assignment under these bounds;
-        otherwise the child is stopped. Routing it here or there gives the same legs."""
+        """The sequencer has a full schedule that has stood a few iterations: perhaps it is the
+        answer (the stall rule waits a quarter second after the last incumbent), so a forked
+        child solves its timetable and routes its vehicles now, while the search goes on. What
+        an earlier child finished is kept (`_collect`); a vehicle whose route and times did not
+        change is not routed again."""
+        self._collect()
+        if self._spec is not None and self._spec[0] == asg.routes and self._spec[1] is bounds:
+            return
         self._drop_speculation()
         if not can_fork():
             return
         routes = asg.routes
         order = sorted((v for v, route in enumerate(routes) if route), key=lambda v: -len(routes[v]))
-        if len(order) < 2:
+        if not order:
             return
         memo: list[Timetable] = []
 
         def task(v: int):
             if not memo:
                 memo.append(self._timetable(est, asg, bounds))
-            tt = memo[0]
-            if tt.status is not LPStatus.OPTIMAL:
+            if memo[0].status is not LPStatus.OPTIMAL:
                 return None
-            return self._route_one(est, v, routes[v], tt.times[v], journal=True), tt.times[v]
+            key = self._key(v, routes[v], memo[0].times[v])
+            return key, (None if key in self._routed else self._route_one(est, v, *key[1:3], journal=True))
 
         self._spec = (routes, bounds, order, Worker(order, task))
+
+    def _collect(self) -> None:
+        """Keep the results the running child has sent so far, by their inputs."""
+        if self._spec is None:
+            return
+        for got in self._spec[3].drain().values():
+            if got is not None and got[1] is not None:
+                self._routed[got[0]] = got[1]
 
     def _drop_speculation(self) -> None:
         if self._spec is not None:
             self._spec[3].close()
             self._spec = None
 
+    def _replay(self, key: tuple) -> VehicleRoute | RouteFailure | None:
+        """A result routed elsewhere for exactly these inputs, its cache entries replayed."""
+        hit = self._routed.pop(key, None)
+        if hit is None:
+            return None
+        res, journal = hit
+        for k, leg in journal:
+            self.cache.put(k, leg)
+        return res
+
     def _route(self, est: Estimates, asg: Assignment, tt: Timetable, bounds: Bounds) -> tuple[list[VehicleRoute | None], list[RouteFailure]]:
         """Route every vehicle; failures are collected (the first of each vehicle), not fatal.
 
-        With a second core free, a forked child (`parallel.Worker`) routes the vehicles with the
-        most legs left to fly (legs not in the cache) while this process takes the others, from
-        the other end of the list. A vehicle's route depends only on its own legs in the cache,
-        which the child sends back, so the plan is the same either way.
+        Results a child routed ahead for these inputs are taken as they are. When the running
+        child is routing this very assignment and bounds, this process takes its vehicles from
+        the other end of its list; otherwise, with a second core free, a new child (a
+        `parallel.Worker`) routes the vehicles with the most legs left to fly (legs not in the
+        cache) while this process takes the others, from the other end.
         """
         t0 = time.perf_counter()
         routes = asg.routes
         results: dict[int, VehicleRoute | RouteFailure | None] = {}
         todo = [v for v, route in enumerate(routes) if route]
+        keys = {v: self._key(v, routes[v], tt.times[v]) for v in todo}
+        self._collect()
+        for v in todo:
+            res = self._replay(keys[v])
+            if res is not None:
+                results[v] = res
         spec, self._spec = self._spec, None
         if spec is not None and spec[0] == routes and spec[1] is bounds:
             order, worker = spec[2], spec[3]
         else:
             if spec is not None:
                 spec[3].close()
+            todo = [v for v in todo if v not in results]
             left = {v: len(routes[v]) - cached_legs(self.instance, v, routes[v], tt.times[v], self.cache) for v in todo}
             order = sorted(todo, key=lambda v: -left[v])
             worker = None
             if self.params.parallel and sum(1 for v in todo if left[v]) >= 2 and can_fork():
-                worker = Worker(order, lambda v: (self._route_one(est, v, routes[v], tt.times[v], journal=True), tt.times[v]))
+                worker = Worker(order, lambda v: (keys[v], self._route_one(est, v, routes[v], tt.times[v], journal=True)))
         try:
             for i in reversed(range(len(order))):
                 v = order[i]
+                if v in results:
+                    continue
                 if worker is not None and not worker.claim(i):
                     deadline = None if self.deterministic else self.deadline - self.reserve
                     ok, got = worker.take(i, deadline, stop=lambda: interrupt.requested() is not None)
-                    if ok and got is not None and got[1] == tt.times[v]:
-                        (res, journal), _times = got
-                        for key, leg in journal:
-                            self.cache.put(key, leg)
-                        results[v] = res
+                    if ok and got is not None and got[0] == keys[v] and got[1] is not None:
+                        self._routed[got[0]] = got[1]
+                        results[v] = self._replay(got[0])
                         continue
                     if not (ok or worker.dead):
                         results[v] = None  # out of time or interrupted: not reached

@@ -35,6 +35,8 @@ class LegCache:
     _legs: dict[LegKey, CachedLeg] = field(default_factory=dict)
     # When a list: every `put` is also appended to it (a forked router sends these home).
     journal: list[tuple[LegKey, CachedLeg]] | None = None
+    # Per vehicle, a hash of the sequence of its entries put so far (see `version`).
+    _versions: dict[int, int] = field(default_factory=dict)
 
     def key(self, v: int, pose: Pose, j: int, t_start: float, t_end: float) -> LegKey:
         d = self.digits
@@ -59,8 +61,15 @@ class LegCache:
         """The entry for `key`, without counting a hit or a miss."""
         return self._legs.get(key)
 
+    def version(self, v: int) -> int:
+        """Which entries vehicle v has: equal versions, equal entries (the same puts in the
+        same order). Routing vehicle v reads only v's entries, so a route computed for the same
+        inputs at the same version is the same route."""
+        return self._versions.get(v, 0)
+
     def put(self, key: LegKey, leg: CachedLeg) -> None:
         self._legs[key] = leg
+        self._versions[key[0]] = hash((self._versions.get(key[0], 0), key, leg))
         if self.journal is not None:
             self.journal.append((key, leg))
 
@@ -69,4 +78,5 @@ class LegCache:
 
     def clear(self) -> None:
         self._legs.clear()
+        self._versions.clear()
         self.hits = self.misses = 0
