@@ -79,6 +79,8 @@ def _alone(instance: Instance, est: Estimates, j: int, trapped: Mapping[int, int
 def explain_unassigned(
     instance: Instance, est: Estimates, unassigned: Sequence[int], dropped: Mapping[int, str]
 ) -> dict[int, str]:
+    if not unassigned:
+        return {}
     unit = instance.units.time if instance.units else None
     trapped = starts_in_keepouts(instance)
     alone = {j: _alone(instance, est, j, trapped, unit) for j in range(len(instance.waypoints))}

@@ -4,8 +4,9 @@ scipy's Dijkstra and the router's NumPy work hold the GIL, so threads do not hel
 by `os.fork` shares every array of the parent for free (copy on write) and needs nothing
 pickled to start. Two helpers:
 
-- `forked(specs, child_fn, parent_fn)`: the child computes arrays into anonymous shared memory
-  while the parent runs `parent_fn` (half the pre-computation's Dijkstra searches).
+- `forked(child_fn, parent_fn)`: the child computes into arrays of anonymous shared memory
+  (`shared_arrays`) while the parent runs `parent_fn` (half the pre-computation's Dijkstra
+  searches each).
 - `Worker(tasks, fn)`: the child runs `fn` on the tasks in order, skipping those the parent has
   claimed, and streams each result back pickled through a pipe; the parent takes tasks from the
   other end (`claim`) and collects the child's results (`take`). A task both sides start (a
@@ -66,13 +67,9 @@ def _fork() -> int:
         return os.fork()
 
 
-def forked(specs, child_fn, parent_fn):
-    """Run `child_fn` in a forked child and `parent_fn` here at the same time.
-
-    The child writes the arrays it returns (shapes and dtypes `specs`) into anonymous shared
-    memory and leaves with os._exit, running no Python clean-up. Returns (the child's arrays,
-    or None when it failed, and parent_fn's result).
-    """
+def shared_arrays(specs) -> list:
+    """Zeroed NumPy arrays (shapes and dtypes `specs`) in anonymous shared memory: what a
+    forked child writes into them, the parent sees. The memory lives as long as the arrays."""
     import numpy as np
 
     offsets, total = [], 0
@@ -81,19 +78,24 @@ def forked(specs, child_fn, parent_fn):
         size = int(np.prod(shape)) * np.dtype(dtype).itemsize
         total += (size + 7) // 8 * 8
     buf = mmap.mmap(-1, max(total, 8))  # MAP_SHARED | MAP_ANONYMOUS: shared across the fork
+    return [
+        np.frombuffer(buf, dtype, int(np.prod(shape)), o).reshape(shape)
+        for (shape, dtype), o in zip(specs, offsets, strict=True)
+    ]
 
-    def views() -> list[np.ndarray]:
-        return [
-            np.frombuffer(buf, dtype, int(np.prod(shape)), o).reshape(shape)
-            for (shape, dtype), o in zip(specs, offsets, strict=True)
-        ]
 
+def forked(child_fn, parent_fn):
+    """Run `child_fn` in a forked child and `parent_fn` here at the same time.
+
+    The child's results go through memory shared with it (`shared_arrays`); it leaves with
+    os._exit, running no Python clean-up. Returns (whether the child succeeded, parent_fn's
+    result).
+    """
     pid = _fork()
     if pid == 0:  # the child
         code = 1
         try:
-            for view, value in zip(views(), child_fn(), strict=True):
-                view[...] = value
+            child_fn()
             code = 0
         finally:
             os._exit(code)
@@ -101,9 +103,7 @@ def forked(specs, child_fn, parent_fn):
         mine = parent_fn()
     finally:
         _, status = os.waitpid(pid, 0)
-    theirs = [v.copy() for v in views()] if status == 0 else None
-    buf.close()
-    return theirs, mine
+    return status == 0, mine
 
 
 class Worker:

@@ -22,7 +22,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from .geometry.costfield import Field
 from .model import Instance
-from .parallel import can_fork, forked
+from .parallel import can_fork, forked, shared_arrays
 
 
 @dataclass(frozen=True)
@@ -219,24 +219,23 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
     py = np.array([v.start[1] for v in instance.vehicles] + [w.center[1] for w in instance.waypoints])
     cand, off = _node_candidates(grid, px, py)
 
-    def block(ks: np.ndarray) -> list[np.ndarray]:
-        return _block(grid, g_len, g_cost, goals, ks, cand, off)
-
-    def geometry() -> tuple[np.ndarray, ...]:
-        return _geometry(instance, px, py)
-
+    k = px.size
+    # dist_to, fast_pred, cost_to, cheap_pred, then (W, K) grid values of the node pairs: one
+    # block of memory that a forked child writes its rows of directly (shared, no copies).
+    specs = [((n_w, n), np.float64), ((n_w, n), np.int32)] * 2 + [((n_w, k), np.float64)] * 4
     split = _fork_split(n_w, n, params.parallel)
+    parts = shared_arrays(specs) if split else [np.empty(shape, dtype) for shape, dtype in specs]
+
+    def block(rows: slice) -> None:
+        _block(grid, g_len, g_cost, goals, np.arange(n_w)[rows], cand, off, [a[rows] for a in parts])
+
     if split:
-        k = px.size
-        specs = [((split, n), np.float64), ((split, n), np.int32)] * 2 + [((split, k), np.float64)] * 4
-        head, (tail, geo) = forked(
-            specs, lambda: block(np.arange(split)), lambda: (block(np.arange(split, n_w)), geometry())
-        )
-        if head is None:  # pragma: no cover - the child died; do its share here
-            head = block(np.arange(split))
-        parts = [np.concatenate([h, t]) for h, t in zip(head, tail, strict=True)]
+        ok, geo = forked(lambda: block(slice(0, split)), lambda: (block(slice(split, n_w)), _geometry(instance, px, py))[1])
+        if not ok:  # pragma: no cover - the child died; do its share here
+            block(slice(0, split))
     else:
-        parts, geo = block(np.arange(n_w)), geometry()
+        block(slice(0, n_w))
+        geo = _geometry(instance, px, py)
     dist_to, fast_pred, cost_to, cheap_pred = parts[:4]
     grid_vals = tuple(np.ascontiguousarray(x.T) for x in parts[4:])  # (K, W) each
 
@@ -446,19 +445,24 @@ def _graphs(grid: Grid, goals: tuple[np.ndarray, ...]) -> tuple[sp.csr_matrix, s
 
 
 def _multi_dijkstra(
-    graph: sp.csr_matrix, goals: tuple[np.ndarray, ...], n: int, ks: np.ndarray | None = None
+    graph: sp.csr_matrix, goals: tuple[np.ndarray, ...], n: int, ks: np.ndarray | None = None,
+    out: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(len(ks), n) distances to each waypoint's goal set and int32 next-cell maps."""
+    """(len(ks), n) distances to each waypoint's goal set and int32 next-cell maps (written
+    into `out` when given)."""
     ks = np.arange(len(goals)) if ks is None else ks
+    if out is None:
+        out = (np.zeros((ks.size, n)), np.zeros((ks.size, n), dtype=np.int32))
     if ks.size == 0:
-        return np.zeros((0, n)), np.zeros((0, n), dtype=np.int32)
+        return out
     dist, pred = dijkstra(graph, directed=True, indices=n + ks, return_predecessors=True)
-    dist = np.ascontiguousarray(dist[:, :n])
-    pred = np.ascontiguousarray(pred[:, :n]).astype(np.int32)
-    pred[(pred < 0) | (pred >= n)] = -1
+    d_out, p_out = out
+    d_out[...] = dist[:, :n]
+    p_out[...] = pred[:, :n]
+    p_out[(p_out < 0) | (p_out >= n)] = -1
     for row, k in enumerate(ks):
-        dist[row, goals[k]] = 0.0
-    return dist, pred
+        d_out[row, goals[k]] = 0.0
+    return d_out, p_out
 
 
 def _block(
@@ -469,24 +473,25 @@ def _block(
     ks: np.ndarray,
     cand: np.ndarray,
     off: np.ndarray,
-) -> list[np.ndarray]:
-    """Both searches for waypoints `ks` and the grid's values at every node.
+    out: list[np.ndarray],
+) -> None:
+    """Both searches for waypoints `ks` and the grid's values at every node, into `out`.
 
-    Returns dist_to, fast_pred, cost_to, cheap_pred (rows ks) and, as (len(ks), K) arrays, the
-    fastest path's length and cost integral and the cheapest path's length and cost integral.
+    `out` holds rows ks of dist_to, fast_pred, cost_to, cheap_pred and, as (len(ks), K)
+    arrays, the fastest path's length and cost integral and the cheapest path's length and
+    cost integral.
     """
     n = grid.n_cells
-    d_len, p_len = _multi_dijkstra(g_len, goals, n, ks)
-    d_cost, p_cost = _multi_dijkstra(g_cost, goals, n, ks)
+    d_len, p_len = _multi_dijkstra(g_len, goals, n, ks, (out[0], out[1]))
+    d_cost, p_cost = _multi_dijkstra(g_cost, goals, n, ks, (out[2], out[3]))
     costflat = grid.cost.ravel()
     cand_cost = np.where(cand >= 0, costflat[np.maximum(cand, 0)], 0.0)
     # Fastest grid path: length from dist_to, cost integral by walking its predecessor tree.
-    f_len, f_start, f_pick = _pick(d_len, cand, off)
-    f_int = _walk(p_len, f_start, grid, "cost") + (off * cand_cost)[f_pick]
+    out[4][...], f_start, f_pick = _pick(d_len, cand, off)
+    out[5][...] = _walk(p_len, f_start, grid, "cost") + (off * cand_cost)[f_pick]
     # Cheapest grid path: cost integral from cost_to, length by walking its predecessor tree.
-    c_int, c_start, c_pick = _pick(d_cost, cand, off * cand_cost)
-    c_len = _walk(p_cost, c_start, grid, "length") + off[c_pick]
-    return [d_len, p_len, d_cost, p_cost, f_len, f_int, c_len, c_int]
+    out[7][...], c_start, c_pick = _pick(d_cost, cand, off * cand_cost)
+    out[6][...] = _walk(p_cost, c_start, grid, "length") + off[c_pick]
 
 
 def _fork_split(n_w: int, n_cells: int, parallel: bool) -> int:
