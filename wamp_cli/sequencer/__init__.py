@@ -31,9 +31,9 @@ METHODS = ("tabu", "nn")
 
 
 WARM_START_WAYPOINTS = 100
-# Iterations an incumbent must stand before `on_steady` hears of it (about 6 ms here: the
+# Iterations an incumbent must stand before `on_steady` hears of it (about 20 ms here: the
 # stall rule then waits a quarter second more, most of it spent routing it on the other core).
-STEADY_ITERATIONS = 3
+STEADY_ITERATIONS = 10
 
 
 @dataclass(frozen=True)
