@@ -292,7 +292,7 @@ def fly(instance: Any, routes: list[list[int]], time_limit: float) -> tuple[Any 
         tt = planner._timetable(est, asg, bounds)
         if tt.status is not LPStatus.OPTIMAL:
             return None, "WAMP's timetable is infeasible for this order with flyable leg durations"
-        routed, failures = planner._route(est, asg, tt)
+        routed, failures = planner._route(est, asg, tt, bounds)
         if not failures and any(r is None for r in routed):
             return None, "the router did not route every vehicle"
         if not failures:
@@ -301,6 +301,6 @@ def fly(instance: Any, routes: list[list[int]], time_limit: float) -> tuple[Any 
             if plan.status != "complete" or bad:
                 return None, f"the flown plan is {plan.status}, {len(bad)} violations"
             return plan, ""
-        for f in failures:
+        for f in (g for first in failures for g in (first, *first.later)):
             bounds = bounds.with_bound(f.vehicle, f.node, f.waypoint, f.min_duration)
     return None, "the router still fails after the feedback budget"

@@ -51,3 +51,24 @@ def test_quick_paper_writes_every_section_and_figure(tmp_path: Path) -> None:
     # each section names the command that made it
     for body in re.split(r"^## ", doc, flags=re.M)[3:]:
         assert "wamp " in body or "paper.py" in body, body[:80]
+
+
+def test_peer_routes_are_flown_by_wamps_own_stages() -> None:
+    """`peers.fly` (how the m-VRPTW comparison flies a peer's routes) drives the planner's
+    stages directly: the routes of a WAMP solve come back as a complete, valid plan."""
+    from wamp_cli.generate import planted
+    from wamp_cli.planner import SolveParams, solve
+    from wamp_cli.validate import validate_plan
+
+    spec = importlib.util.spec_from_file_location("peers", ROOT / "scripts" / "peers.py")
+    peers = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault("peers", peers)  # dataclasses look their module up there
+    spec.loader.exec_module(peers)
+    inst, _ = planted(2, 8, 0)
+    solved = solve(inst, SolveParams(max_iterations=60))
+    index = inst.waypoint_index()
+    routes = [[index[vis.waypoint] for vis in vp.visits] for vp in solved.vehicles]
+    plan, why = peers.fly(inst, routes, 10.0)
+    assert why == "" and plan is not None
+    assert plan.status == "complete" and validate_plan(plan) == []
+    assert [[index[vis.waypoint] for vis in vp.visits] for vp in plan.vehicles] == routes

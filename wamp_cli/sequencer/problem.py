@@ -92,16 +92,6 @@ class Problem:
         waits = self.free_rate > 0.0 and bool(np.any(self.s[V : V + self.n_waypoints] > 0.0))
         return self.makespan_weight > 0.0 or waits
 
-    def leg_cost(self, v: int, a: int, b: int, duration: float) -> float:
-        """Estimated cost of leg a -> b for vehicle v flown in `duration` (docs/design.md)."""
-        t0, t1 = self.tmin_est[v, a, b], self.tcheap_est[v, a, b]
-        d = max(duration, t0)
-        return float(
-            self.cfast[v, a, b]
-            - self.slope[v, a, b] * (min(d, t1) - t0)
-            + self.free_rate * max(0.0, d - t1)
-        )
-
 
 def build_problem(
     instance: Instance,

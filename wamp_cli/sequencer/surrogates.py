@@ -28,6 +28,8 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
+import numpy as np
+
 from ..model import Instance
 from ..precompute import Estimates
 from ..stages import Assignment, Bounds, LPStatus
@@ -66,19 +68,15 @@ def greedy_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue
         return 0.0, 0.0
     V = problem.n_vehicles
     nodes = [v] + [V + j for j in route]
-    s = [0.0] + [float(problem.s[n]) for n in nodes[1:]]
-    e = [0.0] + [float(problem.e[n]) for n in nodes[1:]]
-    tmin, tcheap, slope = problem.tmin[v], problem.tcheap[v], problem.slope[v]
-    d = [0.0] * (m + 1)  # lower bound on each leg's duration (leg k ends at position k)
-    cap = [0.0] * (m + 1)
-    sl = [0.0] * (m + 1)
-    for k in range(1, m + 1):
-        a, b = nodes[k - 1], nodes[k]
-        d[k] = float(tmin[a, b])
-        if not math.isfinite(d[k]):
-            return math.inf, math.inf
-        cap[k] = max(d[k], float(tcheap[a, b]))
-        sl[k] = float(slope[a, b])
+    # Every per-leg number in one gather each, as Python floats (the loops below are scalar).
+    a_idx, b_idx = np.asarray(nodes[:-1]), np.asarray(nodes[1:])
+    s = [0.0] + problem.s[b_idx].tolist()
+    e = [0.0] + problem.e[b_idx].tolist()
+    d = [0.0] + problem.tmin[v][a_idx, b_idx].tolist()  # lower bound on each leg's duration
+    if not all(math.isfinite(x) for x in d):
+        return math.inf, math.inf
+    cap = [0.0] + [max(x, y) for x, y in zip(d[1:], problem.tcheap[v][a_idx, b_idx].tolist(), strict=True)]
+    sl = [0.0] + problem.slope[v][a_idx, b_idx].tolist()
     # Earliest and latest times at each position given the current lower bounds.
     E = [0.0] * (m + 1)
     for k in range(1, m + 1):
@@ -119,7 +117,15 @@ def greedy_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue
             d[k] = room
             push_earliest(k)
             pull_latest(k - 1)
-    cost = sum(problem.leg_cost(v, nodes[k - 1], nodes[k], E[k] - E[k - 1]) for k in range(1, m + 1))
+    t0s = problem.tmin_est[v][a_idx, b_idx].tolist()
+    t1s = problem.tcheap_est[v][a_idx, b_idx].tolist()
+    cfs = problem.cfast[v][a_idx, b_idx].tolist()
+    rate = problem.free_rate
+    cost = 0.0
+    for k in range(1, m + 1):  # each leg's cost at its duration, as `LegEstimate.cost_at`
+        t0, t1 = t0s[k - 1], t1s[k - 1]
+        dur = max(E[k] - E[k - 1], t0)
+        cost += cfs[k - 1] - sl[k] * (min(dur, t1) - t0) + rate * max(0.0, dur - t1)
     return cost, E[m]
 
 
