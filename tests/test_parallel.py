@@ -122,3 +122,46 @@ def test_cache_version_names_a_vehicles_entries():
     assert filled([(0, 1, 2.0), (0, 2, 4.5)]).version(0) != a.version(0)  # another leg
     assert filled([(0, 2, 4.0), (0, 1, 2.0)]).version(0) != a.version(0)  # another order
     assert LegCache().version(0) == 0
+
+
+def test_take_keeps_a_result_that_arrived_before_the_deadline_passed():
+    with Worker([0.0], lambda s: time.sleep(s) or "early") as w:
+        time.sleep(0.3)  # the result is in the pipe, unread
+        assert w.take(0, deadline=time.perf_counter() - 1.0) == (True, "early")
+
+
+def test_a_child_with_large_results_does_not_wait_for_the_parent():
+    with Worker([0, 1, 2], lambda i: bytes(300_000)) as w:  # 900 kB, past a default pipe
+        deadline = time.perf_counter() + 5.0
+        done = False
+        while not done and time.perf_counter() < deadline:
+            done = os.waitpid(w.pid, os.WNOHANG)[0] == w.pid
+            time.sleep(0.02)
+        assert done  # the child finished writing everything and left, nothing read yet
+        assert [w.take(i, deadline=time.perf_counter() + 1.0)[1] == bytes(300_000) for i in range(3)] == [True] * 3
+
+
+def _state(pid: int) -> str | None:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (FileNotFoundError, ProcessLookupError):
+        return None
+
+
+def test_a_child_does_not_outlive_a_parent_killed_outright():
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # a parent that starts a long task and dies without closing its worker
+        try:
+            worker = Worker([60.0], time.sleep)
+            os.write(w, str(worker.pid).encode())
+        finally:
+            os._exit(0)
+    os.close(w)
+    os.waitpid(pid, 0)
+    orphan = int(os.read(r, 64))
+    os.close(r)
+    deadline = time.perf_counter() + 5.0
+    while _state(orphan) not in (None, "Z") and time.perf_counter() < deadline:
+        time.sleep(0.02)
+    assert _state(orphan) in (None, "Z")

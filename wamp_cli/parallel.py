@@ -20,6 +20,8 @@ it is ready.
 
 from __future__ import annotations
 
+import fcntl
+import functools
 import mmap
 import os
 import pickle
@@ -33,6 +35,8 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 _HEADER = struct.Struct("<iQ")  # task index, payload bytes
+_PR_SET_PDEATHSIG = 1
+_PIPE_BYTES = 1 << 20  # a child's results fit without it waiting for the parent to read
 
 
 def can_fork() -> bool:
@@ -61,10 +65,29 @@ def busy() -> bool:
         return False
 
 
+@functools.cache
+def _libc():
+    import ctypes
+
+    return ctypes.CDLL(None, use_errno=True)
+
+
 def _fork() -> int:
+    """fork(); in the child, a SIGKILL is asked for when the parent dies (Linux prctl), so a
+    child never outlives a parent killed outright."""
+    parent = os.getpid()
+    _libc()  # loaded here, not in every child
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # "multi-threaded fork" (3.12+)
-        return os.fork()
+        pid = os.fork()
+    if pid == 0:
+        try:
+            _libc().prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
+        except (OSError, AttributeError):  # pragma: no cover - no prctl
+            pass
+        if os.getppid() != parent:  # the parent died before prctl took effect
+            os._exit(1)
+    return pid
 
 
 def shared_arrays(specs) -> list:
@@ -122,7 +145,16 @@ class Worker:
         self._buf = b""
         self._eof = False
         r, w = os.pipe()
-        pid = _fork()
+        try:
+            fcntl.fcntl(w, fcntl.F_SETPIPE_SZ, _PIPE_BYTES)
+        except (OSError, AttributeError):  # pragma: no cover - older kernels keep 64 KiB
+            pass
+        try:
+            pid = _fork()
+        except OSError:
+            os.close(r)
+            os.close(w)
+            raise
         if pid == 0:  # the child
             code = 1
             try:
@@ -157,23 +189,28 @@ class Worker:
         while i not in self._done:
             if self._eof:
                 return False, None
-            if stop is not None and stop():
-                return False, None
             wait = 0.05
             if deadline is not None:
                 wait = min(wait, deadline - time.perf_counter())
-                if wait <= 0.0:
-                    return False, None
+            if (stop is not None and stop()) or wait <= 0.0:
+                self.drain_pipe()  # what has arrived still counts
+                if i in self._done:
+                    break
+                return False, None
             ready, _, _ = select.select([self._r], [], [], wait)
             if ready:
                 self._read()
         return True, self._done.pop(i)
 
+    def drain_pipe(self) -> None:
+        """Read whatever the child has written so far, without waiting."""
+        while not self._eof and select.select([self._r], [], [], 0)[0]:
+            self._read()
+
     def drain(self) -> dict[int, Any]:
         """The results that have arrived so far, by task, without waiting (then forgotten
         here: `take` will not see them)."""
-        while not self._eof and select.select([self._r], [], [], 0)[0]:
-            self._read()
+        self.drain_pipe()
         out, self._done = self._done, {}
         return out
 
@@ -197,14 +234,21 @@ class Worker:
             self._done[i] = pickle.loads(payload)
 
     def close(self) -> None:
-        """Stop the child (if still working) and reap it."""
+        """Stop the child (if still working) and reap it; idempotent."""
+        if self._r < 0:
+            return
         try:
             os.kill(self.pid, signal.SIGKILL)
         except ProcessLookupError:  # pragma: no cover - already gone
             pass
-        os.waitpid(self.pid, 0)
-        os.close(self._r)
-        self._claims.close()
+        try:
+            os.waitpid(self.pid, 0)
+        except ChildProcessError:  # pragma: no cover - reaped elsewhere (SIGCHLD ignored)
+            pass
+        finally:
+            os.close(self._r)
+            self._r = -1
+            self._claims.close()
 
     def __enter__(self) -> Worker:
         return self

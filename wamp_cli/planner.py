@@ -40,6 +40,9 @@ RESTART_STALL_SECONDS = 0.1
 RESTART_STALL_ITERATIONS = 80
 # The sequencer's least share of the limit, even when start-up and pre-computation used its own.
 MIN_SEQUENCER_SHARE = 0.05
+# Seconds the router waits for a forked child's vehicle before routing it here instead (a
+# vehicle of the 200-waypoint instance takes up to about a second).
+CHILD_PATIENCE = 5.0
 
 
 @dataclass(frozen=True)
@@ -297,7 +300,11 @@ class Planner:
             return
         routes = asg.routes
         order = sorted((v for v, route in enumerate(routes) if route), key=lambda v: -len(routes[v]))
-        if not order:
+        if len(order) < 2:
+            # One route cannot be split between processes, and routing it ahead keeps the
+            # child busy through the whole stall, slowing the search it competes with for
+            # memory: kroA100 (one vehicle, 100 waypoints), 300 iterations sequenced in
+            # 0.82-1.53 s with it against 0.46-0.58 s without.
             return
         memo: list[Timetable] = []
 
@@ -312,15 +319,19 @@ class Planner:
         self._spec = (routes, bounds, order, Worker(order, task))
 
     def _collect(self) -> None:
-        """Keep the results the running child has sent so far, by their inputs."""
+        """Keep the results the running child has sent so far, by their inputs; forget those
+        whose vehicle's cache has moved on (they can never be asked for again)."""
         if self._spec is None:
             return
         for got in self._spec[3].drain().values():
             if got is not None and got[1] is not None:
                 self._routed[got[0]] = got[1]
+        for key in [k for k in self._routed if k[3] != self.cache.version(k[0])]:
+            del self._routed[key]
 
     def _drop_speculation(self) -> None:
         if self._spec is not None:
+            self._collect()
             self._spec[3].close()
             self._spec = None
 
@@ -366,18 +377,26 @@ class Planner:
             if self.params.parallel and sum(1 for v in todo if left[v]) >= 2 and can_fork():
                 worker = Worker(order, lambda v: (keys[v], self._route_one(est, v, routes[v], tt.times[v], journal=True)))
         try:
+            if worker is not None:
+                for i, v in enumerate(order):
+                    if v in results:
+                        worker.claim(i)  # replayed already: the child need not route it
             for i in reversed(range(len(order))):
                 v = order[i]
                 if v in results:
                     continue
                 if worker is not None and not worker.claim(i):
-                    deadline = None if self.deterministic else self.deadline - self.reserve
+                    # A vehicle the child has not sent within CHILD_PATIENCE seconds of asking
+                    # is routed here instead (the same result: a hung child costs only time).
+                    deadline = time.perf_counter() + CHILD_PATIENCE
+                    if not self.deterministic:
+                        deadline = min(deadline, self.deadline - self.reserve)
                     ok, got = worker.take(i, deadline, stop=lambda: interrupt.requested() is not None)
                     if ok and got is not None and got[0] == keys[v] and got[1] is not None:
                         self._routed[got[0]] = got[1]
                         results[v] = self._replay(got[0])
                         continue
-                    if not (ok or worker.dead):
+                    if not (ok or worker.dead) and (interrupt.requested() is not None or self._out_of_time()):
                         results[v] = None  # out of time or interrupted: not reached
                         continue
                 if interrupt.requested() is not None or self._out_of_time():
