@@ -335,9 +335,8 @@ class Planner:
             self._spec[3].close()
             self._spec = None
 
-    def _replay(self, key: tuple) -> VehicleRoute | RouteFailure | None:
+    def _replay(self, hit: tuple[VehicleRoute | RouteFailure, list] | None) -> VehicleRoute | RouteFailure | None:
         """A result routed elsewhere for exactly these inputs, its cache entries replayed."""
-        hit = self._routed.pop(key, None)
         if hit is None:
             return None
         res, journal = hit
@@ -361,7 +360,7 @@ class Planner:
         keys = {v: self._key(v, routes[v], tt.times[v]) for v in todo}
         self._collect()
         for v in todo:
-            res = self._replay(keys[v])
+            res = self._replay(self._routed.pop(keys[v], None))
             if res is not None:
                 results[v] = res
         spec, self._spec = self._spec, None
@@ -393,8 +392,7 @@ class Planner:
                         deadline = min(deadline, self.deadline - self.reserve)
                     ok, got = worker.take(i, deadline, stop=lambda: interrupt.requested() is not None)
                     if ok and got is not None and got[0] == keys[v] and got[1] is not None:
-                        self._routed[got[0]] = got[1]
-                        results[v] = self._replay(got[0])
+                        results[v] = self._replay(got[1])
                         continue
                     if not (ok or worker.dead) and (interrupt.requested() is not None or self._out_of_time()):
                         results[v] = None  # out of time or interrupted: not reached

@@ -445,14 +445,11 @@ def _graphs(grid: Grid, goals: tuple[np.ndarray, ...]) -> tuple[sp.csr_matrix, s
 
 
 def _multi_dijkstra(
-    graph: sp.csr_matrix, goals: tuple[np.ndarray, ...], n: int, ks: np.ndarray | None = None,
-    out: tuple[np.ndarray, np.ndarray] | None = None,
+    graph: sp.csr_matrix, goals: tuple[np.ndarray, ...], n: int, ks: np.ndarray,
+    out: tuple[np.ndarray, np.ndarray],
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(len(ks), n) distances to each waypoint's goal set and int32 next-cell maps (written
-    into `out` when given)."""
-    ks = np.arange(len(goals)) if ks is None else ks
-    if out is None:
-        out = (np.zeros((ks.size, n)), np.zeros((ks.size, n), dtype=np.int32))
+    """Distances to each waypoint ks's goal set and int32 next-cell maps, written into `out`
+    ((len(ks), n) each) and returned."""
     if ks.size == 0:
         return out
     dist, pred = dijkstra(graph, directed=True, indices=n + ks, return_predecessors=True)
@@ -497,9 +494,8 @@ def _block(
 def _fork_split(n_w: int, n_cells: int, parallel: bool) -> int:
     """How many waypoints a forked child should search (0: do everything here).
 
-    scipy's Dijkstra holds the GIL, so threads do not help; a forked child shares the graphs
-    for free. The child takes half of the waypoints (rounded down: writing its maps to shared
-    memory costs about what the parent's line-of-sight geometry does).
+    The child takes half of the waypoints, rounded down (the parent also does the
+    line-of-sight geometry); why a fork and not threads: `parallel`'s module doc.
     """
     if not parallel or n_w < 4 or n_cells * n_w < _PARALLEL_MIN_WORK or not can_fork():
         return 0
