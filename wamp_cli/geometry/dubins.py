@@ -63,14 +63,21 @@ def _prepare(
     t1: ArrayLike,
     radius: ArrayLike,
 ) -> tuple[np.ndarray, ...]:
-    arrs = np.broadcast_arrays(
-        *(np.asarray(v, dtype=float) for v in (x0, y0, t0, x1, y1, t1, radius))
-    )
-    if not np.isfinite(np.stack(arrs)).all():
-        raise ValueError("Dubins poses and radii must be finite")
-    if (arrs[6] <= 0.0).any():
+    """Offsets in radii, headings and radius as arrays, checked, *not* broadcast to a common
+    shape (NumPy's arithmetic does that; the sines and cosines of a heading shared by many
+    pairs are then taken once), and the broadcast shape."""
+    r = np.asarray(radius, dtype=float)
+    t0 = np.asarray(t0, dtype=float)
+    t1 = np.asarray(t1, dtype=float)
+    if (r <= 0.0).any():
         raise ValueError("Dubins turning radius must be positive")
-    return tuple(arrs)
+    dx = (np.asarray(x1, dtype=float) - np.asarray(x0, dtype=float)) / r
+    dy = (np.asarray(y1, dtype=float) - np.asarray(y0, dtype=float)) / r
+    if not (np.isfinite(dx).all() and np.isfinite(dy).all() and np.isfinite(t0).all()
+            and np.isfinite(t1).all() and np.isfinite(r).all()):
+        raise ValueError("Dubins poses and radii must be finite")
+    shape = np.broadcast_shapes(dx.shape, dy.shape, t0.shape, t1.shape, r.shape)
+    return dx, dy, t0, t1, r, shape
 
 
 _INNER_SIDE = np.array([-2.0, 2.0])  # LSR: centre vector p e(h) + 2 e(h - pi/2); RSL: + pi/2
@@ -78,19 +85,31 @@ _HALF_PI = 0.5 * math.pi
 
 
 def _all_words_normalised(
-    dx: np.ndarray, dy: np.ndarray, t0: np.ndarray, t1: np.ndarray
+    dx: np.ndarray, dy: np.ndarray, t0: np.ndarray, t1: np.ndarray, shape: tuple[int, ...] | None = None
 ) -> np.ndarray:
     """(t, p, q) of all six words in units of the radius, shape S + (6, 3); inf where absent.
 
-    The start is at the origin with heading t0, the end at (dx, dy) with heading t1. The four
-    circle pairs, and then the twelve turn angles, are each computed as one stacked array.
+    The start is at the origin with heading t0, the end at (dx, dy) with heading t1 (arrays
+    broadcasting to S, by default their broadcast shape). The four circle pairs are computed
+    as one stacked array; the twelve turn angles are written straight into the output and
+    folded into [0, 2 pi) in place.
     """
+    if shape is None:
+        shape = np.broadcast_shapes(np.shape(dx), np.shape(dy), np.shape(t0), np.shape(t1))
     s0, c0, s1, c1 = np.sin(t0), np.cos(t0), np.sin(t1), np.cos(t1)
     # Circle centres: left of a pose is (x - sin t, y + cos t), right is (x + sin t, y - cos t).
     # Pairs, in order: start-left -> end-left (ll), right -> right (rr), left -> right (lr),
     # right -> left (rl).
-    vx = np.stack([dx - s1 + s0, dx + s1 - s0, dx + s1 + s0, dx - s1 - s0], axis=-1)
-    vy = np.stack([dy + c1 - c0, dy - c1 + c0, dy - c1 - c0, dy + c1 + c0], axis=-1)
+    vx = np.empty(shape + (4,))
+    vy = np.empty(shape + (4,))
+    vx[..., 0] = dx - s1 + s0
+    vx[..., 1] = dx + s1 - s0
+    vx[..., 2] = dx + s1 + s0
+    vx[..., 3] = dx - s1 - s0
+    vy[..., 0] = dy + c1 - c0
+    vy[..., 1] = dy - c1 + c0
+    vy[..., 2] = dy - c1 - c0
+    vy[..., 3] = dy + c1 + c0
     d = np.hypot(vx, vy)
     psi = np.arctan2(vy, vx)
     d_ll, d_rr = d[..., 0], d[..., 1]
@@ -100,7 +119,6 @@ def _all_words_normalised(
     psi_rr = np.where(d_rr < _DIST_EPS, t0, psi[..., 1])
     # LSR, RSL: inner tangents of length sqrt(D^2 - 4), headings h.
     d_in = d[..., 2:]
-    ok_in = d_in >= 2.0 - _DIST_EPS
     p_in = np.sqrt(np.maximum((d_in - 2.0) * (d_in + 2.0), 0.0))
     h_in = psi[..., 2:] - np.arctan2(_INNER_SIDE, p_in)
     h_lr, h_rl = h_in[..., 0], h_in[..., 1]
@@ -108,27 +126,30 @@ def _all_words_normalised(
     # circles on the side giving an arc pi + 2g > pi, with cos g = D / 4; h1, h2 are the
     # headings at the two contacts.
     d_out = d[..., 1::-1]  # (rr, ll)
-    ok_out = d_out <= 4.0 + _DIST_EPS
     g = np.arccos(np.clip(d_out / 4.0, 0.0, 1.0))
     g_r, g_l = g[..., 0], g[..., 1]
     p_r, p_l = psi[..., 1], psi[..., 0]
-    ang = _mod2pi(np.stack([
-        psi_ll - t0, t1 - psi_ll,  # LSL
-        t0 - psi_rr, psi_rr - t1,  # RSR
-        h_lr - t0, h_lr - t1,  # LSR
-        t0 - h_rl, t1 - h_rl,  # RSL
-        t0 - (p_r - g_r - _HALF_PI), (p_r + g_r + _HALF_PI) - t1,  # RLR
-        (p_l + g_l + _HALF_PI) - t0, t1 - (p_l - g_l - _HALF_PI),  # LRL
-    ], axis=-1))
-    out = np.empty(dx.shape + (6, 3), dtype=float)
-    out[..., :, 0] = ang[..., 0::2]
-    out[..., :, 2] = ang[..., 1::2]
+    out = np.empty(shape + (6, 3), dtype=float)
+    for w, (a, b) in enumerate((
+        (psi_ll - t0, t1 - psi_ll),  # LSL
+        (t0 - psi_rr, psi_rr - t1),  # RSR
+        (h_lr - t0, h_lr - t1),  # LSR
+        (t0 - h_rl, t1 - h_rl),  # RSL
+        (t0 - (p_r - g_r - _HALF_PI), (p_r + g_r + _HALF_PI) - t1),  # RLR
+        ((p_l + g_l + _HALF_PI) - t0, t1 - (p_l - g_l - _HALF_PI)),  # LRL
+    )):
+        out[..., w, 0] = a
+        out[..., w, 2] = b
+    turns = out[..., ::2]
+    np.mod(turns, TWO_PI, out=turns)
+    turns[turns >= TWO_PI - _ANG_EPS] = 0.0
     out[..., 0, 1] = d_ll
     out[..., 1, 1] = d_rr
     out[..., 2:4, 1] = p_in
     out[..., 4:, 1] = math.pi + 2.0 * g
-    absent = np.concatenate([~ok_in, ~ok_out], axis=-1)  # words 2..5
-    out[..., 2:, :][absent] = np.inf
+    # Absent words: inner tangents need D >= 2, the CCC words D <= 4 (words 2..5).
+    absent = np.concatenate([d_in < 2.0 - _DIST_EPS, d_out > 4.0 + _DIST_EPS], axis=-1)
+    out[..., 2:, :] += np.where(absent, np.inf, 0.0)[..., None]
     return out
 
 
@@ -145,9 +166,10 @@ def dubins_all_segments(
 
     Headings are in radians (any range); `radius` is the turning radius, scalar or array.
     """
-    x0, y0, t0, x1, y1, t1, r = _prepare(x0, y0, t0, x1, y1, t1, radius)
-    segs = _all_words_normalised((x1 - x0) / r, (y1 - y0) / r, t0, t1)
-    return segs * r[..., None, None]
+    dx, dy, t0, t1, r, shape = _prepare(x0, y0, t0, x1, y1, t1, radius)
+    segs = _all_words_normalised(dx, dy, t0, t1, shape)
+    segs *= r[..., None, None]
+    return segs
 
 
 def dubins_all_words(

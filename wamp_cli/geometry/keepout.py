@@ -10,6 +10,7 @@ so an arc that dips into a triangle and leaves through the same edge is caught.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 
@@ -20,8 +21,16 @@ from .segments import Seg
 Tri = Sequence[Sequence[float]]
 
 
-def _halfplanes(tri: Tri, tol: float) -> list[tuple[float, float, float]] | None:
-    """Inward half-planes n . p >= c (unit n) of the triangle shrunk by `tol`; None when empty."""
+def _halfplanes(tri: Tri, tol: float) -> tuple[tuple[float, float, float], ...] | None:
+    """Inward half-planes n . p >= c (unit n) of the triangle shrunk by `tol`; None when empty.
+
+    Memoised by the corners' values: the validator and the router test many segments against
+    the same few triangles."""
+    return _halfplanes_of(tuple((float(v[0]), float(v[1])) for v in tri), float(tol))
+
+
+@functools.lru_cache(maxsize=4096)
+def _halfplanes_of(tri: tuple[tuple[float, float], ...], tol: float) -> tuple[tuple[float, float, float], ...] | None:
     p = [np.asarray(v, dtype=float) for v in tri]
     area2 = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1])
     sign = 1.0 if area2 > 0 else -1.0
@@ -35,10 +44,11 @@ def _halfplanes(tri: Tri, tol: float) -> list[tuple[float, float, float]] | None
         d = b - a
         n = sign * np.array([-d[1], d[0]]) / float(np.hypot(*d))  # inward normal
         out.append((float(n[0]), float(n[1]), float(n @ a) + tol))
-    return out
+    return tuple(out)
 
 
-def _shrunk_vertices(hps: list[tuple[float, float, float]]) -> list[np.ndarray]:
+@functools.lru_cache(maxsize=4096)
+def _shrunk_vertices(hps: tuple[tuple[float, float, float], ...]) -> list[np.ndarray]:
     verts = []
     for i in range(3):
         a1, b1, c1 = hps[i]

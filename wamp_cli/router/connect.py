@@ -237,19 +237,22 @@ class CandidateSet:
 
     # ------------------------------------------------------------------ scoring blocks
 
-    def _egress_cost(self, x: np.ndarray, y: np.ndarray, th: np.ndarray) -> np.ndarray:
-        """Estimated cost of leaving each pose (x, y, th) for the next leg (broadcast shapes).
+    def _egress_cost(self, px: np.ndarray, py: np.ndarray, at: np.ndarray, th: np.ndarray) -> np.ndarray:
+        """Estimated cost of leaving each pose (px[at], py[at], th) for the next leg.
 
+        `px`, `py` are the distinct arrival points and `at` (the shape of `th`) indexes them:
+        many headings share a point, and the chords' rates depend only on the point.
         The cheapest of: Dubins curve to a point of the next leg's grid path (length x rate)
         plus the grid cost to go from there; plus a steep penalty per unit of length by which
         the next leg would be late (straight-in Dubins curve to the next waypoint's centre
         less its radius, against the next leg's required length). One Dubins batch for all.
         """
-        shape = np.broadcast(x, y, th).shape
+        shape = np.shape(th)
         if self.egress is None:
             return np.zeros(shape)
         e = self.egress
-        x, y, th = (np.broadcast_to(a, shape).reshape(-1) for a in (x, y, th))
+        at = np.asarray(at).reshape(-1)
+        x, y, th = px[at], py[at], np.asarray(th, dtype=float).reshape(-1)
         q = e.x.size
         check_late = math.isfinite(e.next_need) and math.isfinite(e.next_cx)
         xe = np.concatenate([e.x, [e.next_cx if check_late else e.x[0]]])
@@ -261,9 +264,8 @@ class CandidateSet:
                                  self.r).sum(axis=-1).min(axis=-1)
         out = np.zeros(x.size)
         if self.nw > 0.0:
-            c = _approx_cost(self.fld, ln[:, :q], x[:, None], y[:, None], e.x[None, :],
-                             e.y[None, :])
-            tot = c + e.rem_cost[None, :] + self.tw * (ln[:, :q] + e.rem_len[None, :])
+            rate = _approx_cost(self.fld, 1.0, px[:, None], py[:, None], e.x[None, :], e.y[None, :])
+            tot = ln[:, :q] * rate[at] + e.rem_cost[None, :] + self.tw * (ln[:, :q] + e.rem_len[None, :])
             out += self.nw * tot.min(axis=1)
         if check_late:
             late = np.maximum(ln[:, q] - e.next_radius - e.next_need, 0.0)
@@ -314,12 +316,9 @@ class CandidateSet:
             cs.append(np.where(d > self.r, np.arctan2(ty - cy, tx - cx) + k * np.arcsin(ratio),
                                straight))
         he = clamp_heading(np.stack([straight, way, *cs], axis=-1), self.goal)  # (..., t, 4)
-        X = np.broadcast_to(tx[:, None], he.shape)
-        Y = np.broadcast_to(ty[:, None], he.shape)
-        Xs = np.broadcast_to(tx[:, None], hs.shape)
-        Ys = np.broadcast_to(ty[:, None], hs.shape)
-        eg = self._egress_cost(np.concatenate([Xs.ravel(), X.ravel()]),
-                               np.concatenate([Ys.ravel(), Y.ravel()]),
+        point = np.arange(nt)[:, None]  # each heading's arrival point
+        eg = self._egress_cost(tx, ty, np.concatenate([np.broadcast_to(point, hs.shape).ravel(),
+                                                       np.broadcast_to(point, he.shape).ravel()]),
                                np.concatenate([hs.ravel(), he.ravel()]))
         eg_s = eg[: hs.size].reshape(hs.shape)
         eg_e = eg[hs.size :].reshape(he.shape)
@@ -356,7 +355,7 @@ class CandidateSet:
     def _stay(self) -> None:
         if not self.goal.achieved_by(self.start, 2.0 * self.pos_tol):
             return
-        eg = self._egress_cost(np.array([self.start.x]), np.array([self.start.y]),
+        eg = self._egress_cost(np.array([self.start.x]), np.array([self.start.y]), np.zeros(1, int),
                                np.array([self.start.theta]))
         self._add(eg.astype(float), np.zeros(1), lambda _i: [])
 

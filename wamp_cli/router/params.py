@@ -43,7 +43,7 @@ class RouterParams:
     max_checks: int = 24
     max_expansions: float = 1.0
     label_gap: float = 1.0
-    tighten: int = 2
+    tighten: int = 1
     repairs: int = 3
     lookahead: int = 16
     verify: bool = True
