@@ -78,9 +78,9 @@ def test_parallel_routing_gives_the_same_plan(monkeypatch):
     forks = []
 
     class Counting(Worker):
-        def __init__(self, tasks, fn):
+        def __init__(self, tasks, fn, first=None):
             forks.append(len(tasks))
-            super().__init__(tasks, fn)
+            super().__init__(tasks, fn, first=first)
 
     monkeypatch.setattr(planner, "Worker", Counting)
     inst = load_instance(APPLICATION)
@@ -90,6 +90,44 @@ def test_parallel_routing_gives_the_same_plan(monkeypatch):
     assert len(forks) >= 2  # at least the speculation and one routing round
     assert validate_plan(two) == []
     assert _plan_text(one) == _plan_text(two)
+
+
+def test_worker_sends_first_before_any_task():
+    order = []
+    with Worker([1, 2], lambda x: (x, time.perf_counter()), first=lambda: ("first", time.perf_counter())) as w:
+        for i in (Worker.FIRST, 0, 1):
+            ok, got = w.take(i, deadline=time.perf_counter() + 10.0)
+            assert ok
+            order.append(got)
+    assert [g[0] for g in order] == ["first", 1, 2]
+    assert order[0][1] <= order[1][1] <= order[2][1]
+
+
+def test_speculated_timetable_is_taken_and_equal(monkeypatch):
+    """The timetable a speculating child solved first is used when the sequencer ends on the
+    same assignment; it is the timetable this process would solve."""
+    monkeypatch.setattr(parallel, "busy", lambda: False)
+    taken, solved_here = [], []
+    original = planner.Planner._timetable_here_or_ahead
+    solve_here = planner.Planner._timetable
+
+    def counting(self, est, asg, bounds):
+        solved_here.append(1)
+        return solve_here(self, est, asg, bounds)
+
+    def spy(self, est, asg, bounds):
+        before = len(solved_here)
+        tt = original(self, est, asg, bounds)
+        if len(solved_here) == before:  # not solved here: the child's
+            taken.append((tt, solve_here(self, est, asg, bounds)))
+        return tt
+
+    monkeypatch.setattr(planner.Planner, "_timetable", counting)
+    monkeypatch.setattr(planner.Planner, "_timetable_here_or_ahead", spy)
+    solve(load_instance(APPLICATION), SolveParams(seed=1, max_iterations=300, parallel=True))
+    assert taken, "no speculated timetable was used"
+    for ahead, here in taken:
+        assert ahead == here
 
 
 def test_worker_drain_returns_what_has_arrived_without_waiting():

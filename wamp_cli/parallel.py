@@ -138,7 +138,11 @@ class Worker:
     process group): the parent decides when to stop, and `close` kills the child.
     """
 
-    def __init__(self, tasks: Sequence[Any], fn: Callable[[Any], Any]):
+    FIRST = -1  # the index under which the result of `first` arrives
+
+    def __init__(self, tasks: Sequence[Any], fn: Callable[[Any], Any], first: Callable[[], Any] | None = None):
+        """`first`, when given, runs in the child before any task; its result arrives (through
+        `take` and `drain`) under the index `Worker.FIRST`."""
         self.n = len(tasks)
         self._claims = mmap.mmap(-1, max(2 * self.n, 1))  # [parent's..., child's...]
         self._done: dict[int, Any] = {}
@@ -161,14 +165,20 @@ class Worker:
                 os.close(r)
                 signal.signal(signal.SIGINT, signal.SIG_IGN)
                 signal.signal(signal.SIGTERM, signal.SIG_IGN)
+
+                def send(i: int, result: Any) -> None:
+                    data = pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL)
+                    view = memoryview(_HEADER.pack(i, len(data)) + data)
+                    while view:
+                        view = view[os.write(w, view):]
+
+                if first is not None:
+                    send(self.FIRST, first())
                 for i, task in enumerate(tasks):
                     if self._claims[i]:
                         continue
                     self._claims[self.n + i] = 1
-                    data = pickle.dumps(fn(task), protocol=pickle.HIGHEST_PROTOCOL)
-                    view = memoryview(_HEADER.pack(i, len(data)) + data)
-                    while view:
-                        view = view[os.write(w, view):]
+                    send(i, fn(task))
                 code = 0
             finally:
                 os._exit(code)

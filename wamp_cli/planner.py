@@ -180,6 +180,8 @@ class Planner:
         # A forked child routing a likely answer of the running sequencer: (routes, bounds,
         # vehicle order, worker); see `_speculate`.
         self._spec: tuple[tuple[tuple[int, ...], ...], Bounds, list[int], Worker] | None = None
+        # The timetable the running child solved first: (routes, bounds, timetable).
+        self._spec_tt: tuple[tuple[tuple[int, ...], ...], Bounds, Timetable] | None = None
         # Vehicles routed by children, by their inputs (`_key`): (result, cache entries added).
         self._routed: dict[tuple, tuple[VehicleRoute | RouteFailure, list]] = {}
         # Time kept back at the end for routing prefixes, assembling the plan (its exact cost
@@ -263,6 +265,18 @@ class Planner:
             self._allowance = turn_allowances(self.instance, est, asg)
         return self._allowance
 
+    def _timetable_here_or_ahead(self, est: Estimates, asg: Assignment, bounds: Bounds) -> Timetable:
+        """The timetable a child solved ahead for this assignment and these bounds, or solved now."""
+        self._collect()
+        ahead, self._spec_tt = self._spec_tt, None
+        if ahead is not None and ahead[0] == asg.routes and ahead[1] is bounds:
+            tt = ahead[2]
+            self.stats.lp_solves += 1
+            if tt.status is LPStatus.OPTIMAL:
+                self.stats.timetable_objective = tt.objective
+            return tt
+        return self._timetable(est, asg, bounds)
+
     def _timetable(self, est: Estimates, asg: Assignment, bounds: Bounds) -> Timetable:
         t0 = time.perf_counter()
         tt = solve_timetable(
@@ -308,23 +322,28 @@ class Planner:
             return
         memo: list[Timetable] = []
 
+        def timetable() -> Timetable:
+            memo.append(self._timetable(est, asg, bounds))
+            return memo[0]
+
         def task(v: int):
-            if not memo:
-                memo.append(self._timetable(est, asg, bounds))
             if memo[0].status is not LPStatus.OPTIMAL:
                 return None
             key = self._key(v, routes[v], memo[0].times[v])
             return key, (None if key in self._routed else self._route_one(est, v, *key[1:3], journal=True))
 
-        self._spec = (routes, bounds, order, Worker(order, task))
+        # The child solves the timetable first and sends it too: the same LP, the same answer.
+        self._spec = (routes, bounds, order, Worker(order, task, first=timetable))
 
     def _collect(self) -> None:
         """Keep the results the running child has sent so far, by their inputs; forget those
         whose vehicle's cache has moved on (they can never be asked for again)."""
         if self._spec is None:
             return
-        for got in self._spec[3].drain().values():
-            if got is not None and got[1] is not None:
+        for i, got in self._spec[3].drain().items():
+            if i == Worker.FIRST:
+                self._spec_tt = (self._spec[0], self._spec[1], got)
+            elif got is not None and got[1] is not None:
                 self._routed[got[0]] = got[1]
         for key in [k for k in self._routed if k[3] != self.cache.version(k[0])]:
             del self._routed[key]
@@ -459,7 +478,7 @@ class Planner:
         asg = self._sequence(est, bounds, None)
         self._check_interrupt("sequencing")
         for _ in range(self.params.max_replans + 1):
-            tt = self._timetable(est, asg, bounds)
+            tt = self._timetable_here_or_ahead(est, asg, bounds)
             if tt.status is not LPStatus.OPTIMAL:
                 # Paper: the updated LP is infeasible, so the ordering is invalid: restart the sequencer.
                 if self._out_of_time():

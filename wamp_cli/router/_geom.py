@@ -244,6 +244,7 @@ class GridRate:
     def __init__(self, cost: np.ndarray, cell: float, base: float):
         self.c = np.asarray(cost, dtype=float)
         self.ny, self.nx = self.c.shape
+        self.flat = self.c.ravel()
         self.cell = float(cell)
         self.base = float(base)
         self._max = float(self.c.max()) if self.c.size else self.base
@@ -260,11 +261,17 @@ class GridRate:
             ix = np.clip(np.rint(fx), 0, self.nx - 1).astype(np.intp)
             iy = np.clip(np.rint(fy), 0, self.ny - 1).astype(np.intp)
             return self.c[iy, ix]
-        ix = np.clip(np.floor(fx), 0, self.nx - 2).astype(np.intp)
-        iy = np.clip(np.floor(fy), 0, self.ny - 2).astype(np.intp)
-        tx = np.clip(fx - ix, 0.0, 1.0)
-        ty = np.clip(fy - iy, 0.0, 1.0)
-        c = self.c
-        top = c[iy + 1, ix] * (1.0 - tx) + c[iy + 1, ix + 1] * tx
-        bot = c[iy, ix] * (1.0 - tx) + c[iy, ix + 1] * tx
+        # np.minimum / np.maximum rather than np.clip, and one flat gather per corner: this
+        # runs for every scored chord (the same values, a third of the time).
+        ix = np.minimum(np.maximum(np.floor(fx), 0.0), self.nx - 2).astype(np.intp)
+        iy = np.minimum(np.maximum(np.floor(fy), 0.0), self.ny - 2).astype(np.intp)
+        tx = np.minimum(np.maximum(fx - ix, 0.0), 1.0)
+        ty = np.minimum(np.maximum(fy - iy, 0.0), 1.0)
+        flat = self.flat
+        k = iy * self.nx + ix
+        c00, c01 = flat[k], flat[k + 1]
+        k += self.nx
+        c10, c11 = flat[k], flat[k + 1]
+        top = c10 * (1.0 - tx) + c11 * tx
+        bot = c00 * (1.0 - tx) + c01 * tx
         return bot * (1.0 - ty) + top * ty

@@ -18,6 +18,7 @@ The Dubins connections from the leg's start pose and to the waypoint are in `con
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -88,6 +89,14 @@ def _rates_on_line(fld: RateField, p: np.ndarray, q: np.ndarray, h: float) -> tu
     return float(rate.sum()) * length / n, length
 
 
+@functools.lru_cache(maxsize=1024)
+def _inner_fractions(n: int) -> np.ndarray:
+    """np.linspace(0, 1, n) without its ends, read-only, made once per n."""
+    u = np.linspace(0.0, 1.0, n)[1:-1]
+    u.flags.writeable = False
+    return u
+
+
 class _Puller:
     def __init__(self, ctx: SmoothContext, pts: np.ndarray):
         self.ctx = ctx
@@ -105,13 +114,13 @@ class _Puller:
         g = self.ctx.grid
         length = math.hypot(q[0] - p[0], q[1] - p[1])
         n = max(2, math.ceil(3.0 * length / g.cell) + 1)
-        u = np.linspace(0.0, 1.0, n)[1:-1]
+        u = _inner_fractions(n)
         if u.size == 0:
             return False
         x = p[0] + u * (q[0] - p[0])
         y = p[1] + u * (q[1] - p[1])
-        ix = np.clip((x // g.cell).astype(np.int64), 0, g.nx - 1)
-        iy = np.clip((y // g.cell).astype(np.int64), 0, g.ny - 1)
+        ix = np.minimum(np.maximum((x // g.cell).astype(np.int64), 0), g.nx - 1)
+        iy = np.minimum(np.maximum((y // g.cell).astype(np.int64), 0), g.ny - 1)
         cells = iy * g.nx + ix
         ends = {int(cells[0]), int(cells[-1])}
         hit = self.ctx.blocked[cells]
