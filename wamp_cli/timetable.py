@@ -2,7 +2,9 @@
 
 Two methods over the same model of a leg (a `LegEstimate`, Figure 1b of the paper):
 
-- ``"lp"``: the paper's linear program, solved with HiGHS (`scipy.optimize.linprog`). Each
+- ``"lp"``: the paper's linear program, solved with HiGHS (`highspy`, its own Python
+  interface: `scipy.optimize.linprog` spent four fifths of each solve checking and converting
+  its arguments, 3.4 ms against 0.7 ms on application timetables). Each
   leg i has a *reduction duration* ``dur_red_i`` between its fastest and its cheapest path's
   durations, priced at minus its improvement slope, and a *free duration* ``dur_free_i >= 0``
   beyond the cheapest path, priced at ``free_rate`` (0 in the paper: "additional time can be
@@ -23,13 +25,16 @@ falls below its cheapest path's), so the reported objective always equals
 
 from __future__ import annotations
 
+import contextlib
 import math
-from collections.abc import Sequence
+import os
+import sys
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
+import highspy
 import numpy as np
 import scipy.sparse as sp
-from scipy.optimize import linprog
 
 from .geometry.angles import range_width_deg
 from .geometry.dubins import dubins_shortest
@@ -287,30 +292,93 @@ def _solve_lp(
     for s_i, i in enumerate(soft):  # red_i + free_i + short_i >= t_bound_i + want_i
         add([([i], -1.0)], -(legs[i].t_bound + want[i]), (2 * n_legs + s_i, -1.0))
 
-    a_ub = sp.csr_matrix((vals, (rows, cols)), shape=(len(b), n_var)) if b else None
     tol = _REL_TOL * _time_scale(instance, legs)
-    try:
-        res = linprog(
-            c,
-            A_ub=a_ub,
-            b_ub=np.asarray(b) if b else None,
-            bounds=np.column_stack([lb, ub]),
-            method="highs",
-            options={
-                "primal_feasibility_tolerance": max(1e-10, min(1e-7, tol)),
-                "dual_feasibility_tolerance": 1e-9,
-            },
-        )
-    except (ValueError, RuntimeError) as exc:  # pragma: no cover - HiGHS rejects the model
-        return Timetable(LPStatus.ERROR, message=f"linprog failed: {exc}")
-    if res.status == 2:
-        return Timetable(LPStatus.INFEASIBLE, message=f"timetable LP infeasible: {res.message}")
-    if res.status != 0 or res.x is None:
-        return Timetable(LPStatus.ERROR, message=f"timetable LP: {res.message}")
-    x = res.x
+    status, x, message = _run_highs(c, rows, cols, vals, b, lb, ub, max(1e-10, min(1e-7, tol)))
+    if status is LPStatus.INFEASIBLE:
+        return Timetable(LPStatus.INFEASIBLE, message=f"timetable LP infeasible: {message}")
+    if status is not LPStatus.OPTIMAL:
+        return Timetable(LPStatus.ERROR, message=f"timetable LP: {message}")
     red = np.clip(x[0 : 2 * n_legs : 2], [leg.red_lo for leg in legs], [leg.red_hi for leg in legs])
     free = np.maximum(x[1 : 2 * n_legs : 2], [leg.free_lo for leg in legs])
     return _report(instance, assignment, legs, red + free, rate, weight, "lp")
+
+
+@contextlib.contextmanager
+def _stdout_to_devnull() -> Iterator[None]:
+    """File descriptor 1 points at /dev/null meanwhile (C code's prints go nowhere)."""
+    try:
+        sys.stdout.flush()
+    except (AttributeError, ValueError, OSError):  # pragma: no cover - no usable sys.stdout
+        pass
+    try:
+        saved = os.dup(1)
+    except OSError:  # pragma: no cover - no descriptor 1 at all
+        yield
+        return
+    try:
+        with open(os.devnull, "wb") as null:
+            os.dup2(null.fileno(), 1)
+        yield
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
+_SOLVER: dict[int, highspy.Highs] = {}  # one HiGHS instance per process (forked children too)
+
+
+def _highs() -> highspy.Highs:
+    """This process's HiGHS: silent, on one thread (no worker threads to lose in a fork).
+
+    HiGHS prints its banner when a `Highs` is made, before any option can be set, and `wamp
+    solve -o -` writes the plan to standard output: so it is made with descriptor 1 on
+    /dev/null.
+    """
+    h = _SOLVER.get(os.getpid())
+    if h is None:
+        _SOLVER.clear()
+        with _stdout_to_devnull():
+            h = highspy.Highs()
+            h.setOptionValue("output_flag", False)
+        h.setOptionValue("threads", 1)
+        h.setOptionValue("dual_feasibility_tolerance", 1e-9)
+        _SOLVER[os.getpid()] = h
+    return h
+
+
+def _run_highs(
+    c: np.ndarray, rows: list[int], cols: list[int], vals: list[float], b: list[float],
+    lb: np.ndarray, ub: np.ndarray, primal_tol: float,
+) -> tuple[LPStatus, np.ndarray, str]:
+    """min c.x subject to A x <= b (A from triplets) and lb <= x <= ub."""
+    n, m = len(c), len(b)
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = n, m
+    lp.col_cost_ = np.asarray(c, dtype=float)
+    lp.col_lower_ = np.asarray(lb, dtype=float)
+    lp.col_upper_ = np.asarray(ub, dtype=float)
+    lp.row_lower_ = np.full(m, -highspy.kHighsInf)
+    lp.row_upper_ = np.asarray(b, dtype=float)
+    a = sp.csc_matrix((vals, (rows, cols)), shape=(m, n))
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = n, m
+    lp.a_matrix_.start_ = a.indptr
+    lp.a_matrix_.index_ = a.indices
+    lp.a_matrix_.value_ = a.data
+    h = _highs()
+    h.clearModel()
+    h.setOptionValue("primal_feasibility_tolerance", primal_tol)
+    if h.passModel(lp) == highspy.HighsStatus.kError:  # pragma: no cover - a malformed model
+        return LPStatus.ERROR, np.zeros(0), "HiGHS rejected the model"
+    h.run()
+    status = h.getModelStatus()
+    message = h.modelStatusToString(status)
+    if status == highspy.HighsModelStatus.kOptimal:
+        return LPStatus.OPTIMAL, np.asarray(h.getSolution().col_value, dtype=float), message
+    if status in (highspy.HighsModelStatus.kInfeasible, highspy.HighsModelStatus.kUnboundedOrInfeasible):
+        # Every variable with a negative price is bounded, so the LP is never unbounded.
+        return LPStatus.INFEASIBLE, np.zeros(0), message
+    return LPStatus.ERROR, np.zeros(0), message
 
 
 # ----------------------------------------------------------------------------- greedy
