@@ -399,3 +399,22 @@ def test_waiting_goes_on_the_earliest_leg_it_can():
     tt = solve_timetable(inst, est, Assignment(((0, 1, 2, 3),), ()), free_rate=1.0)
     assert tt.status is LPStatus.OPTIMAL
     assert tt.times[0] == pytest.approx((27.0, 28.0, 29.0, 30.0))
+
+
+def test_highs_prints_nothing_on_standard_output():
+    """HiGHS prints a banner when a solver is made; `wamp solve -o -` writes the plan to
+    standard output, so a fresh process solving an LP timetable must print nothing there."""
+    import subprocess
+    import sys
+
+    code = (
+        "from wamp_cli.timetable import _run_highs\n"
+        "import numpy as np\n"
+        "st, x, msg = _run_highs(np.array([1.0, -1.0]), [0, 0], [0, 1], [1.0, 1.0], [3.0],"
+        " np.zeros(2), np.array([np.inf, 2.0]), 1e-9)\n"
+        "import sys; sys.stderr.write(f'{st.name} {x.tolist()}')\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout == ""
+    assert out.stderr.startswith("OPTIMAL [0.0, 2.0]")
