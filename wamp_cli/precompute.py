@@ -13,6 +13,7 @@ straight segment when it is clear of keep-outs, else the Euclidean shortest path
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -37,7 +38,7 @@ class LegEstimate:
     t_cheap: float  # duration of the cheapest path (>= t_min)
     c_cheap: float  # its cost (<= c_fast)
 
-    @property
+    @functools.cached_property
     def slope(self) -> float:
         """Improvement slope: cost saved per unit of extra time, between fastest and cheapest."""
         span = self.t_cheap - self.t_min
@@ -120,14 +121,23 @@ class Estimates:
     cheap_pred: np.ndarray | None = field(default=None, repr=False)  # (W, n_cells) int32
 
     def leg(self, v: int, n: int, j: int) -> LegEstimate:
-        """Estimate for vehicle v flying from node n (see docs/design.md) to waypoint j."""
-        s = float(self.speeds[v])
-        return LegEstimate(
-            t_min=float(self.fast_len[n, j]) / s,
-            c_fast=float(self.fast_int[n, j]) / s,
-            t_cheap=float(self.cheap_len[n, j]) / s,
-            c_cheap=float(self.cheap_int[n, j]) / s,
-        )
+        """Estimate for vehicle v flying from node n (see docs/design.md) to waypoint j
+        (made once per leg: the timetable LP of every candidate asks for its legs again)."""
+        key = (v, n, j)
+        got = self._legs.get(key)
+        if got is None:
+            s = float(self.speeds[v])
+            got = self._legs[key] = LegEstimate(
+                t_min=float(self.fast_len[n, j]) / s,
+                c_fast=float(self.fast_int[n, j]) / s,
+                t_cheap=float(self.cheap_len[n, j]) / s,
+                c_cheap=float(self.cheap_int[n, j]) / s,
+            )
+        return got
+
+    @functools.cached_property
+    def _legs(self) -> dict[tuple[int, int, int], LegEstimate]:
+        return {}
 
     def grid_path(self, j: int, cell: int, cheapest: bool = True) -> np.ndarray:
         """Flat cells of the cheapest (or shortest) grid path from `cell` to waypoint j's goal.

@@ -34,7 +34,6 @@ from dataclasses import dataclass
 
 import highspy
 import numpy as np
-import scipy.sparse as sp
 
 from .geometry.angles import range_width_deg
 from .geometry.dubins import dubins_shortest
@@ -248,25 +247,25 @@ def _solve_lp(
         lb[-1] = 0.0
 
     # Arrival time of waypoint j: the sum of both durations of every leg of its vehicle up to j.
-    row_of: dict[int, list[int]] = {}
-    by_vehicle: dict[int, list[int]] = {}
+    # A vehicle's legs are consecutive in `legs`, so each prefix is a range of leg indices.
+    row_of: dict[int, range] = {}
+    by_vehicle: dict[int, range] = {}
     for i, leg in enumerate(legs):
-        prefix = by_vehicle.setdefault(leg.vehicle, [])
-        prefix.append(i)
-        row_of[leg.waypoint] = list(prefix)
+        first = by_vehicle[leg.vehicle].start if leg.vehicle in by_vehicle else i
+        by_vehicle[leg.vehicle] = row_of[leg.waypoint] = range(first, i + 1)
 
     rows: list[int] = []
     cols: list[int] = []
     vals: list[float] = []
     b: list[float] = []
 
-    def add(terms: list[tuple[list[int], float]], rhs: float, extra: tuple[int, float] | None = None) -> None:
+    def add(terms: list[tuple[range, float]], rhs: float, extra: tuple[int, float] | None = None) -> None:
         r = len(b)
-        for leg_ids, sign in terms:
-            for i in leg_ids:
-                rows.extend((r, r))
-                cols.extend((2 * i, 2 * i + 1))
-                vals.extend((sign, sign))
+        for leg_ids, sign in terms:  # both durations of legs first..last
+            k = 2 * len(leg_ids)
+            rows.extend([r] * k)
+            cols.extend(range(2 * leg_ids.start, 2 * leg_ids.stop))
+            vals.extend([sign] * k)
         if extra is not None:
             rows.append(r)
             cols.append(extra[0])
@@ -290,7 +289,7 @@ def _solve_lp(
         for ids in by_vehicle.values():
             add([(ids, 1.0)], 0.0, (n_var - 1, -1.0))
     for s_i, i in enumerate(soft):  # red_i + free_i + short_i >= t_bound_i + want_i
-        add([([i], -1.0)], -(legs[i].t_bound + want[i]), (2 * n_legs + s_i, -1.0))
+        add([(range(i, i + 1), -1.0)], -(legs[i].t_bound + want[i]), (2 * n_legs + s_i, -1.0))
 
     tol = _REL_TOL * _time_scale(instance, legs)
     status, x, message = _run_highs(c, rows, cols, vals, b, lb, ub, max(1e-10, min(1e-7, tol)))
@@ -359,12 +358,23 @@ def _run_highs(
     lp.col_upper_ = np.asarray(ub, dtype=float)
     lp.row_lower_ = np.full(m, -highspy.kHighsInf)
     lp.row_upper_ = np.asarray(b, dtype=float)
-    a = sp.csc_matrix((vals, (rows, cols)), shape=(m, n))
+    # Column-wise, duplicate entries summed and zeros dropped (a relative constraint between
+    # two waypoints of one route has both prefixes: the shared legs cancel).
+    r = np.asarray(rows, dtype=np.int64)
+    key = np.asarray(cols, dtype=np.int64) * max(m, 1) + r
+    order = np.argsort(key, kind="stable")
+    key = key[order]
+    starts = np.flatnonzero(np.concatenate([[True], key[1:] != key[:-1]])) if key.size else np.zeros(0, np.int64)
+    value = np.add.reduceat(np.asarray(vals, dtype=float)[order], starts) if key.size else np.zeros(0)
+    key = key[starts]
+    keep = value != 0.0
+    key, value = key[keep], value[keep]
+    col = key // max(m, 1)
     lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
     lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = n, m
-    lp.a_matrix_.start_ = a.indptr
-    lp.a_matrix_.index_ = a.indices
-    lp.a_matrix_.value_ = a.data
+    lp.a_matrix_.start_ = np.searchsorted(col, np.arange(n + 1)).astype(np.int32)
+    lp.a_matrix_.index_ = (key - col * max(m, 1)).astype(np.int32)
+    lp.a_matrix_.value_ = value
     h = _highs()
     h.clearModel()
     h.setOptionValue("primal_feasibility_tolerance", primal_tol)
