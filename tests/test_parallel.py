@@ -203,3 +203,22 @@ def test_a_child_does_not_outlive_a_parent_killed_outright():
     while _state(orphan) not in (None, "Z") and time.perf_counter() < deadline:
         time.sleep(0.02)
     assert _state(orphan) in (None, "Z")
+
+
+def test_a_child_does_not_print_the_parents_pending_output_again(tmp_path):
+    """Output the parent has buffered but not written yet is flushed before a fork: a child
+    that flushes (as library code may) must not print it a second time."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from wamp_cli.parallel import Worker\n"
+        "print('pending line')\n"
+        "with Worker([1], lambda t: sys.stdout.flush() or t) as w:\n"
+        "    assert w.take(0, deadline=__import__('time').perf_counter() + 30)[0]\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, env=env)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.count("pending line") == 1

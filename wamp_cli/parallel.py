@@ -77,6 +77,11 @@ def _fork() -> int:
     child never outlives a parent killed outright."""
     parent = os.getpid()
     _libc()  # loaded here, not in every child
+    for stream in (sys.stdout, sys.stderr):  # else a child that flushes prints it again
+        try:
+            stream.flush()
+        except (AttributeError, ValueError, OSError):  # pragma: no cover - closed or replaced
+            pass
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)  # "multi-threaded fork" (3.12+)
         pid = os.fork()
@@ -187,6 +192,8 @@ class Worker:
 
     def claim(self, i: int) -> bool:
         """Take task i here, unless the child has started it (then `take` it)."""
+        if not 0 <= i < self.n:
+            raise IndexError(f"no task {i} to claim (0..{self.n - 1})")
         if self._claims[self.n + i]:
             return False
         self._claims[i] = 1

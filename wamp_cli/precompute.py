@@ -126,6 +126,8 @@ class Estimates:
         key = (v, n, j)
         got = self._legs.get(key)
         if got is None:
+            if len(self._legs) >= _LEG_MEMO:
+                self._legs.clear()
             s = float(self.speeds[v])
             got = self._legs[key] = LegEstimate(
                 t_min=float(self.fast_len[n, j]) / s,
@@ -186,6 +188,7 @@ OCTILE_MAX = math.sqrt(4.0 - 2.0 * SQRT2)
 # Weight of the edges from a waypoint's virtual source to its goal cells: csgraph drops exact
 # zeros, and x + 1e-300 == x for every real distance.
 _TINY = 1e-300
+_LEG_MEMO = 100_000  # LegEstimates kept by `Estimates.leg` (~350 bytes each)
 _PARALLEL_MIN_WORK = 400_000  # cells x waypoints above which half the searches are forked
 _MAX_POINTS = 2_000_000  # points evaluated at once by the vectorised integrals and cell costs
 

@@ -28,7 +28,6 @@ from __future__ import annotations
 import contextlib
 import math
 import os
-import sys
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
@@ -304,11 +303,10 @@ def _solve_lp(
 
 @contextlib.contextmanager
 def _stdout_to_devnull() -> Iterator[None]:
-    """File descriptor 1 points at /dev/null meanwhile (C code's prints go nowhere)."""
-    try:
-        sys.stdout.flush()
-    except (AttributeError, ValueError, OSError):  # pragma: no cover - no usable sys.stdout
-        pass
+    """File descriptor 1 points at /dev/null meanwhile (C code's prints go nowhere).
+
+    Python's own buffered output is not flushed here: nothing in Python writes meanwhile, and
+    in a forked child a flush would print the parent's pending output a second time."""
     try:
         saved = os.dup(1)
     except OSError:  # pragma: no cover - no descriptor 1 at all

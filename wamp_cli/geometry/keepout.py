@@ -48,14 +48,17 @@ def _halfplanes_of(tri: tuple[tuple[float, float], ...], tol: float) -> tuple[tu
 
 
 @functools.lru_cache(maxsize=4096)
-def _shrunk_vertices(hps: tuple[tuple[float, float, float], ...]) -> list[np.ndarray]:
+def _shrunk_vertices(hps: tuple[tuple[float, float, float], ...]) -> tuple[np.ndarray, ...]:
+    """Corners of the shrunk triangle (memoised, so read-only)."""
     verts = []
     for i in range(3):
         a1, b1, c1 = hps[i]
         a2, b2, c2 = hps[(i + 1) % 3]
         det = a1 * b2 - a2 * b1
-        verts.append(np.array([(c1 * b2 - c2 * b1) / det, (a1 * c2 - a2 * c1) / det]))
-    return verts
+        v = np.array([(c1 * b2 - c2 * b1) / det, (a1 * c2 - a2 * c1) / det])
+        v.flags.writeable = False
+        verts.append(v)
+    return tuple(verts)
 
 
 def _inside(hps, x: float, y: float) -> bool:

@@ -89,7 +89,7 @@ def _rates_on_line(fld: RateField, p: np.ndarray, q: np.ndarray, h: float) -> tu
     return float(rate.sum()) * length / n, length
 
 
-@functools.lru_cache(maxsize=1024)
+@functools.lru_cache(maxsize=256)
 def _inner_fractions(n: int) -> np.ndarray:
     """np.linspace(0, 1, n) without its ends, read-only, made once per n."""
     u = np.linspace(0.0, 1.0, n)[1:-1]
