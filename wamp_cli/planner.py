@@ -43,6 +43,8 @@ MIN_SEQUENCER_SHARE = 0.05
 # Seconds the router waits for a forked child's vehicle before routing it here instead (a
 # vehicle of the 200-waypoint instance takes up to about a second).
 CHILD_PATIENCE = 5.0
+# Relative pad on a bound fed back for a leg that failed before, doubling per repeat (`_escalated`).
+CREEP_PAD = 0.002
 
 
 @dataclass(frozen=True)
@@ -175,6 +177,7 @@ class Planner:
         self.router_params = RouterParams()
         # The last routing round that reached every vehicle: (assignment, timetable, routes, failures).
         self._last: tuple[Assignment, Timetable, list[VehicleRoute | None], list[RouteFailure]] | None = None
+        self._failed_before: dict[tuple[int, int, int], int] = {}  # leg -> times it failed (`_escalated`)
         self._allowance_key: tuple | None = None
         self._allowance: tuple[tuple[float, ...], ...] = ()
         # A forked child routing a likely answer of the running sequencer: (routes, bounds,
@@ -499,9 +502,27 @@ class Planner:
             self.stats.replans += 1
             for f in (g for first in failures for g in (first, *first.later)):
                 self.stats.bound_ratios.append(f.min_duration / max(est.leg(f.vehicle, f.node, f.waypoint).t_min, 1e-12))
-                bounds = bounds.with_bound(f.vehicle, f.node, f.waypoint, f.min_duration)
+                bounds = bounds.with_bound(f.vehicle, f.node, f.waypoint, self._escalated(f))
         routed, asg = self._route_dropping(est, asg, bounds)
         return self._assemble(est, asg, routed)
+
+    def _escalated(self, f: RouteFailure) -> float:
+        """The bound fed back for a failed leg: its reported minimum, padded when the same leg
+        (vehicle, from-node, waypoint) has failed before, by CREEP_PAD doubling each time.
+
+        A leg's minimum depends on its start pose, which moves when the legs before it are
+        routed again on the next timetable; two neighbouring legs can then each fail by a
+        fraction of a percent, round after round, until `max_replans` runs out and waypoints
+        are dropped (seen on a 4-vehicle, 40-waypoint scaling instance: 29 replans, two
+        waypoints dropped, each bound 0.2% above the last). Doubling the pad ends such a creep
+        in a few rounds, at the price of that much idle time on legs that failed repeatedly.
+        """
+        key = (f.vehicle, f.node, f.waypoint)
+        again = self._failed_before.get(key, 0)
+        self._failed_before[key] = again + 1
+        if not again or not math.isfinite(f.min_duration):
+            return f.min_duration
+        return f.min_duration * (1.0 + CREEP_PAD * 2.0 ** (again - 1))
 
     def _anytime(
         self, est: Estimates, asg: Assignment, tt: Timetable, routed: list[VehicleRoute | None], failures: list[RouteFailure]
