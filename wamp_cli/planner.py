@@ -273,12 +273,14 @@ class Planner:
         self._collect()
         ahead, self._spec_tt = self._spec_tt, None
         if ahead is not None and ahead[0] == asg.routes and ahead[1] is bounds:
-            tt = ahead[2]
-            self.stats.lp_solves += 1
-            if tt.status is LPStatus.OPTIMAL:
-                self.stats.timetable_objective = tt.objective
-            return tt
+            return self._counted(ahead[2])
         return self._timetable(est, asg, bounds)
+
+    def _counted(self, tt: Timetable) -> Timetable:
+        self.stats.lp_solves += 1
+        if tt.status is LPStatus.OPTIMAL:
+            self.stats.timetable_objective = tt.objective
+        return tt
 
     def _timetable(self, est: Estimates, asg: Assignment, bounds: Bounds) -> Timetable:
         t0 = time.perf_counter()
@@ -287,10 +289,7 @@ class Planner:
             allowance=self._allowances(est, asg),
         )
         self.stats.clock("timetable", t0)
-        self.stats.lp_solves += 1
-        if tt.status is LPStatus.OPTIMAL:
-            self.stats.timetable_objective = tt.objective
-        return tt
+        return self._counted(tt)
 
     # -- routing on the second core -------------------------------------------------------
     #

@@ -358,20 +358,17 @@ def _run_highs(
     lp.row_upper_ = np.asarray(b, dtype=float)
     # Column-wise, duplicate entries summed and zeros dropped (a relative constraint between
     # two waypoints of one route has both prefixes: the shared legs cancel).
-    r = np.asarray(rows, dtype=np.int64)
-    key = np.asarray(cols, dtype=np.int64) * max(m, 1) + r
-    order = np.argsort(key, kind="stable")
-    key = key[order]
-    starts = np.flatnonzero(np.concatenate([[True], key[1:] != key[:-1]])) if key.size else np.zeros(0, np.int64)
-    value = np.add.reduceat(np.asarray(vals, dtype=float)[order], starts) if key.size else np.zeros(0)
-    key = key[starts]
+    stride = max(m, 1)
+    key, slot = np.unique(np.asarray(cols, dtype=np.int64) * stride + np.asarray(rows, dtype=np.int64),
+                          return_inverse=True)  # sorted column-major, one slot per entry
+    value = np.bincount(slot, weights=np.asarray(vals, dtype=float), minlength=key.size)
     keep = value != 0.0
     key, value = key[keep], value[keep]
-    col = key // max(m, 1)
+    col = key // stride
     lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
     lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = n, m
     lp.a_matrix_.start_ = np.searchsorted(col, np.arange(n + 1)).astype(np.int32)
-    lp.a_matrix_.index_ = (key - col * max(m, 1)).astype(np.int32)
+    lp.a_matrix_.index_ = (key % stride).astype(np.int32)
     lp.a_matrix_.value_ = value
     h = _highs()
     h.clearModel()

@@ -48,12 +48,6 @@ class DubinsBatch:
     seg_lengths: np.ndarray  # S + (3,), lengths of the three pieces in distance units
 
 
-def _mod2pi(a: np.ndarray) -> np.ndarray:
-    """Angles in [0, 2 pi), with values within _ANG_EPS below 2 pi snapped to 0."""
-    m = np.mod(a, TWO_PI)
-    return np.where(m >= TWO_PI - _ANG_EPS, 0.0, m)
-
-
 def _prepare(
     x0: ArrayLike,
     y0: ArrayLike,

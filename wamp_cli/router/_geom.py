@@ -7,6 +7,7 @@ the one before it ends.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Iterable, Sequence
 from typing import Protocol
@@ -218,6 +219,14 @@ class Clearance:
         return (cx - r >= -t) & (cy - r >= -t) & (cx + r <= self.size[0] + t) & (
             cy + r <= self.size[1] + t
         )
+
+
+@functools.lru_cache(maxsize=256)
+def fractions(m: int) -> np.ndarray:
+    """np.linspace(0, 1, m), read-only, made once per m (chord and line samples)."""
+    t = np.linspace(0.0, 1.0, m)
+    t.flags.writeable = False
+    return t
 
 
 def wrap_pi(a: float) -> float:

@@ -24,7 +24,6 @@ length order, when looking for the fastest flyable leg).
 
 from __future__ import annotations
 
-import functools
 import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
@@ -34,7 +33,7 @@ import numpy as np
 from ..geometry.angles import heading_in_range_deg, range_width_deg
 from ..geometry.dubins import WORD_TURNS, dubins_all_segments
 from ..geometry.segments import Pose, Seg
-from ._geom import Clearance, Piece, RateField, pieces_of, rechain
+from ._geom import Clearance, Piece, RateField, fractions, pieces_of, rechain
 from .smoothing import Smoothed
 
 LEN_RTOL = 1e-9  # a leg this much (relative) too long still lands within the position tolerance
@@ -154,14 +153,6 @@ def target_points(goal: LegGoal, ax: float, ay: float, n: int,
 CHORD_SAMPLES_MAX = 64
 
 
-@functools.lru_cache(maxsize=CHORD_SAMPLES_MAX + 1)
-def _fractions(m: int) -> np.ndarray:
-    """np.linspace(0, 1, m), read-only, made once per m."""
-    t = np.linspace(0.0, 1.0, m)
-    t.flags.writeable = False
-    return t
-
-
 def _approx_cost(fld: RateField, length: np.ndarray, x0, y0, x1, y1) -> np.ndarray:
     """Length x mean rate at points along the chord, about one per grid cell (3 to 64).
 
@@ -172,7 +163,7 @@ def _approx_cost(fld: RateField, length: np.ndarray, x0, y0, x1, y1) -> np.ndarr
     cell = getattr(fld, "cell", None)
     chord = float(np.max(np.hypot(x1 - x0, y1 - y0), initial=0.0))
     m = 3 if not cell else int(min(CHORD_SAMPLES_MAX, max(3, math.ceil(chord / cell) + 1)))
-    t = _fractions(m).reshape((m,) + (1,) * x0.ndim)
+    t = fractions(m).reshape((m,) + (1,) * x0.ndim)
     xs = x0[None] + (x1 - x0)[None] * t
     ys = y0[None] + (y1 - y0)[None] * t
     return length * fld.rate(xs, ys).mean(axis=0)

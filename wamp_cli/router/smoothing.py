@@ -18,7 +18,6 @@ The Dubins connections from the leg's start pose and to the waypoint are in `con
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass, field
 
@@ -27,7 +26,7 @@ import numpy as np
 from ..geometry.dubins import dubins_path
 from ..geometry.segments import Pose, Seg
 from ..precompute import Grid
-from ._geom import ChainGeom, Clearance, RateField, pieces_of, rechain, wrap_pi
+from ._geom import ChainGeom, Clearance, RateField, fractions, pieces_of, rechain, wrap_pi
 
 
 @dataclass
@@ -89,14 +88,6 @@ def _rates_on_line(fld: RateField, p: np.ndarray, q: np.ndarray, h: float) -> tu
     return float(rate.sum()) * length / n, length
 
 
-@functools.lru_cache(maxsize=256)
-def _inner_fractions(n: int) -> np.ndarray:
-    """np.linspace(0, 1, n) without its ends, read-only, made once per n."""
-    u = np.linspace(0.0, 1.0, n)[1:-1]
-    u.flags.writeable = False
-    return u
-
-
 class _Puller:
     def __init__(self, ctx: SmoothContext, pts: np.ndarray):
         self.ctx = ctx
@@ -114,7 +105,7 @@ class _Puller:
         g = self.ctx.grid
         length = math.hypot(q[0] - p[0], q[1] - p[1])
         n = max(2, math.ceil(3.0 * length / g.cell) + 1)
-        u = _inner_fractions(n)
+        u = fractions(n)[1:-1]
         if u.size == 0:
             return False
         x = p[0] + u * (q[0] - p[0])
