@@ -183,8 +183,9 @@ class Planner:
         # A forked child routing a likely answer of the running sequencer: (routes, bounds,
         # vehicle order, worker); see `_speculate`.
         self._spec: tuple[tuple[tuple[int, ...], ...], Bounds, list[int], Worker] | None = None
-        # The timetable the running child solved first: (routes, bounds, timetable).
-        self._spec_tt: tuple[tuple[tuple[int, ...], ...], Bounds, Timetable] | None = None
+        # The timetable the running child solved first: (routes, bounds, (timetable, the
+        # turn allowances it was solved with)).
+        self._spec_tt: tuple[tuple[tuple[int, ...], ...], Bounds, tuple[Timetable, tuple]] | None = None
         # Vehicles routed by children, by their inputs (`_key`): (result, cache entries added).
         self._routed: dict[tuple, tuple[VehicleRoute | RouteFailure, list]] = {}
         # Time kept back at the end for routing prefixes, assembling the plan (its exact cost
@@ -273,7 +274,10 @@ class Planner:
         self._collect()
         ahead, self._spec_tt = self._spec_tt, None
         if ahead is not None and ahead[0] == asg.routes and ahead[1] is bounds:
-            return self._counted(ahead[2])
+            tt, allowance = ahead[2]
+            # The allowances are a function of the assignment alone: the replans reuse them.
+            self._allowance_key, self._allowance = asg.routes, allowance
+            return self._counted(tt)
         return self._timetable(est, asg, bounds)
 
     def _counted(self, tt: Timetable) -> Timetable:
@@ -307,7 +311,9 @@ class Planner:
         answer (the stall rule waits a quarter second after the last incumbent), so a forked
         child solves its timetable and routes its vehicles now, while the search goes on. What
         an earlier child finished is kept (`_collect`); a vehicle whose route and times did not
-        change is not routed again."""
+        change is not routed again. The sequencer calls again every few iterations while the
+        schedule stands: a repeat for the running child's schedule does nothing, and one that
+        found the machine busy (`can_fork`) last time forks now if it can."""
         self._collect()
         if self._spec is not None and self._spec[0] == asg.routes and self._spec[1] is bounds:
             return
@@ -326,7 +332,7 @@ class Planner:
 
         def timetable() -> Timetable:
             memo.append(self._timetable(est, asg, bounds))
-            return memo[0]
+            return memo[0], self._allowances(est, asg)
 
         def task(v: int):
             if memo[0].status is not LPStatus.OPTIMAL:

@@ -210,3 +210,24 @@ def test_with_real_precompute_if_available() -> None:
     problem = build_problem(inst, est)
     assert stn.consistent(problem, State.from_assignment(res.assignment, 6))
     assert res.assignment.unassigned == ()
+
+
+def test_on_steady_hears_a_standing_incumbent_again_and_again() -> None:
+    # The planner forks its speculative router from `on_steady`; when the other core was busy
+    # the first time, a later call must give it another chance with the same incumbent.
+    from wamp_cli.sequencer import STEADY_ITERATIONS
+
+    rng = np.random.default_rng(3)
+    pts = [tuple(rng.uniform(0, 100, 2)) for _ in range(12)]
+    inst, est = euclid([(0.0, 0.0), (100.0, 100.0)], pts)
+    heard: list[Assignment] = []
+    params = SequencerParams(surrogate="greedy", seed=1, max_iterations=400, stall_iterations=100)
+    res = sequence(inst, est, params=params, on_steady=heard.append)
+    assert heard, "a full schedule stood for 100 iterations at the end"
+    assert all(a.unassigned == () for a in heard)
+    # The final incumbent stood for the whole stall (100 iterations): it was heard at every
+    # multiple of STEADY_ITERATIONS, 100 // 10 - 1 times and more (the stall ends the run).
+    finals = [a for a in heard if a == res.assignment]
+    assert len(finals) >= 100 // STEADY_ITERATIONS - 1
+    # The same run without a listener gives the same answer: listening changes nothing.
+    assert sequence(inst, est, params=params).assignment == res.assignment

@@ -102,7 +102,9 @@ def sequence(
     absolute `time.perf_counter()` value; the stage stops by `min(start + time_limit, deadline)`,
     unless `params.max_iterations` is set, when no clock is read at all. `on_steady` (tabu
     only) hears of each full schedule that has stood as the incumbent for STEADY_ITERATIONS
-    iterations: the likely answer, which the planner starts routing on the other core.
+    iterations, and again every STEADY_ITERATIONS iterations while it stands: the likely
+    answer, which the planner starts routing on the other core (and retries, when the core
+    was busy the first time).
     """
     t0 = time.perf_counter()
     problem = build_problem(instance, estimates, bounds, free_rate=params.free_rate)

@@ -124,8 +124,11 @@ class TabuSearch:
             steady_after: int = 10) -> Outcome:
         """The search from `start` until `stopping` says so; the incumbent.
 
-        `on_steady(best)` is called once per full-schedule incumbent that has stood for
-        `steady_after` iterations: a likely final answer that the planner may start routing.
+        `on_steady(best)` is called when a full-schedule incumbent has stood for
+        `steady_after` iterations, and again every `steady_after` iterations while it stands:
+        a likely final answer that the planner may start routing (a caller that could not act
+        the first time, say because the other core was busy, gets another chance; repeats
+        with the same incumbent are the caller's to ignore).
         """
         state, value = start, self.surrogate.value(start)
         best, best_value = state, value
@@ -156,7 +159,8 @@ class TabuSearch:
                 last_it = it
                 if stopping.max_iterations is None:
                     last_time = time.perf_counter()
-            elif on_steady is not None and it - last_it == steady_after and best.n_assigned >= n_full:
+            elif (on_steady is not None and best.n_assigned >= n_full and it > last_it
+                  and (it - last_it) % steady_after == 0):
                 on_steady(best)
         return Outcome(best, best_value, it, self.evaluations)
 
