@@ -222,3 +222,33 @@ def test_a_child_does_not_print_the_parents_pending_output_again(tmp_path):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, env=env)
     assert out.returncode == 0, out.stderr
     assert out.stdout.count("pending line") == 1
+
+
+class _Started:
+    """A stand-in for a Worker: `claim` fails for the tasks its 'child' has started."""
+
+    def __init__(self, started):
+        self.started, self.claimed = set(started), set()
+
+    def claim(self, i):
+        if i in self.started:
+            return False
+        self.claimed.add(i)
+        return True
+
+
+def test_the_parent_takes_the_longest_task_the_child_has_not_started():
+    order = [7, 3, 5, 1]  # vehicles, longest route first
+    # The child is on the longest vehicle: the parent takes the next longest, then the next...
+    w = _Started({0})
+    assert list(planner.Planner._claim_order(order, {}, w)) == [1, 2, 3, 0]
+    assert w.claimed == {1, 2, 3}
+    # ...unless the child started it meanwhile: then the rest is the child's, in order.
+    w = _Started({0})
+    got = []
+    for i in planner.Planner._claim_order(order, {}, w):
+        got.append(i)
+        w.started.update({2, 3})  # the child moved on while the parent flew task 1
+    assert got == [1, 0, 2, 3] and w.claimed == {1}
+    # Vehicles already in hand are skipped; without a child, longest first.
+    assert list(planner.Planner._claim_order(order, {3: object()}, None)) == [0, 2, 3]

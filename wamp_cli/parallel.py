@@ -8,8 +8,8 @@ pickled to start. Two helpers:
   (`shared_arrays`) while the parent runs `parent_fn` (half the pre-computation's Dijkstra
   searches each).
 - `Worker(tasks, fn)`: the child runs `fn` on the tasks in order, skipping those the parent has
-  claimed, and streams each result back pickled through a pipe; the parent takes tasks from the
-  other end (`claim`) and collects the child's results (`take`). A task both sides start (a
+  claimed, and streams each result back pickled through a pipe; the parent takes the tasks it
+  chooses (`claim`) and collects the child's results (`take`). A task both sides start (a
   claim race) is computed twice, harmlessly: `fn` must be a pure function of its task and of
   what the parent held at the fork, so both copies agree. Routing a round's vehicles uses it.
 
@@ -135,7 +135,7 @@ def forked(child_fn, parent_fn):
 
 
 class Worker:
-    """A forked child working through `tasks` in order; the parent works from the other end.
+    """A forked child working through `tasks` in order; the parent claims the ones it does.
 
     Claims live in shared memory, one byte per task and side. The child skips a task the
     parent claimed and marks each one it starts; `claim(i)` succeeds unless the child has

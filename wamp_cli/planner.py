@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import signal
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -376,9 +377,9 @@ class Planner:
 
         Results a child routed ahead for these inputs are taken as they are. When the running
         child is routing this very assignment and bounds, this process takes its vehicles from
-        the other end of its list; otherwise, with a second core free, a new child (a
+        its list too (`_claim_order`); otherwise, with a second core free, a new child (a
         `parallel.Worker`) routes the vehicles with the most legs left to fly (legs not in the
-        cache) while this process takes the others, from the other end.
+        cache), and each side takes the longest vehicle the other has not started.
         """
         t0 = time.perf_counter()
         routes = asg.routes
@@ -407,7 +408,7 @@ class Planner:
                 for i, v in enumerate(order):
                     if v in results:
                         worker.claim(i)  # replayed already: the child need not route it
-            for i in reversed(range(len(order))):
+            for i in self._claim_order(order, results, worker):
                 v = order[i]
                 if v in results:
                     continue
@@ -445,6 +446,25 @@ class Planner:
                 self.stats.cache_hits += res.cache_hits
             out.append(res)
         return out, failures
+
+    @staticmethod
+    def _claim_order(order: list[int], results: dict, worker: Worker | None) -> Iterator[int]:
+        """The tasks of `order` (longest first) in the order this process takes them.
+
+        Each time, the longest task the child has not started (both sides take the longest
+        task left when they are free, which finishes a round sooner than taking from opposite
+        ends: when the speculating child is busy with the longest vehicle, this process takes
+        the next longest, not the shortest, and the child the short ones after); once the child
+        has started every task left, the rest in order, to be taken from the child.
+        """
+        left = [i for i, v in enumerate(order) if v not in results]
+        while left:
+            i = next((i for i in left if worker is None or worker.claim(i)), None)
+            if i is None:
+                yield from left
+                return
+            left.remove(i)
+            yield i
 
     def _route_one(self, est: Estimates, v: int, route: tuple[int, ...], times: tuple[float, ...],
                    journal: bool = False):
