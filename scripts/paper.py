@@ -1276,8 +1276,10 @@ def write_document(cfg: Config, done: list[Section], started: str, seconds: floa
     from wamp_cli.files import write_text_atomic
 
     by_key = {s.key: s for s in done}
-    # The end reading includes this run's own jobs (one each): only more than that is others'.
-    loaded = loads[0] > 0.5 or loads[1] > cfg.jobs + 0.5
+    # The end reading includes this run's own jobs, up to two processes each (a solve forks a
+    # child for the pre-computation and for routing while its sequencer runs): only more than
+    # that is others'.
+    loaded = loads[0] > 0.5 or loads[1] > 2 * cfg.jobs + 0.5
     quick = ("\n> **Quick mode (`--quick`)**: tiny subsets and a 0.5 s time limit, for development and tests. "
              "These numbers mean nothing; `make paper` makes the real document.\n") if cfg.quick else ""
     toc = "\n".join(f"{k + 1}. [{s.title}](#{anchor(s.title)}) ({s.seconds:.0f} s)" for k, s in enumerate(done))
@@ -1291,7 +1293,7 @@ and plans and generated instances in `{rel(cfg.work)}/` (not kept). Started {sta
 {quick}
 Machine: {info['cpu']}, {info['cores']} cores, Python {info['python']}, commit {info['commit']}.
 {"**Measured on a loaded 2-core machine**: " if loaded else ""}load average {loads[0]:.2f} at the start and
-{loads[1]:.2f} at the end{" (other people's tests were running), so every time below is noisy and somewhat pessimistic" if loaded else ""}.
+{loads[1]:.2f} at the end{" (other processes were running), so every time below is noisy and somewhat pessimistic" if loaded else ""}.
 Times are wall-clock seconds of the solve call. Every plan is checked by the independent
 validator (`wamp validate`'s rules) after a round trip through JSON. Unless a section says
 otherwise, a solve is `wamp solve FILE --seed 0 --time-limit {cfg.time_limit:g}` (greedy surrogate,

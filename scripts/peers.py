@@ -275,7 +275,8 @@ def solve_pyvrp(p: VRPTW, time_limit: float, seed: int = 0) -> PeerResult:
 def fly(instance: Any, routes: list[list[int]], time_limit: float) -> tuple[Any | None, str]:
     """Fly the given routes (waypoint indices per vehicle) with WAMP's own stages: the same
     pre-computation as `wamp solve --time-limit time_limit`, the timetable LP, the router, the
-    router's feedback (true minimum leg durations) until every leg flies, then the validator.
+    router's feedback (true minimum leg durations, padded for a leg that fails again, as in
+    `wamp solve`: `Planner._escalated`) until every leg flies, then the validator.
     Returns (plan, "") or (None, why). The order is never changed (no sequencer)."""
     from wamp_cli.planner import Planner, SolveParams
     from wamp_cli.stages import Assignment, Bounds, LPStatus
@@ -302,5 +303,6 @@ def fly(instance: Any, routes: list[list[int]], time_limit: float) -> tuple[Any 
                 return None, f"the flown plan is {plan.status}, {len(bad)} violations"
             return plan, ""
         for f in (g for first in failures for g in (first, *first.later)):
-            bounds = bounds.with_bound(f.vehicle, f.node, f.waypoint, f.min_duration)
+            # The planner's own rule: the reported minimum, padded when the leg failed before.
+            bounds = bounds.with_bound(f.vehicle, f.node, f.waypoint, planner._escalated(f))
     return None, "the router still fails after the feedback budget"
