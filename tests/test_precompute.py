@@ -395,3 +395,32 @@ def test_segments_hit_matches_geometry():
 def test_no_waypoints():
     est = precompute(inst(waypoints=()))
     assert est.fast_len.shape == (1, 0) and est.dist_to.shape == (0, 400)
+
+
+@pytest.mark.parametrize("chunk", [None, 1000])
+def test_cell_costs_are_the_mean_of_the_true_rate_at_the_samples(monkeypatch, chunk) -> None:
+    # Per-Gaussian boxes and a factored exponent must give what `Field.rate` gives at the same
+    # points: wide, narrow (the overflow-proof branch), strongly correlated, off the map, at
+    # its edge; in one block and in row chunks (a small `_MAX_POINTS`).
+    from wamp_cli import precompute as P
+    from wamp_cli.model import CostField
+
+    if chunk is not None:
+        monkeypatch.setattr(P, "_MAX_POINTS", chunk)
+    gs = [
+        {"center": [7.0, 9.0], "height": 5.0, "sigma": [3.0, 1.5], "correlation": 0.6},
+        {"center": [18.0, 2.0], "height": 2.0, "sigma": [0.4, 0.3], "correlation": -0.95},
+        {"center": [4.0, 16.0], "height": 9.0, "sigma": [1e-120, 2.0]},  # narrow
+        {"center": [60.0, -40.0], "height": 50.0, "sigma": [5.0, 5.0]},  # off the map
+        {"center": [0.0, 20.0], "height": 3.0, "sigma": [8.0, 0.7], "correlation": 0.3},
+    ]
+    f = Field(CostField.model_validate({"base": 0.5, "gaussians": gs}))
+    cell, nx_, ny_, s = 0.8, 25, 23, 3
+    off = (np.arange(s) + 0.5) / s * cell
+    xs = (np.arange(nx_)[:, None] * cell + off).ravel()
+    ys = (np.arange(ny_)[:, None] * cell + off).ravel()
+    want = f.rate(xs[None, :], ys[:, None]).reshape(ny_, s, nx_, s).mean(axis=(1, 3))
+    got = P.cell_costs(f, cell, nx_, ny_, s)
+    assert got.shape == (ny_, nx_)
+    np.testing.assert_allclose(got, want, rtol=1e-13, atol=0)
+    assert np.all(got >= 0.5)
