@@ -398,7 +398,7 @@ def test_no_waypoints():
 
 
 @pytest.mark.parametrize("chunk", [None, 1000])
-def test_cell_costs_are_the_mean_of_the_true_rate_at_the_samples(monkeypatch, chunk) -> None:
+def test_cell_costs_match_the_rate_everywhere_for_every_kind_of_gaussian(monkeypatch, chunk) -> None:
     # Per-Gaussian boxes and a factored exponent must give what `Field.rate` gives at the same
     # points: wide, narrow (the overflow-proof branch), strongly correlated, off the map, at
     # its edge; in one block and in row chunks (a small `_MAX_POINTS`).

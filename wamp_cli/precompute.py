@@ -453,40 +453,42 @@ def _graphs(grid: Grid, goals: tuple[np.ndarray, ...]) -> tuple[sp.csr_matrix, s
     8 neighbours; an edge between two free cells weighs cell * (1 or sqrt 2) for length and
     that times the mean of the two cell costs for cost; a diagonal needs both orthogonal
     neighbours free (no corner cutting). Node n_cells + j has an edge of weight ~0 to each goal
-    cell of waypoint j (directed, so no path runs through it).
+    cell of waypoint j (directed, so no path runs through it). Built straight into CSR form,
+    each row's neighbours in ascending order (a row's edge order is Dijkstra's tie-break).
     """
     nx, ny, n = grid.nx, grid.ny, grid.n_cells
-    idx = np.arange(n, dtype=np.int64).reshape(ny, nx)
     free = ~grid.blocked
-    src, dst, lens = [], [], []
-    for dy, dx in ((0, 1), (1, 0), (1, 1), (1, -1)):
-        xa = slice(0, nx - dx) if dx >= 0 else slice(-dx, nx)
-        xb = slice(dx, nx) if dx >= 0 else slice(0, nx + dx)
-        ya, yb = slice(0, ny - dy), slice(dy, ny)
-        ok = free[ya, xa] & free[yb, xb]
+    pad = np.zeros((ny + 2, nx + 2), dtype=bool)
+    pad[1:-1, 1:-1] = free
+    ok = np.empty((ny, nx, len(_NEIGHBOURS)), dtype=bool)
+    for k, (dy, dx) in enumerate(_NEIGHBOURS):
+        o = pad[1 + dy : ny + 1 + dy, 1 + dx : nx + 1 + dx] & free
         if dx and dy:
-            ok &= free[yb, xa] & free[ya, xb]
-        a, b = idx[ya, xa][ok], idx[yb, xb][ok]
-        length = grid.cell * (SQRT2 if dx and dy else 1.0)
-        src += [a, b]
-        dst += [b, a]
-        lens += [np.full(2 * a.size, length)]
-    vsrc = np.concatenate([np.full(g.size, n + k, dtype=np.int64) for k, g in enumerate(goals)])
-    vdst = np.concatenate(goals).astype(np.int64)
-    rows = np.concatenate(src + [vsrc])
-    cols = np.concatenate(dst + [vdst])
-    length = np.concatenate(lens + [np.full(vsrc.size, _TINY)])
+            o &= pad[1 + dy : ny + 1 + dy, 1 : nx + 1] & pad[1 : ny + 1, 1 + dx : nx + 1 + dx]
+        ok[..., k] = o
+    ok = ok.reshape(n, -1)
+    step = np.array([dy * nx + dx for dy, dx in _NEIGHBOURS], dtype=np.int64)
+    lens = grid.cell * np.array([SQRT2 if dx and dy else 1.0 for dy, dx in _NEIGHBOURS])
+    cells = np.arange(n, dtype=np.int64)
+    src = np.broadcast_to(cells[:, None], ok.shape)[ok]
+    dst = (cells[:, None] + step[None, :])[ok]
+    length = np.broadcast_to(lens[None, :], ok.shape)[ok]
     m = n + len(goals)
-    g_len = sp.csr_matrix((length, (rows, cols)), shape=(m, m))
-    g_len.sum_duplicates()
-    r = np.repeat(np.arange(m), np.diff(g_len.indptr))
-    c = g_len.indices
+    indptr = np.zeros(m + 1, dtype=np.int64)
+    indptr[1 : n + 1] = np.cumsum(ok.sum(axis=1))
+    indptr[n + 1 :] = indptr[n] + np.cumsum([g.size for g in goals], dtype=np.int64)
+    vdst = np.concatenate(goals).astype(np.int64)  # each goal set is sorted and unique
+    indices = np.concatenate([dst, vdst])
+    tiny = np.full(vdst.size, _TINY)
+    g_len = sp.csr_matrix((np.concatenate([length, tiny]), indices, indptr), shape=(m, m))
     costflat = grid.cost.ravel()
-    real = r < n
-    data = np.full(c.size, _TINY)
-    data[real] = g_len.data[real] * 0.5 * (costflat[r[real]] + costflat[c[real]])
-    g_cost = sp.csr_matrix((data, c.copy(), g_len.indptr.copy()), shape=(m, m))
+    cost = length * 0.5 * (costflat[src] + costflat[dst])
+    g_cost = sp.csr_matrix((np.concatenate([cost, tiny]), indices.copy(), indptr.copy()), shape=(m, m))
     return g_len, g_cost
+
+
+# (dy, dx) of the 8 neighbours, in ascending order of flat index.
+_NEIGHBOURS = ((-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1))
 
 
 def _multi_dijkstra(
