@@ -1226,6 +1226,15 @@ def load() -> float:
         return math.nan
 
 
+def cpu_seconds() -> float:
+    """CPU seconds used so far by this process and its reaped children (the forked helpers and
+    pool workers of the solves)."""
+    import resource
+
+    return sum(r.ru_utime + r.ru_stime for r in (resource.getrusage(resource.RUSAGE_SELF),
+                                                  resource.getrusage(resource.RUSAGE_CHILDREN)))
+
+
 def summary(cfg: Config, done: dict[str, Section]) -> str:
     lines = []
     if "application" in done:
@@ -1272,14 +1281,16 @@ def summary(cfg: Config, done: dict[str, Section]) -> str:
 
 
 def write_document(cfg: Config, done: list[Section], started: str, seconds: float, loads: tuple[float, float],
-                   info: dict[str, str]) -> None:
+                   info: dict[str, str], own: float) -> None:
+    """`own`: the cores this run kept busy on average (its and its children's CPU seconds
+    over its wall-clock seconds)."""
     from wamp_cli.files import write_text_atomic
 
     by_key = {s.key: s for s in done}
-    # The end reading includes this run's own jobs, up to two processes each (a solve forks a
-    # child for the pre-computation and for routing while its sequencer runs): only more than
-    # that is others'.
-    loaded = loads[0] > 0.5 or loads[1] > 2 * cfg.jobs + 0.5
+    # The end reading includes this run's own processes (a solve forks a child for the
+    # pre-computation and for routing when the other core is idle): only more than the cores
+    # this run kept busy on average (its CPU time over its wall time) is others'.
+    loaded = loads[0] > 0.5 or loads[1] > own + 0.75
     quick = ("\n> **Quick mode (`--quick`)**: tiny subsets and a 0.5 s time limit, for development and tests. "
              "These numbers mean nothing; `make paper` makes the real document.\n") if cfg.quick else ""
     toc = "\n".join(f"{k + 1}. [{s.title}](#{anchor(s.title)}) ({s.seconds:.0f} s)" for k, s in enumerate(done))
@@ -1293,7 +1304,7 @@ and plans and generated instances in `{rel(cfg.work)}/` (not kept). Started {sta
 {quick}
 Machine: {info['cpu']}, {info['cores']} cores, Python {info['python']}, commit {info['commit']}.
 {"**Measured on a loaded 2-core machine**: " if loaded else ""}load average {loads[0]:.2f} at the start and
-{loads[1]:.2f} at the end{" (other processes were running), so every time below is noisy and somewhat pessimistic" if loaded else ""}.
+{loads[1]:.2f} at the end, against {own:.2f} cores kept busy by this run on average{" (other processes were running), so every time below is noisy and somewhat pessimistic" if loaded else ""}.
 Times are wall-clock seconds of the solve call. Every plan is checked by the independent
 validator (`wamp validate`'s rules) after a round trip through JSON. Unless a section says
 otherwise, a solve is `wamp solve FILE --seed 0 --time-limit {cfg.time_limit:g}` (greedy surrogate,
@@ -1349,6 +1360,7 @@ def main(argv: list[str] | None = None) -> int:
     started = datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC")
     load0 = load()
     info = machine(args.commit)
+    cpu0 = cpu_seconds()
     t_all = time.perf_counter()
     fns: dict[str, Callable[[], Section]] = {
         "scaling": lambda: sec_scaling(cfg),
@@ -1368,7 +1380,8 @@ def main(argv: list[str] | None = None) -> int:
         log(f"== {key}: {sec.seconds:.1f} s")
         done.append(sec)
     seconds = time.perf_counter() - t_all
-    write_document(cfg, done, started, seconds, (load0, load()), info)
+    own = (cpu_seconds() - cpu0) / max(seconds, 1e-9)
+    write_document(cfg, done, started, seconds, (load0, load()), info, own)
     log(f"wrote {rel(cfg.out)} and {rel(cfg.fig_dir)}/ in {seconds / 60:.1f} min")
     return 0
 

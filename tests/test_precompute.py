@@ -407,18 +407,21 @@ def test_cell_costs_match_the_rate_everywhere_for_every_kind_of_gaussian(monkeyp
 
     if chunk is not None:
         monkeypatch.setattr(P, "_MAX_POINTS", chunk)
-    gs = [
-        {"center": [7.0, 9.0], "height": 5.0, "sigma": [3.0, 1.5], "correlation": 0.6},
-        {"center": [18.0, 2.0], "height": 2.0, "sigma": [0.4, 0.3], "correlation": -0.95},
-        {"center": [4.0, 16.0], "height": 9.0, "sigma": [1e-120, 2.0]},  # narrow
-        {"center": [60.0, -40.0], "height": 50.0, "sigma": [5.0, 5.0]},  # off the map
-        {"center": [0.0, 20.0], "height": 3.0, "sigma": [8.0, 0.7], "correlation": 0.3},
-    ]
-    f = Field(CostField.model_validate({"base": 0.5, "gaussians": gs}))
     cell, nx_, ny_, s = 0.8, 25, 23, 3
     off = (np.arange(s) + 0.5) / s * cell
     xs = (np.arange(nx_)[:, None] * cell + off).ravel()
     ys = (np.arange(ny_)[:, None] * cell + off).ravel()
+    gs = [
+        {"center": [7.0, 9.0], "height": 5.0, "sigma": [3.0, 1.5], "correlation": 0.6},
+        {"center": [18.0, 2.0], "height": 2.0, "sigma": [0.4, 0.3], "correlation": -0.95},
+        # Narrow in x, on a column of samples (else it adds exactly 0 everywhere).
+        {"center": [float(xs[16]), 16.0], "height": 9.0, "sigma": [1e-120, 2.0]},
+        {"center": [11.0, 6.0], "height": 4.0, "sigma": [2.0, 3.0], "correlation": 0.999995},
+        {"center": [60.0, -40.0], "height": 50.0, "sigma": [5.0, 5.0]},  # off the map
+        {"center": [0.0, 20.0], "height": 3.0, "sigma": [8.0, 0.7], "correlation": 0.3},
+    ]
+    f = Field(CostField.model_validate({"base": 0.5, "gaussians": gs}))
+    assert list(f.axes_formula) == [False, False, True, True, False, False]
     want = f.rate(xs[None, :], ys[:, None]).reshape(ny_, s, nx_, s).mean(axis=(1, 3))
     got = P.cell_costs(f, cell, nx_, ny_, s)
     assert got.shape == (ny_, nx_)

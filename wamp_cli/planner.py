@@ -319,19 +319,18 @@ class Planner:
         if self._spec is not None and self._spec[0] == asg.routes and self._spec[1] is bounds:
             return
         self._drop_speculation()
-        if not can_fork():
-            return
         routes = asg.routes
         order = sorted((v for v, route in enumerate(routes) if route), key=lambda v: -len(routes[v]))
-        if len(order) < 2:
-            # One route cannot be split between processes, and routing it ahead keeps the
-            # child busy through the whole stall, slowing the search it competes with for
+        if len(order) < 2 or not can_fork():
+            # Not while the other core is busy (the sequencer offers the schedule again), nor
+            # for one route: it cannot be split between processes, and routing it ahead keeps
+            # the child busy through the whole stall, slowing the search it competes with for
             # memory: kroA100 (one vehicle, 100 waypoints), 300 iterations sequenced in
             # 0.82-1.53 s with it against 0.46-0.58 s without.
             return
         memo: list[Timetable] = []
 
-        def timetable() -> Timetable:
+        def timetable() -> tuple[Timetable, tuple[tuple[float, ...], ...]]:
             memo.append(self._timetable(est, asg, bounds))
             return memo[0], self._allowances(est, asg)
 
@@ -376,10 +375,11 @@ class Planner:
         """Route every vehicle; failures are collected (the first of each vehicle), not fatal.
 
         Results a child routed ahead for these inputs are taken as they are. When the running
-        child is routing this very assignment and bounds, this process takes its vehicles from
-        its list too (`_claim_order`); otherwise, with a second core free, a new child (a
-        `parallel.Worker`) routes the vehicles with the most legs left to fly (legs not in the
-        cache), and each side takes the longest vehicle the other has not started.
+        child is routing this very assignment and bounds, this process works through its list
+        too; otherwise, with a second core free, a new child (a `parallel.Worker`) gets the
+        vehicles ordered by the legs they have left to fly (legs not in the cache), most first.
+        Either way each side, when free, takes the longest vehicle the other has not started
+        (`_claim_order`); without a child this process routes them longest first.
         """
         t0 = time.perf_counter()
         routes = asg.routes
@@ -412,6 +412,8 @@ class Planner:
                 v = order[i]
                 if v in results:
                     continue
+                # `_claim_order` claimed i already unless the child had started it; claiming
+                # again only tells the two apart (a claim the child did not beat holds).
                 if worker is not None and not worker.claim(i):
                     # A vehicle the child has not sent within CHILD_PATIENCE seconds of asking
                     # is routed here instead (the same result: a hung child costs only time).

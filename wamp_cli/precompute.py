@@ -330,7 +330,8 @@ def cell_costs(field_: Field, cell: float, nx: int, ny: int, samples: int) -> np
     Each Gaussian is summed where it is not negligible (the box around its centre that holds
     the ellipse q <= reach^2, `Field.reach`: outside, its rate is below 1e-15 of the base),
     with its exponent built from per-row and per-column parts and one outer product, in place:
-    twice as fast as evaluating `Field.rate` on the whole map, and equal to it within 1e-15.
+    twice as fast as evaluating `Field.rate` on the whole map, and equal to it within about
+    1e-15 (the Gaussians `Field.rate` takes in their principal axes go the same way here).
     """
     if field_.uniform:
         return np.full((ny, nx), field_.base)
@@ -352,7 +353,7 @@ def cell_costs(field_: Field, cell: float, nx: int, ny: int, samples: int) -> np
 def _add_gaussian(field_: Field, i: int, xs: np.ndarray, ys: np.ndarray, vals: np.ndarray) -> None:
     """vals[r, c] += rate of Gaussian i at (xs[c], ys[r]), where it is not negligible."""
     cx, cy = float(field_.cx[i]), float(field_.cy[i])
-    if field_.narrow[i]:  # the overflow-proof formula of `Field.rate`
+    if field_.axes_formula[i]:  # `Field.rate`'s formula in the principal axes
         vals += field_.h[i] * np.exp(-0.5 * field_._q(i, xs[None, :] - cx, ys[:, None] - cy))
         return
     # The ellipse q <= reach^2 lies within reach x the marginal sigmas of the centre.

@@ -248,3 +248,15 @@ def test_correlation_orients_the_ridge() -> None:
     down = float(field.rate(1.0, -1.0))
     assert up == pytest.approx(math.exp(-1 / 1.8) + 1e-9)
     assert down == pytest.approx(math.exp(-1 / 0.2) + 1e-9)
+
+
+@pytest.mark.parametrize("one_minus_rho", [1e-6, 1e-9, 1e-13])
+def test_rate_along_the_ridge_of_an_almost_singular_gaussian(one_minus_rho: float) -> None:
+    # Along the ridge (dx = dy, sigmas 1) of a correlation rho, q = 2 t^2 / (1 + rho) exactly;
+    # the quadratic form qa dx^2 + qb dx dy + qc dy^2 cancels there down to 1 - rho^2 of its
+    # terms, so an almost singular Gaussian needs the principal-axes formula.
+    rho = 1.0 - one_minus_rho
+    field = _field(1.0, ((0.0, 0.0), 5.0, (1.0, 1.0), rho))
+    t = np.linspace(-2.0, 2.0, 41)
+    want = 1.0 + 5.0 * np.exp(-0.5 * 2.0 * t * t / (1.0 + rho))
+    np.testing.assert_allclose(field.rate(t, t), want, rtol=1e-12)

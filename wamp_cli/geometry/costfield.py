@@ -33,8 +33,12 @@ RISE_MAX = 8.0
 NEGLIGIBLE = 1e-15
 # Whitened coordinates are clipped here: q >= U_MAX**2 / 2 already makes exp(-q / 2) zero.
 U_MAX = 1e100
-# A Gaussian narrower than this (smallest sigma) gets the overflow-proof rate formula.
+# A Gaussian narrower than this (smallest sigma) gets the overflow-proof rate formula (in its
+# principal axes) and the careful arc integral.
 SIG_SAFE = 1e-100
+# One with 1 - rho^2 below this gets that rate formula too: there the quadratic form's three
+# terms cancel down to 1 - rho^2 of their size along the ridge (at 1e-3: still good to 1e-12).
+ONE_SAFE = 1e-3
 # The largest coefficient written to `qa`, `qb`, `qc` (finite even for the tiniest sigma).
 Q_COEF_MAX = 1e300
 _SQRT2 = math.sqrt(2.0)
@@ -60,7 +64,7 @@ class Field:
         sy = np.array([x.sigma[1] for x in g], dtype=float)
         rho = np.array([x.correlation for x in g], dtype=float)
         self.sx, self.sy, self.rho = sx, sy, rho
-        self.one = 1.0 - rho**2  # > 0: |rho| < 1 in every valid instance
+        self.one = (1.0 - rho) * (1.0 + rho)  # 1 - rho^2 > 0 (|rho| < 1), exact near |rho| = 1
         with np.errstate(over="ignore", under="ignore", divide="ignore", invalid="ignore"):
             qa = 1.0 / (sx**2 * self.one)
             qb = np.where(rho == 0.0, 0.0, -2.0 * rho / (sx * sy * self.one))
@@ -84,6 +88,8 @@ class Field:
         self.ct = np.where(rho == 0.0, np.where(sx >= sy, 1.0, 0.0), np.cos(angle))
         self.st = np.where(rho == 0.0, np.where(sx >= sy, 0.0, 1.0), np.sin(angle))
         self.narrow = np.minimum(sx, sy) < SIG_SAFE
+        # Gaussians whose rate is computed in their principal axes (`_q`), not as a quadratic form.
+        self.axes_formula = self.narrow | (self.one < ONE_SAFE)
         # Per Gaussian, the Mahalanobis distance sqrt(q) beyond which its rate is below
         # NEGLIGIBLE x the base rate (every valid field has base > 0; at most sqrt(Q_ZERO)).
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
@@ -110,7 +116,7 @@ class Field:
 
     def _q(self, i: int, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
         """The exponent q of Gaussian i at offsets (dx, dy) from its centre; never NaN."""
-        if not self.narrow[i]:
+        if not self.axes_formula[i]:
             # |q| stays far below the float range: coefficients <= 1e216, offsets <= ~1e10.
             with np.errstate(over="ignore"):
                 return self.qa[i] * dx * dx + self.qb[i] * dx * dy + self.qc[i] * dy * dy

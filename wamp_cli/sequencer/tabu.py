@@ -130,6 +130,8 @@ class TabuSearch:
         the first time, say because the other core was busy, gets another chance; repeats
         with the same incumbent are the caller's to ignore).
         """
+        if steady_after < 1:
+            raise ValueError("steady_after must be at least 1 iteration.")
         state, value = start, self.surrogate.value(start)
         best, best_value = state, value
         n_full = self.problem.n_possible
