@@ -40,7 +40,7 @@ def test_interrupt_before_any_plan_raises():
 
 
 def test_interrupt_while_routing_keeps_routed_vehicles(monkeypatch):
-    inst, _ = planted(3, 12, 3)  # its first routed vehicle flies
+    inst, _ = planted(3, 12, 2)  # its first routed vehicle (the longest route) flies
     real = planner.route_vehicle
     calls = []
 
@@ -56,8 +56,9 @@ def test_interrupt_while_routing_keeps_routed_vehicles(monkeypatch):
     assert validate_plan(plan) == []
     routed = [vp.id for vp in plan.vehicles if vp.visits]
     first, flew = calls[0]
-    # The first routed vehicle flies (unless its own route failed); no other was reached.
-    assert routed == ([inst.vehicles[first].id] if flew else [])
+    assert flew, "the fixture's first routed vehicle should fly"
+    # The first routed vehicle keeps its route; no other was reached.
+    assert routed == [inst.vehicles[first].id]
     assert plan.status == "partial"
     assert plan.unassigned and all("interrupted (SIGTERM)" in u.reason for u in plan.unassigned)
 
