@@ -241,14 +241,14 @@ def test_the_parent_takes_the_longest_task_the_child_has_not_started():
     order = [7, 3, 5, 1]  # vehicles, longest route first
     # The child is on the longest vehicle: the parent takes the next longest, then the next...
     w = _Started({0})
-    assert list(planner.Planner._claim_order(order, {}, w)) == [1, 2, 3, 0]
+    assert list(planner.Planner._claim_order(order, {}, w)) == [(1, True), (2, True), (3, True), (0, False)]
     assert w.claimed == {1, 2, 3}
     # ...unless the child started it meanwhile: then the rest is the child's, in order.
     w = _Started({0})
     got = []
-    for i in planner.Planner._claim_order(order, {}, w):
-        got.append(i)
+    for i, here in planner.Planner._claim_order(order, {}, w):
+        got.append((i, here))
         w.started.update({2, 3})  # the child moved on while the parent flew task 1
-    assert got == [1, 0, 2, 3] and w.claimed == {1}
-    # Vehicles already in hand are skipped; without a child, longest first.
-    assert list(planner.Planner._claim_order(order, {3: object()}, None)) == [0, 2, 3]
+    assert got == [(1, True), (0, False), (2, False), (3, False)] and w.claimed == {1}
+    # Vehicles already in hand are skipped; without a child, longest first, all here.
+    assert list(planner.Planner._claim_order(order, {3: object()}, None)) == [(0, True), (2, True), (3, True)]

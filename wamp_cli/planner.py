@@ -408,13 +408,9 @@ class Planner:
                 for i, v in enumerate(order):
                     if v in results:
                         worker.claim(i)  # replayed already: the child need not route it
-            for i in self._claim_order(order, results, worker):
+            for i, here in self._claim_order(order, results, worker):
                 v = order[i]
-                if v in results:
-                    continue
-                # `_claim_order` claimed i already unless the child had started it; claiming
-                # again only tells the two apart (a claim the child did not beat holds).
-                if worker is not None and not worker.claim(i):
+                if not here:
                     # A vehicle the child has not sent within CHILD_PATIENCE seconds of asking
                     # is routed here instead (the same result: a hung child costs only time).
                     deadline = time.perf_counter() + CHILD_PATIENCE
@@ -450,8 +446,10 @@ class Planner:
         return out, failures
 
     @staticmethod
-    def _claim_order(order: list[int], results: dict, worker: Worker | None) -> Iterator[int]:
-        """The tasks of `order` (longest first) in the order this process takes them.
+    def _claim_order(order: list[int], results: dict, worker: Worker | None) -> Iterator[tuple[int, bool]]:
+        """The tasks of `order` (longest first) not in `results`, in the order this process
+        takes them, each with whether it claimed it (True: route it here; False: the child
+        started it, take the child's result).
 
         Each time, the longest task the child has not started (both sides take the longest
         task left when they are free, which finishes a round sooner than taking from opposite
@@ -463,10 +461,10 @@ class Planner:
         while left:
             i = next((i for i in left if worker is None or worker.claim(i)), None)
             if i is None:
-                yield from left
+                yield from ((i, False) for i in left)
                 return
             left.remove(i)
-            yield i
+            yield i, True
 
     def _route_one(self, est: Estimates, v: int, route: tuple[int, ...], times: tuple[float, ...],
                    journal: bool = False):

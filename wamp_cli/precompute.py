@@ -325,52 +325,20 @@ def build_grid(instance: Instance, params: PrecomputeParams = PrecomputeParams()
 
 
 def cell_costs(field_: Field, cell: float, nx: int, ny: int, samples: int) -> np.ndarray:
-    """(ny, nx) mean cost rate over samples x samples uniformly spread points per cell.
-
-    Each Gaussian is summed where it is not negligible (the box around its centre that holds
-    the ellipse q <= reach^2, `Field.reach`: outside, its rate is below 1e-15 of the base),
-    with its exponent built from per-row and per-column parts and one outer product, in place:
-    twice as fast as evaluating `Field.rate` on the whole map, and equal to it within about
-    1e-15 (the Gaussians `Field.rate` takes in their principal axes go the same way here).
-    """
+    """(ny, nx) mean cost rate over samples x samples uniformly spread points per cell
+    (`Field.rate_on_grid`, in blocks of rows of at most _MAX_POINTS points)."""
     if field_.uniform:
         return np.full((ny, nx), field_.base)
     off = (np.arange(samples) + 0.5) / samples * cell
     xs = (np.arange(nx)[:, None] * cell + off[None, :]).ravel()  # (nx * s,)
-    ys_all = (np.arange(ny)[:, None] * cell + off[None, :]).ravel()
     out = np.empty((ny, nx))
     rows = max(1, _MAX_POINTS // (nx * samples * samples))
     for r0 in range(0, ny, rows):
         r1 = min(ny, r0 + rows)
-        ys = ys_all[r0 * samples : r1 * samples]
-        vals = np.full((ys.size, xs.size), field_.base)
-        for i in range(field_.h.size):
-            _add_gaussian(field_, i, xs, ys, vals)
+        ys = (np.arange(r0, r1)[:, None] * cell + off[None, :]).ravel()
+        vals = field_.rate_on_grid(xs, ys)  # (rows * s, nx * s)
         out[r0:r1] = vals.reshape(r1 - r0, samples, nx, samples).mean(axis=(1, 3))
     return out
-
-
-def _add_gaussian(field_: Field, i: int, xs: np.ndarray, ys: np.ndarray, vals: np.ndarray) -> None:
-    """vals[r, c] += rate of Gaussian i at (xs[c], ys[r]), where it is not negligible."""
-    cx, cy = float(field_.cx[i]), float(field_.cy[i])
-    if field_.axes_formula[i]:  # `Field.rate`'s formula in the principal axes
-        vals += field_.h[i] * np.exp(-0.5 * field_._q(i, xs[None, :] - cx, ys[:, None] - cy))
-        return
-    # The ellipse q <= reach^2 lies within reach x the marginal sigmas of the centre.
-    reach = float(field_.reach[i])
-    bx, by = reach * float(field_.sx[i]), reach * float(field_.sy[i])
-    c0, c1 = np.searchsorted(xs, cx - bx), np.searchsorted(xs, cx + bx, side="right")
-    r0, r1 = np.searchsorted(ys, cy - by), np.searchsorted(ys, cy + by, side="right")
-    if c0 >= c1 or r0 >= r1:
-        return
-    dx, dy = xs[c0:c1] - cx, ys[r0:r1] - cy
-    with np.errstate(over="ignore", under="ignore"):
-        e = np.multiply.outer((-0.5 * field_.qb[i]) * dy, dx)
-        e += ((-0.5 * field_.qa[i]) * dx * dx)[None, :]
-        e += ((-0.5 * field_.qc[i]) * dy * dy)[:, None]
-        np.exp(e, out=e)
-    e *= field_.h[i]
-    vals[r0:r1, c0:c1] += e
 
 
 def blocked_cells(keepouts, cell: float, nx: int, ny: int) -> np.ndarray:

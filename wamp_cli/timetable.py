@@ -357,7 +357,9 @@ def _run_highs(
     lp.row_lower_ = np.full(m, -highspy.kHighsInf)
     lp.row_upper_ = np.asarray(b, dtype=float)
     # Column-wise, duplicate entries summed and zeros dropped (a relative constraint between
-    # two waypoints of one route has both prefixes: the shared legs cancel).
+    # two waypoints of one route has both prefixes: the shared legs cancel). By hand: the same
+    # through scipy.sparse's csc_matrix, sum_duplicates and eliminate_zeros took three times
+    # as long (0.43 against 0.14 ms, about half an LP solve).
     stride = max(m, 1)
     key, slot = np.unique(np.asarray(cols, dtype=np.int64) * stride + np.asarray(rows, dtype=np.int64),
                           return_inverse=True)  # sorted column-major, one slot per entry

@@ -114,6 +114,39 @@ class Field:
             out += self.h[i] * np.exp(-0.5 * self._q(i, x - self.cx[i], y - self.cy[i]))
         return out
 
+    def rate_on_grid(self, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
+        """`rate` at every point (xs[c], ys[r]) of a grid, shape (len(ys), len(xs)); xs and ys
+        ascending.
+
+        Each Gaussian is summed where it is not negligible (the box around its centre that
+        holds the ellipse q <= reach^2, `reach`: outside, its rate is below 1e-15 of the base),
+        its exponent built from per-row and per-column parts and one outer product, in place:
+        twice as fast as `rate` on the broadcast grid, and equal to it within about 1e-15.
+        """
+        xs = np.asarray(xs, dtype=float)
+        ys = np.asarray(ys, dtype=float)
+        out = np.full((ys.size, xs.size), self.base)
+        for i in range(self.h.size):
+            cx, cy = float(self.cx[i]), float(self.cy[i])
+            if self.axes_formula[i]:
+                out += self.h[i] * np.exp(-0.5 * self._q(i, xs[None, :] - cx, ys[:, None] - cy))
+                continue
+            # The ellipse q <= reach^2 lies within reach x the marginal sigmas of the centre.
+            bx, by = float(self.reach[i] * self.sx[i]), float(self.reach[i] * self.sy[i])
+            c0, c1 = np.searchsorted(xs, cx - bx), np.searchsorted(xs, cx + bx, side="right")
+            r0, r1 = np.searchsorted(ys, cy - by), np.searchsorted(ys, cy + by, side="right")
+            if c0 >= c1 or r0 >= r1:
+                continue
+            dx, dy = xs[c0:c1] - cx, ys[r0:r1] - cy
+            with np.errstate(over="ignore", under="ignore"):  # the quadratic form of `_q`
+                e = np.multiply.outer((-0.5 * self.qb[i]) * dy, dx)
+                e += ((-0.5 * self.qa[i]) * dx * dx)[None, :]
+                e += ((-0.5 * self.qc[i]) * dy * dy)[:, None]
+                np.exp(e, out=e)
+            e *= self.h[i]
+            out[r0:r1, c0:c1] += e
+        return out
+
     def _q(self, i: int, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
         """The exponent q of Gaussian i at offsets (dx, dy) from its centre; never NaN."""
         if not self.axes_formula[i]:
