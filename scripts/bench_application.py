@@ -14,6 +14,7 @@ import statistics
 import time
 from pathlib import Path
 
+from wamp_cli import dijkstra
 from wamp_cli.files import load_instance
 from wamp_cli.planner import SolveParams, solve
 from wamp_cli.validate import validate_plan
@@ -29,10 +30,15 @@ def main() -> None:
 
     files = sorted(p for p in Path(args.dir).iterdir() if p.suffix in {".yaml", ".yml", ".json"} and not p.name.endswith(".plan.json"))
     instances = [(p.stem, load_instance(p)) for p in files]
-    # Warm-up: imports and any one-time set-up, reported apart from solve times.
+    # One-time set-up, reported apart from solve times: Numba's compiled searches (compiled on
+    # the first run on a machine, then loaded from its disk cache), then a first solve.
+    t0 = time.perf_counter()
+    dijkstra.load()
+    how = "compiled" if dijkstra._buckets.stats.cache_misses else "loaded from disk cache"
+    print(f"one-time Numba set-up ({how}): {time.perf_counter() - t0:.2f} s")
     t0 = time.perf_counter()
     solve(instances[0][1], SolveParams(max_iterations=5))
-    print(f"one-time warm-up (imports, first solve): {time.perf_counter() - t0:.2f} s")
+    print(f"one-time warm-up (first solve): {time.perf_counter() - t0:.2f} s")
     print(f"{len(instances)} instances from {args.dir}, {args.runs} runs each, time limit {args.time_limit} s\n")
     header = f"{'surrogate':9} {'median s':>9} {'worst s':>8} {'mean cost':>10} {'mean obj':>10} {'complete':>8} {'valid':>5} {'cache hit':>9} {'feedback':>8} {'stage medians (pre/seq/tt/route)':>34}"
     print(header)

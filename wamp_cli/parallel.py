@@ -1,6 +1,6 @@
 """The second core: forked helpers for pre-computation and routing (Linux only).
 
-scipy's Dijkstra and the router's NumPy work hold the GIL, so threads do not help; a child made
+The pre-computation's searches and the router's NumPy work hold the GIL, so threads do not help; a child made
 by `os.fork` shares every array of the parent for free (copy on write) and needs nothing
 pickled to start. Two helpers:
 

@@ -18,9 +18,9 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import dijkstra
 
+from . import dijkstra
+from .dijkstra import graph_search, grid_search
 from .geometry.costfield import Field
 from .model import Instance
 from .parallel import can_fork, forked, shared_arrays
@@ -185,9 +185,6 @@ class Estimates:
 SQRT2 = math.sqrt(2.0)
 # Worst ratio of an 8-way grid path to the straight line it stands for (direction 22.5 deg).
 OCTILE_MAX = math.sqrt(4.0 - 2.0 * SQRT2)
-# Weight of the edges from a waypoint's virtual source to its goal cells: csgraph drops exact
-# zeros, and x + 1e-300 == x for every real distance.
-_TINY = 1e-300
 _LEG_MEMO = 100_000  # LegEstimates kept by `Estimates.leg` (~350 bytes each)
 _PARALLEL_MIN_WORK = 400_000  # cells x waypoints above which half the searches are forked
 _MAX_POINTS = 2_000_000  # points evaluated at once by the vectorised integrals and cell costs
@@ -227,7 +224,6 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
             fast_pred=np.zeros((0, n), dtype=np.int32), cheap_pred=np.zeros((0, n), np.int32),
         )  # fmt: skip
 
-    g_len, g_cost = _graphs(grid, goals)
     px = np.array([v.start[0] for v in instance.vehicles] + [w.center[0] for w in instance.waypoints])
     py = np.array([v.start[1] for v in instance.vehicles] + [w.center[1] for w in instance.waypoints])
     cand, off = _node_candidates(grid, px, py)
@@ -236,11 +232,12 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
     # dist_to, fast_pred, cost_to, cheap_pred, then (W, K) grid values of the node pairs: one
     # block of memory that a forked child writes its rows of directly (shared, no copies).
     specs = [((n_w, n), np.float64), ((n_w, n), np.int32)] * 2 + [((n_w, k), np.float64)] * 4
+    dijkstra.load()  # before the fork: the child inherits the compiled searches
     split = _fork_split(n_w, n, params.parallel)
     parts = shared_arrays(specs) if split else [np.empty(shape, dtype) for shape, dtype in specs]
 
     def block(rows: slice) -> None:
-        _block(grid, g_len, g_cost, goals, np.arange(n_w)[rows], cand, off, [a[rows] for a in parts])
+        _block(grid, goals, np.arange(n_w)[rows], cand, off, [a[rows] for a in parts])
 
     if split:
         ok, geo = forked(lambda: block(slice(0, split)), lambda: (block(slice(split, n_w)), _geometry(instance, px, py))[1])
@@ -416,72 +413,8 @@ def goal_cells(instance: Instance, grid: Grid) -> list[np.ndarray]:
     return out
 
 
-def _graphs(grid: Grid, goals: tuple[np.ndarray, ...]) -> tuple[sp.csr_matrix, sp.csr_matrix]:
-    """Length and cost graphs over the cells, plus one virtual source node per waypoint.
-
-    8 neighbours; an edge between two free cells weighs cell * (1 or sqrt 2) for length and
-    that times the mean of the two cell costs for cost; a diagonal needs both orthogonal
-    neighbours free (no corner cutting). Node n_cells + j has an edge of weight ~0 to each goal
-    cell of waypoint j (directed, so no path runs through it). Built straight into CSR form,
-    each row's neighbours in ascending order (a row's edge order is Dijkstra's tie-break).
-    """
-    nx, ny, n = grid.nx, grid.ny, grid.n_cells
-    free = ~grid.blocked
-    pad = np.zeros((ny + 2, nx + 2), dtype=bool)
-    pad[1:-1, 1:-1] = free
-    ok = np.empty((ny, nx, len(_NEIGHBOURS)), dtype=bool)
-    for k, (dy, dx) in enumerate(_NEIGHBOURS):
-        o = pad[1 + dy : ny + 1 + dy, 1 + dx : nx + 1 + dx] & free
-        if dx and dy:
-            o &= pad[1 + dy : ny + 1 + dy, 1 : nx + 1] & pad[1 : ny + 1, 1 + dx : nx + 1 + dx]
-        ok[..., k] = o
-    ok = ok.reshape(n, -1)
-    step = np.array([dy * nx + dx for dy, dx in _NEIGHBOURS], dtype=np.int64)
-    lens = grid.cell * np.array([SQRT2 if dx and dy else 1.0 for dy, dx in _NEIGHBOURS])
-    cells = np.arange(n, dtype=np.int64)
-    src = np.broadcast_to(cells[:, None], ok.shape)[ok]
-    dst = (cells[:, None] + step[None, :])[ok]
-    length = np.broadcast_to(lens[None, :], ok.shape)[ok]
-    m = n + len(goals)
-    indptr = np.zeros(m + 1, dtype=np.int64)
-    indptr[1 : n + 1] = np.cumsum(ok.sum(axis=1))
-    indptr[n + 1 :] = indptr[n] + np.cumsum([g.size for g in goals], dtype=np.int64)
-    vdst = np.concatenate(goals).astype(np.int64)  # each goal set is sorted and unique
-    indices = np.concatenate([dst, vdst])
-    tiny = np.full(vdst.size, _TINY)
-    g_len = sp.csr_matrix((np.concatenate([length, tiny]), indices, indptr), shape=(m, m))
-    costflat = grid.cost.ravel()
-    cost = length * 0.5 * (costflat[src] + costflat[dst])
-    g_cost = sp.csr_matrix((np.concatenate([cost, tiny]), indices.copy(), indptr.copy()), shape=(m, m))
-    return g_len, g_cost
-
-
-# (dy, dx) of the 8 neighbours, in ascending order of flat index.
-_NEIGHBOURS = ((-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1))
-
-
-def _multi_dijkstra(
-    graph: sp.csr_matrix, goals: tuple[np.ndarray, ...], n: int, ks: np.ndarray,
-    out: tuple[np.ndarray, np.ndarray],
-) -> tuple[np.ndarray, np.ndarray]:
-    """Distances to each waypoint ks's goal set and int32 next-cell maps, written into `out`
-    ((len(ks), n) each) and returned."""
-    if ks.size == 0:
-        return out
-    dist, pred = dijkstra(graph, directed=True, indices=n + ks, return_predecessors=True)
-    d_out, p_out = out
-    d_out[...] = dist[:, :n]
-    p_out[...] = pred[:, :n]
-    p_out[(p_out < 0) | (p_out >= n)] = -1
-    for row, k in enumerate(ks):
-        d_out[row, goals[k]] = 0.0
-    return d_out, p_out
-
-
 def _block(
     grid: Grid,
-    g_len: sp.csr_matrix,
-    g_cost: sp.csr_matrix,
     goals: tuple[np.ndarray, ...],
     ks: np.ndarray,
     cand: np.ndarray,
@@ -494,17 +427,20 @@ def _block(
     arrays, the fastest path's length and cost integral and the cheapest path's length and
     cost integral.
     """
-    n = grid.n_cells
-    d_len, p_len = _multi_dijkstra(g_len, goals, n, ks, (out[0], out[1]))
-    d_cost, p_cost = _multi_dijkstra(g_cost, goals, n, ks, (out[2], out[3]))
+    free = ~grid.blocked
+    fast_int = np.empty_like(out[0])  # the cost integral along each fastest path
+    cheap_len = np.empty_like(out[2])  # the length of each cheapest path
+    grid_search(free, grid.cost, grid.cell, goals, ks, False, (out[0], out[1], fast_int))
+    grid_search(free, grid.cost, grid.cell, goals, ks, True, (out[2], out[3], cheap_len))
     costflat = grid.cost.ravel()
     cand_cost = np.where(cand >= 0, costflat[np.maximum(cand, 0)], 0.0)
-    # Fastest grid path: length from dist_to, cost integral by walking its predecessor tree.
-    out[4][...], f_start, f_pick = _pick(d_len, cand, off)
-    out[5][...] = _walk(p_len, f_start, grid, "cost") + (off * cand_cost)[f_pick]
-    # Cheapest grid path: cost integral from cost_to, length by walking its predecessor tree.
-    out[7][...], c_start, c_pick = _pick(d_cost, cand, off * cand_cost)
-    out[6][...] = _walk(p_cost, c_start, grid, "length") + off[c_pick]
+    rows = np.arange(ks.size)[:, None]
+    # Fastest grid path: its length from dist_to, its cost integral summed along the search.
+    out[4][...], f_start, f_pick = _pick(out[0], cand, off)
+    out[5][...] = np.where(f_start >= 0, fast_int[rows, np.maximum(f_start, 0)], 0.0) + (off * cand_cost)[f_pick]
+    # Cheapest grid path: its cost integral from cost_to, its length summed along the search.
+    out[7][...], c_start, c_pick = _pick(out[2], cand, off * cand_cost)
+    out[6][...] = np.where(c_start >= 0, cheap_len[rows, np.maximum(c_start, 0)], 0.0) + off[c_pick]
 
 
 def _fork_split(n_w: int, n_cells: int, parallel: bool) -> int:
@@ -555,36 +491,6 @@ def _pick(maps: np.ndarray, cand: np.ndarray, extra: np.ndarray):
     value = np.take_along_axis(vals, best[:, :, None], axis=2)[:, :, 0]
     cells = np.where(np.isfinite(value), cand[kk, best], -1)
     return value, cells, (kk, best)
-
-
-def _walk(pred: np.ndarray, starts: np.ndarray, grid: Grid, kind: str) -> np.ndarray:
-    """Sum of edge lengths ("length") or edge cost integrals ("cost") along predecessor paths.
-
-    All (waypoint, start cell) walkers advance together, one grid step per iteration, so the
-    loop runs as many times as the longest path has cells (no loop over cells or pairs).
-    """
-    w, k = starts.shape
-    n, nx = grid.n_cells, grid.nx
-    acc = np.zeros(w * k)
-    pos = starts.ravel().astype(np.int64)
-    base = np.repeat(np.arange(w, dtype=np.int64) * n, k)
-    flat = pred.ravel()
-    costflat = grid.cost.ravel()
-    alive = np.flatnonzero(pos >= 0)
-    for _ in range(n + 1):
-        if alive.size == 0:
-            break
-        cur = pos[alive]
-        nxt = flat[base[alive] + cur].astype(np.int64)
-        ok = nxt >= 0
-        alive, cur, nxt = alive[ok], cur[ok], nxt[ok]
-        diag = (cur % nx != nxt % nx) & (cur // nx != nxt // nx)
-        step = np.where(diag, SQRT2 * grid.cell, grid.cell)
-        if kind == "cost":
-            step = step * 0.5 * (costflat[cur] + costflat[nxt])
-        acc[alive] += step
-        pos[alive] = nxt
-    return acc.reshape(w, k)
 
 
 def _tree_sums(grid: Grid, pred: np.ndarray, dist: np.ndarray, kind: str) -> np.ndarray:
@@ -715,13 +621,11 @@ def _visibility(instance: Instance, px: np.ndarray, py: np.ndarray, eps: float):
     hit = _segments_hit(vx[ii], vy[ii], vx[jj], vy[jj], nrm, off)
     d = np.hypot(vx[ii] - vx[jj], vy[ii] - vy[jj])
     ok = ~hit & (d > 0)
-    g = sp.csr_matrix(
-        (np.concatenate([d[ok], d[ok]]), (np.concatenate([ii[ok], jj[ok]]), np.concatenate([jj[ok], ii[ok]]))),
-        shape=(m, m),
-    )
+    g = np.full((m, m), np.inf)
+    g[ii[ok], jj[ok]] = d[ok]
+    g[jj[ok], ii[ok]] = d[ok]
     n_v = len(instance.vehicles)
-    src = np.arange(n_v, n_v + len(instance.waypoints))
-    dist, pred = dijkstra(g, directed=True, indices=src, return_predecessors=True)
+    dist, pred = graph_search(g, np.arange(n_v, n_v + len(instance.waypoints)))
     return dist, pred, vx, vy
 
 

@@ -1,0 +1,315 @@
+"""Dijkstra's searches of the pre-computation, compiled with Numba.
+
+Two searches, both exact (same distances as scipy.sparse.csgraph.dijkstra on the same graph,
+bit for bit; only the choice among equally short predecessors may differ):
+
+- `grid_search`: the 8-connected grid of the pre-computation, from each waypoint's goal cells,
+  over length or over cost. The graph is implicit (no sparse matrix): an edge joins two free
+  neighbours, a diagonal needs both orthogonal neighbours free (no corner cutting), and weighs
+  cell * (1 or sqrt 2) for length and that times the mean of the two cell costs for cost. Each
+  search also sums the other weight along its tree (the fastest path's cost integral, the
+  cheapest path's length), so nobody has to walk the predecessor trees afterwards.
+- `graph_search`: a small dense graph (the visibility graph around the keep-outs).
+
+Why not scipy's Dijkstra: on the application grids (35,000 cells, 41 waypoints, two searches
+each) it took 7 ms per search, 87 % of the pre-computation. Edge weights here are bounded
+below (a cell's cost is at least the field's base rate), so the grid search settles nodes
+bucket by bucket (Dinitz's algorithm, buckets as wide as the lightest edge: a bucket's nodes
+cannot improve each other) with no priority queue at all: 1.5 ms per length search and 2 ms
+per cost search (scripts/bench_dijkstra.py). When the heaviest edge outweighs the lightest by
+more than `MAX_BUCKETS` (a field of tall Gaussians on a tiny base rate) a binary heap is used
+instead (about 4 ms).
+
+The kernels compile on their first call (a few seconds, once: Numba caches them on disk).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+from numba import njit
+
+SQRT2 = math.sqrt(2.0)
+# Ring of buckets at most this long, else the heap: a search scans max distance / bucket width
+# buckets, and that grows with the ratio of the heaviest edge to the lightest.
+MAX_BUCKETS = 1024
+
+
+@functools.cache
+def load() -> None:
+    """Compile (or load from Numba's disk cache) the bucket search and the dense search.
+
+    The first call in a process costs about half a second even when cached (Numba sets up its
+    compiler); the pre-computation calls this before it forks, so the child inherits it."""
+    free = np.ones((1, 2), dtype=np.bool_)
+    out = (np.empty((1, 2)), np.empty((1, 2), np.int32), np.empty((1, 2)))
+    grid_search(free, np.ones((1, 2)), 1.0, (np.zeros(1, np.int64),), np.zeros(1, np.int64), True, out)
+    graph_search(np.full((1, 1), np.inf), np.zeros(1, np.int64))
+
+
+def grid_search(
+    free: np.ndarray,
+    cost: np.ndarray,
+    cell: float,
+    goals: tuple[np.ndarray, ...],
+    ks: np.ndarray,
+    by_cost: bool,
+    out: tuple[np.ndarray, np.ndarray, np.ndarray],
+) -> None:
+    """Searches from the goal cells of waypoints `ks` over length (or cost, `by_cost`).
+
+    `free` and `cost` are (ny, nx). Writes, per row r (waypoint ks[r]) and flat cell c:
+    out[0] the distance to the goal set (inf where unreachable), out[1] the next cell on that
+    path (int32, -1 at goal cells and unreachable cells) and out[2] the other weight summed along
+    it (cost integral of the shortest path, or length of the cheapest). Goal cells that are
+    blocked get distance 0 and lead nowhere.
+    """
+    if ks.size == 0:
+        return
+    ptr = np.zeros(len(goals) + 1, dtype=np.int64)
+    ptr[1:] = np.cumsum([g.size for g in goals])
+    idx = np.concatenate(goals).astype(np.int64) if goals else np.zeros(0, np.int64)
+    for a, dtype in zip(out, (np.float64, np.int32, np.float64), strict=True):
+        if a.dtype != dtype or not a.flags.c_contiguous or a.shape != (ks.size, free.size):
+            raise ValueError("grid_search: output arrays must be C-contiguous (len(ks), cells)")
+    ny, nx = free.shape
+    pad_free = np.zeros((ny + 2, nx + 2), dtype=np.bool_)
+    pad_free[1:-1, 1:-1] = free
+    pad_cost = np.zeros((ny + 2, nx + 2))
+    pad_cost[1:-1, 1:-1] = cost
+    c = cost[free] if free.any() else np.ones(1)
+    lo, hi = float(c.min()), float(c.max())
+    lightest = cell * lo if by_cost else cell
+    heaviest = cell * SQRT2 * hi if by_cost else cell * SQRT2
+    width = lightest * (1.0 - 1e-9)  # a relaxed node lands at least one bucket further on
+    ring = math.floor(heaviest / width) + 2 if width > 0 else MAX_BUCKETS + 1
+    args = (pad_free.ravel(), pad_cost.ravel(), nx, ny, float(cell), ptr, idx,
+            np.ascontiguousarray(ks, dtype=np.int64), bool(by_cost), out[0], out[1], out[2])  # fmt: skip
+    if ring <= MAX_BUCKETS:
+        _buckets(*args, 1.0 / width, ring)
+    else:
+        _heap(*args)
+
+
+@njit(cache=True)
+def _offsets(nx: int):
+    """Flat steps of the 8 moves on the padded grid, the two orthogonal cells a diagonal needs
+    free (0: none), and the move lengths per unit cell."""
+    w = nx + 2
+    step = np.array([-w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1])
+    side_a = np.array([-w, 0, -w, 0, 0, w, 0, w])
+    side_b = np.array([-1, 0, 1, 0, 0, -1, 0, 1])
+    unit = np.array([SQRT2, 1.0, SQRT2, 1.0, 1.0, SQRT2, 1.0, SQRT2])
+    return step, side_a, side_b, unit
+
+
+@njit(cache=True)
+def _unpad(nx, ny, dist, pred, other, d_out, p_out, o_out):
+    w = nx + 2
+    for y in range(ny):
+        for x in range(nx):
+            p = (y + 1) * w + x + 1
+            f = y * nx + x
+            d_out[f] = dist[p]
+            o_out[f] = other[p]
+            q = pred[p]
+            p_out[f] = -1 if q < 0 else (q // w - 1) * nx + (q % w - 1)
+
+
+@njit(cache=True)
+def _buckets(free, cost, nx, ny, cell, ptr, idx, ks, by_cost, d_out, p_out, o_out, inv_width, ring):
+    """Dinitz's bucket Dijkstra: nodes in the lowest non-empty bucket are final, in any order."""
+    w = nx + 2
+    n_pad = free.size
+    step, side_a, side_b, unit = _offsets(nx)
+    dist = np.empty(n_pad)
+    other = np.empty(n_pad)
+    pred = np.empty(n_pad, dtype=np.int64)
+    done = np.empty(n_pad, dtype=np.bool_)
+    cap = 9 * n_pad + 16  # entries: each node is added once per improvement, at most 8 + its goal
+    e_node = np.empty(cap, dtype=np.int64)
+    e_next = np.empty(cap, dtype=np.int64)
+    head = np.empty(ring, dtype=np.int64)
+    for r in range(ks.size):
+        k = ks[r]
+        dist[:] = np.inf
+        other[:] = np.inf
+        pred[:] = -1
+        done[:] = False
+        head[:] = -1
+        n_entries = 0
+        pending = 0
+        for q in range(ptr[k], ptr[k + 1]):
+            g = (idx[q] // nx + 1) * w + idx[q] % nx + 1
+            dist[g] = 0.0
+            other[g] = 0.0
+            e_node[n_entries] = g
+            e_next[n_entries] = head[0]
+            head[0] = n_entries
+            n_entries += 1
+            pending += 1
+        bucket = 0
+        while pending > 0:
+            slot = bucket % ring
+            e = head[slot]
+            head[slot] = -1
+            while e >= 0:
+                u = e_node[e]
+                e = e_next[e]
+                pending -= 1
+                if done[u] or int(dist[u] * inv_width) != bucket:
+                    continue  # settled already, or a stale entry of an improved node
+                done[u] = True
+                if not free[u]:
+                    continue  # a blocked goal cell leads nowhere
+                du, cu, ou = dist[u], cost[u], other[u]
+                for m in range(8):
+                    v = u + step[m]
+                    if not free[v] or done[v]:
+                        continue
+                    if side_a[m] != 0 and not (free[u + side_a[m]] and free[u + side_b[m]]):
+                        continue
+                    length = cell * unit[m]
+                    integral = length * 0.5 * (cu + cost[v])
+                    if by_cost:
+                        nd, no = du + integral, ou + length
+                    else:
+                        nd, no = du + length, ou + integral
+                    if nd < dist[v]:
+                        dist[v] = nd
+                        other[v] = no
+                        pred[v] = u
+                        s = int(nd * inv_width) % ring
+                        e_node[n_entries] = v
+                        e_next[n_entries] = head[s]
+                        head[s] = n_entries
+                        n_entries += 1
+                        pending += 1
+            bucket += 1
+        _unpad(nx, ny, dist, pred, other, d_out[r], p_out[r], o_out[r])
+
+
+@njit(cache=True)
+def _heap(free, cost, nx, ny, cell, ptr, idx, ks, by_cost, d_out, p_out, o_out):
+    """The same search with a binary heap (decrease-key through each node's heap position).
+
+    The relaxation is written out here and in `_buckets` alike: as a shared helper function it
+    made both searches ten times slower (a call per edge, with reference counts on its arrays)."""
+    w = nx + 2
+    n_pad = free.size
+    step, side_a, side_b, unit = _offsets(nx)
+    dist = np.empty(n_pad)
+    other = np.empty(n_pad)
+    pred = np.empty(n_pad, dtype=np.int64)
+    pos = np.empty(n_pad, dtype=np.int64)  # heap index; -1 never queued, -2 settled
+    heap_d = np.empty(n_pad)
+    heap_v = np.empty(n_pad, dtype=np.int64)
+    for r in range(ks.size):
+        k = ks[r]
+        dist[:] = np.inf
+        other[:] = np.inf
+        pred[:] = -1
+        pos[:] = -1
+        size = 0
+        for q in range(ptr[k], ptr[k + 1]):
+            g = (idx[q] // nx + 1) * w + idx[q] % nx + 1
+            if pos[g] == -1:
+                dist[g] = 0.0
+                other[g] = 0.0
+                heap_d[size] = 0.0
+                heap_v[size] = g
+                pos[g] = size
+                size += 1
+        while size > 0:
+            du = heap_d[0]
+            u = heap_v[0]
+            pos[u] = -2
+            size -= 1
+            if size > 0:  # sift the last entry down from the root
+                ld, lv = heap_d[size], heap_v[size]
+                i = 0
+                while True:
+                    c = 2 * i + 1
+                    if c >= size:
+                        break
+                    if c + 1 < size and heap_d[c + 1] < heap_d[c]:
+                        c += 1
+                    if heap_d[c] >= ld:
+                        break
+                    heap_d[i] = heap_d[c]
+                    heap_v[i] = heap_v[c]
+                    pos[heap_v[i]] = i
+                    i = c
+                heap_d[i] = ld
+                heap_v[i] = lv
+                pos[lv] = i
+            if not free[u]:
+                continue
+            cu, ou = cost[u], other[u]
+            for m in range(8):
+                v = u + step[m]
+                if not free[v] or pos[v] == -2:
+                    continue
+                if side_a[m] != 0 and not (free[u + side_a[m]] and free[u + side_b[m]]):
+                    continue
+                length = cell * unit[m]
+                integral = length * 0.5 * (cu + cost[v])
+                if by_cost:
+                    nd, no = du + integral, ou + length
+                else:
+                    nd, no = du + length, ou + integral
+                if nd < dist[v]:
+                    dist[v] = nd
+                    other[v] = no
+                    pred[v] = u
+                    i = size if pos[v] == -1 else pos[v]
+                    if pos[v] == -1:
+                        size += 1
+                    while i > 0:  # sift up
+                        p = (i - 1) >> 1
+                        if heap_d[p] <= nd:
+                            break
+                        heap_d[i] = heap_d[p]
+                        heap_v[i] = heap_v[p]
+                        pos[heap_v[i]] = i
+                        i = p
+                    heap_d[i] = nd
+                    heap_v[i] = v
+                    pos[v] = i
+        _unpad(nx, ny, dist, pred, other, d_out[r], p_out[r], o_out[r])
+
+
+def graph_search(weights: np.ndarray, sources: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Dijkstra on a dense (M, M) graph (inf: no edge) from each source: distances (S, M) and
+    predecessors (S, M), -9999 at the source and where unreachable, as scipy's."""
+    w = np.ascontiguousarray(weights, dtype=np.float64)
+    src = np.ascontiguousarray(sources, dtype=np.int64)
+    return _dense(w, src)
+
+
+@njit(cache=True)
+def _dense(weights, sources):
+    m = weights.shape[0]
+    dist = np.full((sources.size, m), np.inf)
+    pred = np.full((sources.size, m), -9999, dtype=np.int32)
+    done = np.empty(m, dtype=np.bool_)
+    for r in range(sources.size):
+        d = dist[r]
+        done[:] = False
+        d[sources[r]] = 0.0
+        for _ in range(m):
+            u, best = -1, np.inf
+            for i in range(m):  # O(M) selection: M is a few hundred vertices at most
+                if not done[i] and d[i] < best:
+                    u, best = i, d[i]
+            if u < 0:
+                break
+            done[u] = True
+            for v in range(m):
+                nd = best + weights[u, v]
+                if not done[v] and nd < d[v]:
+                    d[v] = nd
+                    pred[r, v] = u
+    return dist, pred
