@@ -29,6 +29,7 @@ import math
 from collections.abc import Callable
 
 import numpy as np
+from numba import njit
 
 from ..model import Instance
 from ..precompute import Estimates
@@ -63,77 +64,100 @@ def min_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue:
 
 def greedy_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue:
     """`greedy` estimate of one route (see the module doc)."""
-    m = len(route)
-    if m == 0:
+    if not route:
         return 0.0, 0.0
-    V = problem.n_vehicles
-    nodes = [v] + [V + j for j in route]
-    # Every per-leg number in one gather each, as Python floats (the loops below are scalar).
-    a_idx, b_idx = np.asarray(nodes[:-1]), np.asarray(nodes[1:])
-    s = [0.0] + problem.s[b_idx].tolist()
-    e = [0.0] + problem.e[b_idx].tolist()
-    d = [0.0] + problem.tmin[v][a_idx, b_idx].tolist()  # lower bound on each leg's duration
-    if not all(math.isfinite(x) for x in d):
-        return math.inf, math.inf
-    cap = [0.0] + [max(x, y) for x, y in zip(d[1:], problem.tcheap[v][a_idx, b_idx].tolist(), strict=True)]
-    sl = [0.0] + problem.slope[v][a_idx, b_idx].tolist()
-    # Earliest and latest times at each position given the current lower bounds.
-    E = [0.0] * (m + 1)
+    p = problem
+    return _greedy(np.array(route, dtype=np.int64) + p.n_vehicles, v, p.s, p.e, p.tmin, p.tcheap, p.slope,
+                   p.tmin_est, p.tcheap_est, p.cfast, p.makespan_weight, p.free_rate, TIME_TOL)
+
+
+@njit(cache=True)
+def _max(a: float, b: float) -> float:
+    return b if b > a else a  # as Python's max(a, b)
+
+
+@njit(cache=True)
+def _min(a: float, b: float) -> float:
+    return b if b < a else a  # as Python's min(a, b)
+
+
+@njit(cache=True)
+def _greedy(nodes, v, s_all, e_all, tmin, tcheap, slope, tmin_est, tcheap_est, cfast, mw, rate, tol):
+    """The greedy allocation of one route (nodes: its waypoints' node indices), compiled: a loop
+    over legs that the sequencer runs for thousands of candidate routes. Position 0 is the
+    vehicle's start; leg k (1..m) ends at position k."""
+    m = nodes.size
+    inf = np.inf
+    s, e, d, cap, sl = np.zeros(m + 1), np.zeros(m + 1), np.zeros(m + 1), np.zeros(m + 1), np.zeros(m + 1)
+    prev = v
     for k in range(1, m + 1):
-        E[k] = max(E[k - 1] + d[k], s[k])
-        if E[k] > e[k] + TIME_TOL:
-            return math.inf, math.inf
-    Lt = [0.0] * (m + 1)
+        b = nodes[k - 1]
+        s[k], e[k] = s_all[b], e_all[b]
+        d[k] = tmin[v, prev, b]  # lower bound on each leg's duration
+        if not math.isfinite(d[k]):
+            return inf, inf
+        cap[k] = _max(d[k], tcheap[v, prev, b])
+        sl[k] = slope[v, prev, b]
+        prev = b
+    # Earliest and latest times at each position given the current lower bounds.
+    E = np.zeros(m + 1)
+    for k in range(1, m + 1):
+        E[k] = _max(E[k - 1] + d[k], s[k])
+        if E[k] > e[k] + tol:
+            return inf, inf
+    Lt = np.zeros(m + 2)
     Lt[m] = e[m]
     for k in range(m - 1, 0, -1):
-        Lt[k] = min(e[k], Lt[k + 1] - d[k + 1])
+        Lt[k] = _min(e[k], Lt[k + 1] - d[k + 1])
     Lt[0] = 0.0
-
-    def push_earliest(k: int) -> None:
-        while k <= m:
-            t = max(E[k - 1] + d[k], s[k])
-            if t <= E[k]:
-                return
-            E[k] = t
-            k += 1
-
-    def pull_latest(k: int) -> None:
-        while k >= 1:
-            t = min(e[k], Lt[k + 1] - d[k + 1])
-            if t >= Lt[k]:
-                return
-            Lt[k] = t
-            k -= 1
-
-    mw = problem.makespan_weight
-    order = sorted(range(1, m + 1), key=lambda k: (-sl[k], k))
-    # The makespan pseudo-leg goes after every leg steeper than the makespan weight.
-    split = sum(1 for k in order if sl[k] > mw) if mw > 0.0 else m
-    for i, k in enumerate(order):
-        if i == split:
-            _fix_end(E, Lt, m, pull_latest)
-        room = min(cap[k], Lt[k] - E[k - 1])
+    # Legs in order of decreasing slope (ties: earlier first); the makespan pseudo-leg goes
+    # after every leg steeper than the makespan weight.
+    order = np.argsort(-sl[1:], kind="mergesort") + 1
+    split = m
+    if mw > 0.0:
+        split = 0
+        for k in range(1, m + 1):
+            if sl[k] > mw:
+                split += 1
+    for i in range(m):
+        if i == split and E[m] < Lt[m]:  # the vehicle's end stays where it is now
+            Lt[m] = E[m]
+            _pull_latest(m - 1, e, d, Lt)
+        k = order[i]
+        room = _min(cap[k], Lt[k] - E[k - 1])
         if room > d[k]:
             d[k] = room
-            push_earliest(k)
-            pull_latest(k - 1)
-    t0s = problem.tmin_est[v][a_idx, b_idx].tolist()
-    t1s = problem.tcheap_est[v][a_idx, b_idx].tolist()
-    cfs = problem.cfast[v][a_idx, b_idx].tolist()
-    rate = problem.free_rate
+            _push_earliest(k, m, s, d, E)
+            _pull_latest(k - 1, e, d, Lt)
     cost = 0.0
+    prev = v
     for k in range(1, m + 1):  # each leg's cost at its duration, as `LegEstimate.cost_at`
-        t0, t1 = t0s[k - 1], t1s[k - 1]
-        dur = max(E[k] - E[k - 1], t0)
-        cost += cfs[k - 1] - sl[k] * (min(dur, t1) - t0) + rate * max(0.0, dur - t1)
+        b = nodes[k - 1]
+        t0, t1 = tmin_est[v, prev, b], tcheap_est[v, prev, b]
+        dur = _max(E[k] - E[k - 1], t0)
+        cost += cfast[v, prev, b] - sl[k] * (_min(dur, t1) - t0) + rate * _max(0.0, dur - t1)
+        prev = b
     return cost, E[m]
 
 
-def _fix_end(E: list[float], Lt: list[float], m: int, pull_latest: Callable[[int], None]) -> None:
-    """Makespan pseudo-leg: the vehicle's end stays where it is now (as early as it can be)."""
-    if E[m] < Lt[m]:
-        Lt[m] = E[m]
-        pull_latest(m - 1)
+@njit(cache=True)
+def _push_earliest(k, m, s, d, E):
+    while k <= m:
+        t = _max(E[k - 1] + d[k], s[k])
+        if t <= E[k]:
+            return
+        E[k] = t
+        k += 1
+
+
+@njit(cache=True)
+def _pull_latest(k, e, d, Lt):
+    while k >= 1:
+        t = _min(e[k], Lt[k + 1] - d[k + 1])
+        if t >= Lt[k]:
+            return
+        Lt[k] = t
+        k -= 1
 
 
 ROUTE_SURROGATES: dict[str, Callable[[Problem, int, tuple[int, ...]], RouteValue]] = {
