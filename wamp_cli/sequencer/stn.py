@@ -15,7 +15,9 @@ times directly: a forward pass per route (the whole check when no relative const
 active), then label-correcting propagation over the active relative constraints, which stops
 at the first window overrun or when a time keeps rising (a positive cycle). A relative
 constraint between two waypoints of one route that the route order already implies (a final
-`return` after everything, min 0) is skipped.
+`return` after everything, min 0) is skipped. The check runs compiled with Numba (`_check`):
+the tabu search calls it for every candidate it takes, and as Python with NumPy it was a
+quarter of the search's time on instances with relative constraints.
 
 The search scores the window feasibility of every candidate with array operations
 (segments.py) and calls this only for the few candidates it takes, and only when a changed
@@ -24,13 +26,14 @@ route holds a waypoint of some relative constraint (tabu.py).
 
 from __future__ import annotations
 
+import itertools
 import math
-from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
-from .problem import TIME_TOL, Problem, Rel
+from .problem import TIME_TOL, Problem
 from .state import State
 
 
@@ -52,120 +55,163 @@ def route_earliest(problem: Problem, v: int, route: tuple[int, ...]) -> tuple[li
     """
     if not route:
         return [], [], -1
-    t, p, failed = _route_arrays(problem, v, np.asarray(route, dtype=np.intp))
+    t, p = np.empty(len(route)), np.empty(len(route))
+    failed = _forward(np.array(route, dtype=np.int64) + problem.n_vehicles, v, problem.tmin, problem.s,
+                      problem.e, TIME_TOL, t, p)
     n = len(route) if failed < 0 else failed
     return t[:n].tolist(), p[:n].tolist(), failed
 
 
-def _route_arrays(problem: Problem, v: int, route: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
-    """Vectorised forward pass: t_k = max(t_{k-1} + d_k, s_k), checked against e_k."""
-    V = problem.n_vehicles
-    nodes = V + route
-    legs = problem.tmin[v][np.concatenate([[v], nodes[:-1]]), nodes]
-    prefix = np.cumsum(legs)
-    with np.errstate(invalid="ignore"):
-        times = prefix + np.maximum(0.0, np.maximum.accumulate(problem.s[nodes] - prefix))
-        bad = ~(times <= problem.e[nodes] + TIME_TOL) | ~np.isfinite(times)  # unreachable: inf
-    failed = int(np.argmax(bad)) if bad.any() else -1
-    return times, prefix, failed
-
-
-class RouteCache:
-    """Forward passes of recently seen routes (the search checks many states sharing routes)."""
-
-    def __init__(self, size: int = 4096):
-        self.size = size
-        self._d: dict[tuple[int, tuple[int, ...]], tuple[np.ndarray, np.ndarray, np.ndarray, int]] = {}
-
-    def get(self, problem: Problem, v: int, route: tuple[int, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray, int]:
-        key = (v, route)
-        hit = self._d.get(key)
-        if hit is None:
-            if len(self._d) >= self.size:
-                self._d.clear()
-            r = np.asarray(route, dtype=np.intp)
-            hit = self._d[key] = (r, *_route_arrays(problem, v, r))
-        return hit
-
-
-def check(problem: Problem, state: State, cache: RouteCache | None = None) -> StnResult:
+def check(problem: Problem, state: State) -> StnResult:
     """Full STN consistency of `state` (see the module doc)."""
-    W = problem.n_waypoints
-    time_of = np.zeros(W)
-    prefix_of = np.zeros(W)
-    vehicle_of = np.full(W, -1, dtype=np.intp)
-    index_of = np.full(W, -1, dtype=np.intp)
-    for v, route in enumerate(state.routes):
-        if not route:
+    lengths = [len(r) for r in state.routes]
+    flat = np.fromiter(itertools.chain.from_iterable(state.routes), dtype=np.int64, count=sum(lengths))
+    starts = np.zeros(len(lengths) + 1, dtype=np.int64)
+    starts[1:] = np.cumsum(lengths)
+    ra, rb, lo, hi = problem.rel_arrays
+    times = np.empty(flat.size)
+    ok, culprit = _check(flat, starts, problem.n_vehicles, problem.n_waypoints, problem.tmin, problem.s,
+                         problem.e, ra, rb, lo, hi, TIME_TOL, times)
+    if not ok:
+        return StnResult(False, int(culprit))
+    out = times.tolist()
+    return StnResult(True, None, tuple(tuple(out[starts[v] : starts[v + 1]]) for v in range(len(lengths))))
+
+
+def consistent(problem: Problem, state: State) -> bool:
+    return check(problem, state).consistent
+
+
+@njit(cache=True)
+def _forward(nodes, v, tmin, s, e, tol, t_out, p_out) -> int:
+    """Forward pass t_k = max(t_{k-1} + d_k, s_k) of one route (nodes: node indices), written
+    as prefix_k + max(0, max_{i<=k}(s_i - prefix_i)); the index of the first missed window, or
+    -1. Writes times and prefix sums up to and including that index."""
+    prefix = 0.0
+    lead = -np.inf
+    prev = v
+    for k in range(nodes.size):
+        n = nodes[k]
+        prefix = prefix + tmin[v, prev, n]
+        late = s[n] - prefix
+        lead = lead if lead >= late else late
+        t = prefix + (lead if lead > 0.0 else 0.0)
+        t_out[k] = t
+        p_out[k] = prefix
+        if not (t <= e[n] + tol) or not math.isfinite(t):  # unreachable: inf
+            return k
+        prev = n
+    return -1
+
+
+@njit(cache=True)
+def _check(flat, starts, V, W, tmin, s, e, ra, rb, lo, hi, tol, times):
+    """The check of `check`, compiled: (consistent, culprit waypoint or -1); `times` (aligned
+    with the flattened routes `flat`, route v at starts[v]:starts[v+1]) gets the earliest times.
+
+    1. A forward pass per route; the first missed window is the culprit.
+    2. Relative constraints between waypoints of one route, against the prefix sums (on one
+       route |t(b) - t(a)| >= |gap| by the chain); the first broken one names its later end.
+       Those the route order implies (a final `return`, min 0) are skipped.
+    3. The rest: label-correcting propagation in FIFO order, over each active constraint's
+       edges (t(b) >= t(a) + lo, t(a) >= t(b) - hi) and each waypoint's route successor.
+    """
+    n_assigned = flat.size
+    prefix = np.empty(n_assigned)
+    vehicle_of = np.full(W, -1, dtype=np.int64)
+    pos_of = np.full(W, -1, dtype=np.int64)  # position in `flat`
+    for v in range(starts.size - 1):
+        a, b = starts[v], starts[v + 1]
+        if a == b:
             continue
-        if cache is not None:
-            r, t, p, failed = cache.get(problem, v, route)
-        else:
-            r = np.asarray(route, dtype=np.intp)
-            t, p, failed = _route_arrays(problem, v, r)
+        nodes = flat[a:b] + V
+        failed = _forward(nodes, v, tmin, s, e, tol, times[a:b], prefix[a:b])
         if failed >= 0:
-            return StnResult(False, route[failed])
-        time_of[r], prefix_of[r], vehicle_of[r], index_of[r] = t, p, v, np.arange(len(r))
-    if problem.relative:
-        ra, rb, lo, hi = problem.rel_arrays
-        both = (vehicle_of[ra] >= 0) & (vehicle_of[rb] >= 0)
-        same = both & (vehicle_of[ra] == vehicle_of[rb])
-        gap = prefix_of[rb] - prefix_of[ra]  # on one route, |t(b) - t(a)| >= |gap| by the chain
-        ahead = index_of[ra] < index_of[rb]
-        with np.errstate(invalid="ignore"):
-            bad = same & ((ahead & (hi < gap - TIME_TOL)) | (~ahead & (lo > gap + TIME_TOL)))
-            implied = same & ahead & (hi == np.inf) & (lo <= gap + TIME_TOL)
-        if bad.any():
-            i = int(np.argmax(bad))
-            return StnResult(False, int(rb[i]) if ahead[i] else int(ra[i]))
-        active = np.flatnonzero(both & ~implied)
-        if len(active):
-            times = [list(time_of[list(r)]) for r in state.routes]
-            return _propagate(problem, state, times, [problem.relative[i] for i in active])
-    return StnResult(True, None, tuple(tuple(time_of[list(r)].tolist()) for r in state.routes))
-
-
-def consistent(problem: Problem, state: State, cache: RouteCache | None = None) -> bool:
-    return check(problem, state, cache).consistent
-
-
-def _propagate(problem: Problem, state: State, times: list[list[float]], active: list[Rel]) -> StnResult:
-    """Raise earliest times until every lower bound holds; fail on an overrun or a cycle."""
-    V = problem.n_vehicles
-    where = state.where
-    # Out-edges of each waypoint beyond its route successor: (target, weight), t(target) >= t + w.
-    out: dict[int, list[tuple[int, float]]] = {}
-    for r in active:
-        if r.lo > -math.inf:
-            out.setdefault(r.a, []).append((r.b, r.lo))
-        if r.hi < math.inf:
-            out.setdefault(r.b, []).append((r.a, -r.hi))
-    n_points = state.n_assigned + 1
-    count: dict[int, int] = {}
-    queue = deque(out)
-    queued = set(out)
-    while queue:
-        x = queue.popleft()
-        queued.discard(x)
-        vx, kx = where[x]
-        tx = times[vx][kx]
-        targets = list(out.get(x, ()))
-        route = state.routes[vx]
-        if kx + 1 < len(route):
-            nxt = route[kx + 1]
-            targets.append((nxt, problem.tmin[vx, V + x, V + nxt]))
-        for y, w in targets:
-            vy, ky = where[y]
+            return False, flat[a + failed]
+        for k in range(a, b):
+            vehicle_of[flat[k]] = v
+            pos_of[flat[k]] = k
+    n_rel = ra.size
+    active = np.zeros(n_rel, dtype=np.bool_)
+    n_active = 0
+    for i in range(n_rel):
+        x, y = ra[i], rb[i]
+        if vehicle_of[x] < 0 or vehicle_of[y] < 0:
+            continue
+        if vehicle_of[x] == vehicle_of[y]:
+            gap = prefix[pos_of[y]] - prefix[pos_of[x]]
+            ahead = pos_of[x] < pos_of[y]
+            if (ahead and hi[i] < gap - tol) or (not ahead and lo[i] > gap + tol):
+                return False, (y if ahead else x)
+            if ahead and hi[i] == np.inf and lo[i] <= gap + tol:
+                continue  # implied by the route order
+        active[i] = True
+        n_active += 1
+    if n_active == 0:
+        return True, -1
+    # Out-edges beyond the route successor, grouped by source in the order they were added;
+    # sources queue in the order of their first edge.
+    src = np.empty(2 * n_active, dtype=np.int64)
+    dst = np.empty(2 * n_active, dtype=np.int64)
+    wgt = np.empty(2 * n_active)
+    m = 0
+    for i in range(n_rel):
+        if not active[i]:
+            continue
+        if lo[i] > -np.inf:
+            src[m], dst[m], wgt[m] = ra[i], rb[i], lo[i]
+            m += 1
+        if hi[i] < np.inf:
+            src[m], dst[m], wgt[m] = rb[i], ra[i], -hi[i]
+            m += 1
+    first = np.full(W, -1, dtype=np.int64)
+    count_out = np.zeros(W + 1, dtype=np.int64)
+    queue = np.empty(W, dtype=np.int64)
+    queued = np.zeros(W, dtype=np.bool_)
+    head = size = 0
+    for q in range(m):
+        count_out[src[q] + 1] += 1
+        if first[src[q]] < 0:
+            first[src[q]] = q
+            queue[size] = src[q]
+            queued[src[q]] = True
+            size += 1
+    ptr = np.cumsum(count_out)
+    fill = ptr[:-1].copy()
+    order = np.empty(m, dtype=np.int64)
+    for q in range(m):
+        order[fill[src[q]]] = q
+        fill[src[q]] += 1
+    rises = np.zeros(W, dtype=np.int64)
+    n_points = n_assigned + 1
+    while size > 0:
+        x = queue[head]
+        head = (head + 1) % W
+        size -= 1
+        queued[x] = False
+        px = pos_of[x]
+        tx = times[px]
+        vx = vehicle_of[x]
+        n_edges = ptr[x + 1] - ptr[x]
+        has_next = px + 1 < starts[vx + 1]
+        for q in range(n_edges + (1 if has_next else 0)):
+            if q < n_edges:
+                edge = order[ptr[x] + q]
+                y, w = dst[edge], wgt[edge]
+            else:
+                y = flat[px + 1]
+                w = tmin[vx, V + x, V + y]
             ty = tx + w
-            if ty > times[vy][ky] + TIME_TOL:
-                if ty > problem.e[V + y] + TIME_TOL:
-                    return StnResult(False, y)
-                c = count.get(y, 0) + 1
-                if c > n_points:
-                    return StnResult(False, y)  # keeps rising: a positive cycle
-                count[y] = c
-                times[vy][ky] = ty
-                if y not in queued:
-                    queued.add(y)
-                    queue.append(y)
-    return StnResult(True, None, tuple(tuple(t) for t in times))
+            py = pos_of[y]
+            if ty > times[py] + tol:
+                if ty > e[V + y] + tol:
+                    return False, y
+                rises[y] += 1
+                if rises[y] > n_points:
+                    return False, y  # keeps rising: a positive cycle
+                times[py] = ty
+                if not queued[y]:
+                    queued[y] = True
+                    queue[(head + size) % W] = y
+                    size += 1
+    return True, -1

@@ -90,7 +90,6 @@ class TabuSearch:
         self.lazy = 1 if surrogate.exact_score else LAZY_CANDIDATES[surrogate.kind]
         self.check_stn = bool(problem.relative)
         self.related = np.array([bool(r) for r in problem.rel_of] + [False])  # in some relative constraint
-        self.stn_cache = stn.RouteCache()
         self._tables: OrderedDict[tuple[int, tuple[int, ...]], RouteTable] = OrderedDict()
         self.evaluations = 0
 
@@ -220,7 +219,7 @@ class TabuSearch:
             b = group[g][0]
             cell = i - int(starts[g])
             cand = b.move.apply(state, b.arg(cell))
-            if self.needs_stn(state, cand) and not stn.consistent(self.problem, cand, self.stn_cache):
+            if self.needs_stn(state, cand) and not stn.consistent(self.problem, cand):
                 continue
             exact = self.surrogate.value(cand)
             if not math.isfinite(exact):
