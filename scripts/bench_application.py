@@ -14,7 +14,7 @@ import statistics
 import time
 from pathlib import Path
 
-from wamp_cli import dijkstra
+from wamp_cli import compiled
 from wamp_cli.files import load_instance
 from wamp_cli.planner import SolveParams, solve
 from wamp_cli.validate import validate_plan
@@ -33,8 +33,7 @@ def main() -> None:
     # One-time set-up, reported apart from solve times: Numba's compiled searches (compiled on
     # the first run on a machine, then loaded from its disk cache), then a first solve.
     t0 = time.perf_counter()
-    dijkstra.load()
-    how = "compiled" if dijkstra._buckets.stats.cache_misses else "loaded from disk cache"
+    how = "compiled" if compiled.load().compiled else "loaded from disk cache"
     print(f"one-time Numba set-up ({how}): {time.perf_counter() - t0:.2f} s")
     t0 = time.perf_counter()
     solve(instances[0][1], SolveParams(max_iterations=5))

@@ -19,6 +19,7 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
+from wamp_cli import compiled
 from wamp_cli import dijkstra as dj
 from wamp_cli.files import load_instance
 from wamp_cli.precompute import SQRT2, build_grid, goal_cells
@@ -60,8 +61,7 @@ def main() -> None:
     args = ap.parse_args()
 
     t0 = time.perf_counter()
-    dj.load()
-    loaded = "compiled" if dj._buckets.stats.cache_misses else "loaded from Numba's disk cache"
+    loaded = "compiled" if compiled.load().compiled else "loaded from Numba's disk cache"
     print(f"one-time Numba set-up in this process ({loaded}): {time.perf_counter() - t0:.2f} s\n")
     print(f"{'instance':18} {'cells':>6} {'searches':>8}  {'scipy ms/search (len, cost)':>28}  {'wamp ms/search (len, cost)':>27}  speed-up")
     ratios = []

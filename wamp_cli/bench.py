@@ -343,7 +343,7 @@ def _run_task(task: _Task) -> BenchRow:
     except (Exception, SystemExit) as exc:
         return _row(task, error=_message(exc))
     sizes = {"waypoints": len(inst.waypoints), "vehicles": len(inst.vehicles)}
-    from .dijkstra import load
+    from .compiled import load
 
     load()  # Numba's one-time set-up in this process, not part of any solve's seconds
     t0 = time.perf_counter()

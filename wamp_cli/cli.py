@@ -6,6 +6,7 @@ import json
 import os
 import signal
 import sys
+import time
 from enum import StrEnum
 from pathlib import Path
 
@@ -80,7 +81,7 @@ def solve(
 
     Exit 0 complete, 1 partial or infeasible (the plan is still written), 2 bad input.
     """
-    from . import STARTED, interrupt
+    from . import STARTED, compiled, interrupt
     from .files import load_instance, plan_to_json, write_text_atomic
     from .planner import SolveParams
     from .planner import solve as run_solver
@@ -113,6 +114,11 @@ def solve(
                 inst = load_instance(instance)
                 if interrupt.requested() is not None:
                     raise interrupt.Interrupted(interrupt.requested(), "loading")
+                loaded = compiled.load()
+                if loaded.compiled:  # the first run on this machine; the time limit starts after it
+                    typer.echo(f"wamp: compiled its Numba kernels in {loaded.seconds:.1f} s "
+                               "(once: they are cached on disk)", err=True)
+                    started = time.perf_counter()
                 plan = run_solver(inst, params, started=started)
         except interrupt.Interrupted as exc:
             typer.echo(f"error: {exc}; nothing written", err=True)

@@ -20,12 +20,12 @@ per cost search (scripts/bench_dijkstra.py). When the heaviest edge outweighs th
 more than `MAX_BUCKETS` (a field of tall Gaussians on a tiny base rate) a binary heap is used
 instead (about 4 ms).
 
-The kernels compile on their first call (a few seconds, once: Numba caches them on disk).
+The kernels compile on their first call (a few seconds, once: Numba caches them on disk);
+`wamp_cli.compiled.load()` makes them ready before a solve.
 """
 
 from __future__ import annotations
 
-import functools
 import math
 
 import numpy as np
@@ -35,18 +35,6 @@ SQRT2 = math.sqrt(2.0)
 # Ring of buckets at most this long, else the heap: a search scans max distance / bucket width
 # buckets, and that grows with the ratio of the heaviest edge to the lightest.
 MAX_BUCKETS = 1024
-
-
-@functools.cache
-def load() -> None:
-    """Compile (or load from Numba's disk cache) the bucket search and the dense search.
-
-    The first call in a process costs about half a second even when cached (Numba sets up its
-    compiler); the pre-computation calls this before it forks, so the child inherits it."""
-    free = np.ones((1, 2), dtype=np.bool_)
-    out = (np.empty((1, 2)), np.empty((1, 2), np.int32), np.empty((1, 2)))
-    grid_search(free, np.ones((1, 2)), 1.0, (np.zeros(1, np.int64),), np.zeros(1, np.int64), True, out)
-    graph_search(np.full((1, 1), np.inf), np.zeros(1, np.int64))
 
 
 def grid_search(

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from . import __version__, interrupt
+from . import __version__, compiled, interrupt
 from .assemble import FlownVehicle, assemble_plan
 from .diagnose import explain_unassigned
 from .model import Instance, Objective, Plan, Unassigned
@@ -166,9 +166,12 @@ class Planner:
     def __init__(self, instance: Instance, params: SolveParams, *, started: float | None = None):
         self.params = params
         self.instance = _with_weight(instance, params.makespan_weight)
+        loaded = compiled.load()  # Numba's kernels, before anything forks
         self.stats = _Stats()
         if started is not None:
             self.stats.started = started
+        if loaded.compiled:  # the first run on this machine: compiling is not the solve's time
+            self.stats.started = max(self.stats.started, time.perf_counter())
         self.deterministic = params.max_iterations is not None
         self.deadline = self.stats.started + params.time_limit
         self.cache = LegCache()

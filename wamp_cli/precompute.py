@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import dijkstra
+from . import compiled
 from .dijkstra import graph_search, grid_search
 from .geometry.costfield import Field
 from .model import Instance
@@ -232,7 +232,7 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
     # dist_to, fast_pred, cost_to, cheap_pred, then (W, K) grid values of the node pairs: one
     # block of memory that a forked child writes its rows of directly (shared, no copies).
     specs = [((n_w, n), np.float64), ((n_w, n), np.int32)] * 2 + [((n_w, k), np.float64)] * 4
-    dijkstra.load()  # before the fork: the child inherits the compiled searches
+    compiled.load()  # before the fork: the child inherits the compiled kernels
     split = _fork_split(n_w, n, params.parallel)
     parts = shared_arrays(specs) if split else [np.empty(shape, dtype) for shape, dtype in specs]
 
