@@ -2,7 +2,8 @@
 
 Prints, per surrogate, the median and worst solve time (each instance's time is the median of
 --runs runs), the mean cost and objective, how many plans were complete and valid, the router's
-cache hit rate and how often feedback fired. Run by `make bench`.
+cache hit rate and how often feedback fired; then the process's resident memory before and after
+(a long-lived process solving one instance after another must not grow). Run by `make bench`.
 
     python scripts/bench_application.py [--dir instances/application] [--runs 3] [--surrogates min greedy lp]
 """
@@ -10,6 +11,7 @@ cache hit rate and how often feedback fired. Run by `make bench`.
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import time
 from pathlib import Path
@@ -38,6 +40,7 @@ def main() -> None:
     t0 = time.perf_counter()
     solve(instances[0][1], SolveParams(max_iterations=5))
     print(f"one-time warm-up (first solve): {time.perf_counter() - t0:.2f} s")
+    rss_start = _rss_mb()
     print(f"{len(instances)} instances from {args.dir}, {args.runs} runs each, time limit {args.time_limit} s\n")
     header = f"{'surrogate':9} {'median s':>9} {'worst s':>8} {'mean cost':>10} {'mean obj':>10} {'complete':>8} {'valid':>5} {'cache hit':>9} {'feedback':>8} {'stage medians (pre/seq/tt/route)':>34}"
     print(header)
@@ -70,6 +73,16 @@ def main() -> None:
             f"{statistics.mean(objs):10.2f} {complete:>5}/{len(instances)} {valid:>3}/{len(instances)} "
             f"{hit_rate:9.1%} {replans:8d} {meds:>34}"
         )
+    print(f"\nmemory of this process (resident): {rss_start:.0f} MB after the warm-up, {_rss_mb():.0f} MB at the end")
+
+
+def _rss_mb() -> float:
+    """Resident memory of this process (Linux), MB; NaN elsewhere."""
+    try:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 1e6
+    except (OSError, ValueError):
+        return float("nan")
 
 
 if __name__ == "__main__":

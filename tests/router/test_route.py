@@ -281,3 +281,18 @@ def test_look_ahead_legs_are_cached_for_the_next_timetable(planted_worlds):
         redo = route_vehicle(inst, est, v, route, again, cache=cache)
         assert isinstance(redo, VehicleRoute), redo
         assert redo.cache_hits == len(route) == cache.hits - before
+
+
+def test_solves_do_not_keep_each_others_grids_alive():
+    # The router's per-grid memo holds only the latest pre-computation: one after another, the
+    # solves of a long-lived process keep at most one Estimates (it once kept 256 of them).
+    import gc
+
+    from wamp_cli.planner import SolveParams, solve
+    from wamp_cli.precompute import Estimates
+
+    for seed in range(4):
+        inst, _ = planted(1, 4, 30 + seed)
+        assert solve(inst, SolveParams(max_iterations=20, parallel=False)).status == "complete"
+    gc.collect()
+    assert sum(isinstance(o, Estimates) for o in gc.get_objects()) <= 1

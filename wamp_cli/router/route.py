@@ -9,7 +9,6 @@ Routing Fails"); see `route_vehicle` for the order in which alternatives are tri
 from __future__ import annotations
 
 import math
-import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
@@ -45,7 +44,10 @@ class VehicleRoute:
 
 # ---------------------------------------------------------------------- per-object memos
 
-_MEMO: dict[tuple[str, int], tuple[weakref.ref, object]] = {}
+# Per kind, the latest object and the value derived from it. Only the latest: the values hold
+# their objects (a `_Rows` holds its Estimates), so weak references could never expire, and a
+# memo of many would keep every solve's grids alive (it grew by ~25 MB per application solve).
+_MEMO: dict[str, tuple[object, object]] = {}
 
 
 STRETCH_CANDIDATES = 2
@@ -53,18 +55,12 @@ LIMIT_RETRY = 16  # label cap multiple for the one retry of an A* that hit its c
 
 
 def _memo(kind: str, obj: object, make):
-    """A value derived from `obj`, kept while `obj` lives (objects here are not hashable)."""
-    key = (kind, id(obj))
-    hit = _MEMO.get(key)
-    if hit is not None and hit[0]() is obj:
+    """A value derived from `obj`, made again when asked for another object of this kind."""
+    hit = _MEMO.get(kind)
+    if hit is not None and hit[0] is obj:
         return hit[1]
     val = make()
-    if len(_MEMO) > 256:
-        for k in [k for k, (ref, _) in _MEMO.items() if ref() is None]:
-            del _MEMO[k]
-        if len(_MEMO) > 256:
-            _MEMO.clear()
-    _MEMO[key] = (weakref.ref(obj), val)
+    _MEMO[kind] = (obj, val)
     return val
 
 
