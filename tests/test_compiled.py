@@ -49,3 +49,14 @@ def test_compiling_does_not_count_against_the_time_limit(monkeypatch):
     monkeypatch.setattr(compiled, "load", lambda: compiled.Load(59.0, True))  # as if it compiled
     plan = solve(inst, SolveParams(), started=long_ago)
     assert plan.status == "complete" and plan.stats["seconds"] < 10.0
+
+
+def test_a_limit_used_up_before_planning_answers_at_once():
+    inst, _ = planted(2, 6, 4)
+    plan = solve(inst, SolveParams(time_limit=1.0), started=time.perf_counter() - 5.0)
+    assert plan.status == "infeasible" and len(plan.unassigned) == 6
+    assert all("used up before planning began" in u.reason for u in plan.unassigned)
+    assert plan.stats["stages"]["precompute"]["seconds"] == 0.0  # no pre-computation was started
+    from wamp_cli.validate import validate_plan
+
+    assert validate_plan(plan) == []

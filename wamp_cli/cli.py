@@ -277,17 +277,38 @@ def _root(
 
 
 def main() -> None:
-    """Entry point: run the app, turning our errors into one line and an exit code."""
+    """Entry point: run the app, turning our errors into one line and an exit code.
+
+    The process then ends with `os._exit`, once standard output and error are flushed: every
+    file was written and closed (atomically) before, every forked child is gone, and Python's
+    own teardown of the loaded modules (Numba's compiler among them) took another 0.3-0.4 s.
+    """
+    code = _run_app()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a reader that went away, or a closed stream
+            pass
+    os._exit(code)
+
+
+def _run_app() -> int:
     try:
         app()  # standalone: typer/click handle --help, usage errors (exit 2) and Exit
+    except SystemExit as exc:
+        if exc.code is None or isinstance(exc.code, int):
+            return exc.code or 0
+        typer.echo(str(exc.code), err=True)
+        return 1
     except WampError as exc:
         typer.echo(f"error: {exc}", err=True)
-        sys.exit(exc.exit_code)
+        return exc.exit_code
     except KeyboardInterrupt:
         typer.echo("interrupted", err=True)
-        sys.exit(130)
+        return 130
     except Exception as exc:  # noqa: BLE001 - the last line of defence against tracebacks
         if os.environ.get("WAMP_DEBUG"):
             raise
         typer.echo(f"internal error: {type(exc).__name__}: {exc} (a bug; WAMP_DEBUG=1 shows the traceback)", err=True)
-        sys.exit(3)
+        return 3
+    return 0

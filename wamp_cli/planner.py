@@ -503,6 +503,8 @@ class Planner:
             self._drop_speculation()
 
     def _run(self) -> Plan:
+        if not self.deterministic and time.perf_counter() >= self.deadline:
+            return self._too_late()
         est = self._precompute()
         self._check_interrupt("pre-computation")
         bounds = Bounds()
@@ -606,6 +608,19 @@ class Planner:
                     self.dropped[f.waypoint] = f.reason or "the router could not fly this leg in time"
             self.stats.dropped += 1
             asg = self._without_dropped(asg)
+
+    def _too_late(self) -> Plan:
+        """The time limit was used up before planning began (by start-up, in `wamp solve`):
+        answer at once, every waypoint unassigned, rather than overrun the limit by a whole
+        pre-computation that could not lead to a plan anyway."""
+        t0 = time.perf_counter()
+        inst = self.instance
+        why = (f"the time limit ({self.params.time_limit:g} s) was used up before planning began "
+               f"({t0 - self.stats.started:.2f} s had passed: start-up and loading)")
+        plan = assemble_plan(inst, [FlownVehicle() for _ in inst.vehicles],
+                             [Unassigned(waypoint=w.id, reason=f"{w.id}: {why}") for w in inst.waypoints], solver=self._solver_info())
+        self.stats.clock("assemble", t0)
+        return plan.model_copy(update={"stats": self.stats.as_dict()})
 
     def _assemble(self, est: Estimates, asg: Assignment, routed: list[VehicleRoute]) -> Plan:
         t0 = time.perf_counter()

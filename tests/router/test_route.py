@@ -291,8 +291,12 @@ def test_solves_do_not_keep_each_others_grids_alive():
     from wamp_cli.planner import SolveParams, solve
     from wamp_cli.precompute import Estimates
 
+    def alive() -> int:
+        gc.collect()
+        return sum(isinstance(o, Estimates) for o in gc.get_objects())
+
+    before = alive()  # other tests' fixtures may hold some
     for seed in range(4):
         inst, _ = planted(1, 4, 30 + seed)
         assert solve(inst, SolveParams(max_iterations=20, parallel=False)).status == "complete"
-    gc.collect()
-    assert sum(isinstance(o, Estimates) for o in gc.get_objects()) <= 1
+    assert alive() <= before + 1
