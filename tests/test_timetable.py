@@ -418,3 +418,17 @@ def test_highs_prints_nothing_on_standard_output():
     assert out.returncode == 0, out.stderr
     assert out.stdout == ""
     assert out.stderr.startswith("OPTIMAL [0.0, 2.0]")
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_without_presolve_the_same_status_and_objective(seed):
+    # The `lp` surrogate solves its LPs without HiGHS's presolve: only the objective is used,
+    # and it must be the same (the timetable may be another of several optimal ones).
+    inst, est, asg = random_case(np.random.default_rng(2000 + seed), relative=seed % 2 == 0)
+    for rate in (0.0, 0.7):
+        on = solve_timetable(inst, est, asg, method="lp", free_rate=rate)
+        off = solve_timetable(inst, est, asg, method="lp", free_rate=rate, presolve=False)
+        assert on.status is off.status
+        if on.status is LPStatus.OPTIMAL:
+            check_feasible(inst, est, asg, off)
+            assert off.objective == pytest.approx(on.objective, rel=1e-9, abs=1e-9)

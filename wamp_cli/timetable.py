@@ -77,6 +77,7 @@ def solve_timetable(
     free_rate: float | None = None,
     makespan_weight: float | None = None,
     allowance: Sequence[Sequence[float]] | None = None,
+    presolve: bool = True,
 ) -> Timetable:
     """Arrival times for `assignment` (paper, "Generating a Timetable").
 
@@ -90,6 +91,13 @@ def solve_timetable(
     paper); `makespan_weight` defaults to the instance's. The result's `times` follow
     `assignment.routes`; its `objective` is the estimated cost plus makespan_weight times the
     makespan. Infeasibility is a status (`LPStatus.INFEASIBLE`), never an exception.
+
+    `presolve=False` skips HiGHS's presolve: the same optimal objective sooner on these small
+    LPs, but where several timetables are optimal it may return another one. The `lp`
+    surrogate, which uses only the objective, turns it off (its 150-iteration search on
+    application s1/s3/s7: 2.40-2.50 s of CPU -> 1.80-1.94 s, the same incumbents); the final
+    timetable keeps it (without it the routers' failures on application x seeds 0-1 rose from
+    71 to 84, and replans from 40 to 51).
     """
     if method not in ("lp", "greedy"):
         raise ValueError(f"unknown timetable method {method!r}; use 'lp' or 'greedy'")
@@ -106,7 +114,7 @@ def solve_timetable(
     if not legs:
         return Timetable(LPStatus.OPTIMAL, tuple(() for _ in assignment.routes), 0.0, "no legs")
     if method == "lp":
-        return _solve_lp(instance, assignment, legs, rate, weight, allowance)
+        return _solve_lp(instance, assignment, legs, rate, weight, allowance, presolve)
     return _solve_greedy(instance, assignment, legs, rate, weight)
 
 
@@ -207,6 +215,7 @@ def _solve_lp(
     rate: float,
     weight: float,
     allowance: Sequence[Sequence[float]] | None = None,
+    presolve: bool = True,
 ) -> Timetable:
     """The paper's LP: min sum(-slope*dur_red + free_rate*dur_free) + w*M, HiGHS."""
     n_legs = len(legs)
@@ -291,7 +300,7 @@ def _solve_lp(
         add([(range(i, i + 1), -1.0)], -(legs[i].t_bound + want[i]), (2 * n_legs + s_i, -1.0))
 
     tol = _REL_TOL * _time_scale(instance, legs)
-    status, x, message = _run_highs(c, rows, cols, vals, b, lb, ub, max(1e-10, min(1e-7, tol)))
+    status, x, message = _run_highs(c, rows, cols, vals, b, lb, ub, max(1e-10, min(1e-7, tol)), presolve)
     if status is LPStatus.INFEASIBLE:
         return Timetable(LPStatus.INFEASIBLE, message=f"timetable LP infeasible: {message}")
     if status is not LPStatus.OPTIMAL:
@@ -345,7 +354,7 @@ def _highs() -> highspy.Highs:
 
 def _run_highs(
     c: np.ndarray, rows: list[int], cols: list[int], vals: list[float], b: list[float],
-    lb: np.ndarray, ub: np.ndarray, primal_tol: float,
+    lb: np.ndarray, ub: np.ndarray, primal_tol: float, presolve: bool = True,
 ) -> tuple[LPStatus, np.ndarray, str]:
     """min c.x subject to A x <= b (A from triplets) and lb <= x <= ub."""
     n, m = len(c), len(b)
@@ -375,6 +384,7 @@ def _run_highs(
     h = _highs()
     h.clearModel()
     h.setOptionValue("primal_feasibility_tolerance", primal_tol)
+    h.setOptionValue("presolve", "on" if presolve else "off")
     if h.passModel(lp) == highspy.HighsStatus.kError:  # pragma: no cover - a malformed model
         return LPStatus.ERROR, np.zeros(0), "HiGHS rejected the model"
     h.run()

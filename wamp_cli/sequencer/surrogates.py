@@ -244,6 +244,7 @@ class Surrogate:
             method="lp",
             free_rate=self.problem.free_rate,
             makespan_weight=self.problem.makespan_weight,
+            presolve=False,  # only the objective is used: the same, sooner (solve_timetable)
         )
         val = tt.objective if tt.status is LPStatus.OPTIMAL else math.inf
         if len(self._states) >= self.cache_size:
