@@ -384,7 +384,7 @@ def _run_highs(
     h = _highs()
     h.clearModel()
     h.setOptionValue("primal_feasibility_tolerance", primal_tol)
-    h.setOptionValue("presolve", "on" if presolve else "off")
+    h.setOptionValue("presolve", "choose" if presolve else "off")  # "choose": HiGHS's default
     if h.passModel(lp) == highspy.HighsStatus.kError:  # pragma: no cover - a malformed model
         return LPStatus.ERROR, np.zeros(0), "HiGHS rejected the model"
     h.run()
