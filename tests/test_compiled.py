@@ -28,7 +28,7 @@ def test_after_load_a_solve_compiles_nothing_new():
         new = {k: after[k] - before[k] for k in after if after[k] != before[k]}
         assert not new, new
         # Each kernel the solver calls from Python has exactly one type signature.
-        assert all(before[k] == 1 for k in ("_buckets", "_dense", "_words", "_greedy", "_forward", "_check")), before
+        assert all(before[k] == 1 for k in ("_buckets", "_heap", "_dense", "_words", "_greedy", "_forward", "_check")), before
         print("ok")
     """)
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)

@@ -65,7 +65,7 @@ def check_against_scipy(free, cost, cell, goals, by_cost):
         want[g] = 0.0
         np.testing.assert_array_equal(np.isfinite(dist[r]), np.isfinite(want))
         fin = np.isfinite(want)
-        np.testing.assert_allclose(dist[r][fin], want[fin], rtol=1e-13, atol=0)
+        np.testing.assert_array_equal(dist[r][fin], want[fin])  # bit for bit
         # Each cell's next cell is a neighbour one edge nearer the goal set, and `other` sums
         # the other weight along that path.
         for c in np.flatnonzero(fin):
@@ -134,3 +134,34 @@ def test_graph_search_matches_scipy():
     want, want_pred = scipy_dijkstra(finite, directed=True, indices=sources, return_predecessors=True)
     np.testing.assert_allclose(dist, want, rtol=1e-13)
     np.testing.assert_array_equal(pred, want_pred)  # continuous weights: no ties
+
+
+def test_far_out_rounding_does_not_lose_cells():
+    # A 1-row corridor of costly cells then cheap ones (found by a reviewer): 144,307 cells out,
+    # 1e8 bucket widths from the goal, nd's rounding exceeds the width's margin and a relaxed
+    # cell lands in the bucket being drained; it used to be dropped (every cell beyond: inf).
+    from scipy.sparse import diags
+
+    cell = (46976204 + 0.4) / 2**26
+    c = np.full(147_000, 700.0)
+    c[143_000:] = 1.0
+    c[1] = 650.3999102251463
+    out = run(np.ones((1, c.size), bool), c[None, :], cell, [np.array([0], np.int64)], True)
+    w = cell * 0.5 * (c[:-1] + c[1:])
+    want = scipy_dijkstra(diags([w, w], [1, -1], shape=(c.size, c.size), format="csr"), indices=0)
+    np.testing.assert_array_equal(out[0][0], want)
+
+
+def test_bad_inputs_are_refused():
+    free, cost = np.ones((3, 3), bool), np.ones((3, 3))
+    out = (np.empty((1, 9)), np.empty((1, 9), np.int32), np.empty((1, 9)))
+    ks = np.zeros(1, np.int64)
+    for goals, c, cell in (
+        ((np.array([4, 4], np.int64),), cost, 1.0),  # a goal cell twice
+        ((np.array([9], np.int64),), cost, 1.0),  # outside the grid
+        ((np.array([4], np.int64),), np.ones((2, 3)), 1.0),  # costs of another shape
+        ((np.array([4], np.int64),), np.full((3, 3), np.inf), 1.0),  # infinite costs
+        ((np.array([4], np.int64),), cost, 0.0),  # no cell size
+    ):
+        with pytest.raises(ValueError):
+            dj.grid_search(free, c, cell, goals, ks, True, out)

@@ -86,6 +86,8 @@ def solve(
     from .planner import SolveParams
     from .planner import solve as run_solver
 
+    global _FAST_EXIT
+    _FAST_EXIT = True
     started = STARTED  # --time-limit counts from the first import: start-up and loading are part of the run
     try:
         params = SolveParams(
@@ -279,17 +281,24 @@ def _root(
 def main() -> None:
     """Entry point: run the app, turning our errors into one line and an exit code.
 
-    The process then ends with `os._exit`, once standard output and error are flushed: every
-    file was written and closed (atomically) before, every forked child is gone, and Python's
-    own teardown of the loaded modules (Numba's compiler among them) took another 0.3-0.4 s.
+    After `wamp solve` the process ends with `os._exit`, once standard output and error are
+    flushed: its files were written and closed (atomically) before, its forked children are
+    gone, and Python's own teardown of the loaded modules (Numba's compiler among them) took
+    another 0.3-0.4 s. Other commands (`wamp bench`'s worker pool, say) exit normally.
     """
     code = _run_app()
+    if not _FAST_EXIT:
+        sys.exit(code)
     for stream in (sys.stdout, sys.stderr):
         try:
-            stream.flush()
+            if stream is not None:
+                stream.flush()
         except (OSError, ValueError):  # a reader that went away, or a closed stream
             pass
     os._exit(code)
+
+
+_FAST_EXIT = False  # set by `solve` once it has started (see `main`)
 
 
 def _run_app() -> int:

@@ -64,10 +64,12 @@ def _load() -> Load:
     kernels = dispatchers()
     misses = sum(sum(k.stats.cache_misses.values()) for k in kernels)
     i8, f8 = np.int64, np.float64
-    # Grid searches (the bucket queue; the heap one is for extreme cost fields and compiles on
-    # first use) and the dense search of the visibility graph.
+    # Grid searches (the bucket queue, and the heap one for extreme cost fields) and the dense
+    # search of the visibility graph.
     out = (np.empty((1, 2)), np.empty((1, 2), np.int32), np.empty((1, 2)))
-    dijkstra.grid_search(np.ones((1, 2), bool), np.ones((1, 2)), 1.0, (np.zeros(1, i8),), np.zeros(1, i8), True, out)
+    for queue in ("auto", "heap"):
+        dijkstra.grid_search(np.ones((1, 2), bool), np.ones((1, 2)), 1.0, (np.zeros(1, i8),), np.zeros(1, i8),
+                             True, out, queue)  # fmt: skip
     dijkstra.graph_search(np.full((1, 1), np.inf), np.zeros(1, i8))
     dubins.dubins_all_segments(0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0)
     # The sequencer's tables: (V, N, N) float64 legs, (N,) windows, waypoint and node indices.

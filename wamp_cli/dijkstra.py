@@ -45,24 +45,35 @@ def grid_search(
     ks: np.ndarray,
     by_cost: bool,
     out: tuple[np.ndarray, np.ndarray, np.ndarray],
+    queue: str = "auto",
 ) -> None:
     """Searches from the goal cells of waypoints `ks` over length (or cost, `by_cost`).
 
     `free` and `cost` are (ny, nx). Writes, per row r (waypoint ks[r]) and flat cell c:
     out[0] the distance to the goal set (inf where unreachable), out[1] the next cell on that
     path (int32, -1 at goal cells and unreachable cells) and out[2] the other weight summed along
-    it (cost integral of the shortest path, or length of the cheapest). Goal cells that are
-    blocked get distance 0 and lead nowhere.
+    it (cost integral of the shortest path, or length of the cheapest; among equally short paths
+    it follows the one this search picked). Goal cells that are blocked get distance 0 and lead
+    nowhere. `queue`: "auto" (buckets unless the weights spread too far) or "heap".
     """
     if ks.size == 0:
         return
+    ny, nx = free.shape
+    if cost.shape != free.shape or not (math.isfinite(cell) and cell > 0.0):
+        raise ValueError("grid_search: cost must have the grid's shape and the cell a positive size")
+    if ks.min() < 0 or ks.max() >= len(goals):
+        raise ValueError("grid_search: a waypoint index is out of range")
+    for g in goals:
+        if g.size and (g.min() < 0 or g.max() >= free.size or np.unique(g).size != g.size):
+            raise ValueError("grid_search: goal cells must be distinct cells of the grid")
+    if free.any() and not (np.isfinite(cost[free]).all() and (cost[free] > 0.0).all()):
+        raise ValueError("grid_search: cell costs must be finite and positive")
     ptr = np.zeros(len(goals) + 1, dtype=np.int64)
     ptr[1:] = np.cumsum([g.size for g in goals])
     idx = np.concatenate(goals).astype(np.int64) if goals else np.zeros(0, np.int64)
     for a, dtype in zip(out, (np.float64, np.int32, np.float64), strict=True):
         if a.dtype != dtype or not a.flags.c_contiguous or a.shape != (ks.size, free.size):
             raise ValueError("grid_search: output arrays must be C-contiguous (len(ks), cells)")
-    ny, nx = free.shape
     pad_free = np.zeros((ny + 2, nx + 2), dtype=np.bool_)
     pad_free[1:-1, 1:-1] = free
     pad_cost = np.zeros((ny + 2, nx + 2))
@@ -72,10 +83,11 @@ def grid_search(
     lightest = cell * lo if by_cost else cell
     heaviest = cell * SQRT2 * hi if by_cost else cell * SQRT2
     width = lightest * (1.0 - 1e-9)  # a relaxed node lands at least one bucket further on
-    ring = math.floor(heaviest / width) + 2 if width > 0 else MAX_BUCKETS + 1
+    ratio = heaviest / width if width > 0 else math.inf
+    ring = math.floor(ratio) + 2 if ratio <= MAX_BUCKETS else MAX_BUCKETS + 1
     args = (pad_free.ravel(), pad_cost.ravel(), nx, ny, float(cell), ptr, idx,
             np.ascontiguousarray(ks, dtype=np.int64), bool(by_cost), out[0], out[1], out[2])  # fmt: skip
-    if ring <= MAX_BUCKETS:
+    if queue == "auto" and ring <= MAX_BUCKETS and math.isfinite(1.0 / width):
         _buckets(*args, 1.0 / width, ring)
     else:
         _heap(*args)
@@ -116,6 +128,7 @@ def _buckets(free, cost, nx, ny, cell, ptr, idx, ks, by_cost, d_out, p_out, o_ou
     other = np.empty(n_pad)
     pred = np.empty(n_pad, dtype=np.int64)
     done = np.empty(n_pad, dtype=np.bool_)
+    key = np.empty(n_pad, dtype=np.int64)  # the bucket of each node's latest entry
     cap = 9 * n_pad + 16  # entries: each node is added once per improvement, at most 8 + its goal
     e_node = np.empty(cap, dtype=np.int64)
     e_next = np.empty(cap, dtype=np.int64)
@@ -133,6 +146,7 @@ def _buckets(free, cost, nx, ny, cell, ptr, idx, ks, by_cost, d_out, p_out, o_ou
             g = (idx[q] // nx + 1) * w + idx[q] % nx + 1
             dist[g] = 0.0
             other[g] = 0.0
+            key[g] = 0
             e_node[n_entries] = g
             e_next[n_entries] = head[0]
             head[0] = n_entries
@@ -147,7 +161,7 @@ def _buckets(free, cost, nx, ny, cell, ptr, idx, ks, by_cost, d_out, p_out, o_ou
                 u = e_node[e]
                 e = e_next[e]
                 pending -= 1
-                if done[u] or int(dist[u] * inv_width) != bucket:
+                if done[u] or key[u] != bucket:
                     continue  # settled already, or a stale entry of an improved node
                 done[u] = True
                 if not free[u]:
@@ -169,7 +183,11 @@ def _buckets(free, cost, nx, ny, cell, ptr, idx, ks, by_cost, d_out, p_out, o_ou
                         dist[v] = nd
                         other[v] = no
                         pred[v] = u
-                        s = int(nd * inv_width) % ring
+                        # At least the next bucket: far out (millions of bucket widths) the
+                        # rounding of nd can exceed the width's margin below the lightest edge.
+                        k = max(int(nd * inv_width), bucket + 1)
+                        key[v] = k
+                        s = k % ring
                         e_node[n_entries] = v
                         e_next[n_entries] = head[s]
                         head[s] = n_entries

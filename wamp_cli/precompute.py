@@ -198,11 +198,11 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
        mean of the true cost rate at `samples x samples` points; cells touched by a keep-out are
        blocked.
     2. Two multi-source Dijkstra searches per waypoint from its goal cells (one over length, one
-       over the cost integral), run as one scipy call each with a virtual source per waypoint;
-       on big grids a forked child does about half the waypoints (`params.parallel`).
-    3. For every node n and waypoint j: the grid's fastest path (length, and its cost integral
-       read off the predecessor tree) and cheapest path (cost integral, and its length), taken at
-       the node's cell.
+       over the cost integral; `dijkstra.grid_search`, compiled), each summing the other weight
+       along its tree too; on big grids a forked child does about half the waypoints
+       (`params.parallel`).
+    3. For every node n and waypoint j: the grid's fastest path (length, and its cost integral)
+       and cheapest path (cost integral, and its length), taken at the node's cell.
     4. The line-of-sight correction (see `_correct`): the grid's octile paths are replaced by
        straight lines where the line is clear of keep-outs, and by the Euclidean shortest path
        around the keep-outs (a visibility graph) elsewhere, so that `fast_len` is close to what

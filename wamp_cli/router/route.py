@@ -47,20 +47,21 @@ class VehicleRoute:
 # Per kind, the latest object and the value derived from it. Only the latest: the values hold
 # their objects (a `_Rows` holds its Estimates), so weak references could never expire, and a
 # memo of many would keep every solve's grids alive (it grew by ~25 MB per application solve).
-_MEMO: dict[str, tuple[object, object]] = {}
+_MEMO: dict[str, tuple[object, object, object]] = {}
 
 
 STRETCH_CANDIDATES = 2
 LIMIT_RETRY = 16  # label cap multiple for the one retry of an A* that hit its cap
 
 
-def _memo(kind: str, obj: object, make):
-    """A value derived from `obj`, made again when asked for another object of this kind."""
+def _memo(kind: str, obj: object, make, extra: object = None):
+    """A value derived from `obj` (and `extra`, compared by value), made again when asked for
+    another object of this kind."""
     hit = _MEMO.get(kind)
-    if hit is not None and hit[0] is obj:
+    if hit is not None and hit[0] is obj and hit[2] == extra:
         return hit[1]
     val = make()
-    _MEMO[kind] = (obj, val)
+    _MEMO[kind] = (obj, val, extra)
     return val
 
 
@@ -112,7 +113,7 @@ class _VehicleRouter:
         self.blocked = _memo("blocked", est.grid,
                              lambda: np.asarray(est.grid.blocked, dtype=bool).ravel())
         margin = params.margin * max(instance.size)
-        self.clearance = _memo(f"clr{margin!r}", instance, lambda: Clearance(instance, margin))
+        self.clearance = _memo("clearance", instance, lambda: Clearance(instance, margin), margin)
         self.pos_tol = instance.pos_tol
         self.tw = params.time_weight * float(instance.cost.base)
         self.cap = int(params.max_expansions * est.grid.nx * est.grid.ny)
