@@ -66,7 +66,8 @@ def grid_search(
     for g in goals:
         if g.size and (g.min() < 0 or g.max() >= free.size or np.unique(g).size != g.size):
             raise ValueError("grid_search: goal cells must be distinct cells of the grid")
-    if free.any() and not (np.isfinite(cost[free]).all() and (cost[free] > 0.0).all()):
+    c = cost[free]  # the free cells' costs: checked, and they bound the edge weights
+    if not (np.isfinite(c).all() and (c > 0.0).all()):
         raise ValueError("grid_search: cell costs must be finite and positive")
     ptr = np.zeros(len(goals) + 1, dtype=np.int64)
     ptr[1:] = np.cumsum([g.size for g in goals])
@@ -78,8 +79,7 @@ def grid_search(
     pad_free[1:-1, 1:-1] = free
     pad_cost = np.zeros((ny + 2, nx + 2))
     pad_cost[1:-1, 1:-1] = cost
-    c = cost[free] if free.any() else np.ones(1)
-    lo, hi = float(c.min()), float(c.max())
+    lo, hi = (float(c.min()), float(c.max())) if c.size else (1.0, 1.0)
     lightest = cell * lo if by_cost else cell
     heaviest = cell * SQRT2 * hi if by_cost else cell * SQRT2
     width = lightest * (1.0 - 1e-9)  # a relaxed node lands at least one bucket further on
