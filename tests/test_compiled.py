@@ -21,14 +21,15 @@ def test_after_load_a_solve_compiles_nothing_new():
         before = {k.py_func.__name__: len(k.signatures) for k in compiled.dispatchers()}
         inst, _ = planted(2, 8, 3)
         assert inst.relative and any(w.window[1] is not None for w in inst.waypoints)
-        for surrogate in ("min", "greedy"):
+        for surrogate in ("min", "greedy", "lp"):
             plan = solve(inst, SolveParams(surrogate=surrogate, max_iterations=60))
             assert plan.status == "complete", plan.status
         after = {k.py_func.__name__: len(k.signatures) for k in compiled.dispatchers()}
         new = {k: after[k] - before[k] for k in after if after[k] != before[k]}
         assert not new, new
         # Each kernel the solver calls from Python has exactly one type signature.
-        assert all(before[k] == 1 for k in ("_buckets", "_heap", "_dense", "_words", "_greedy", "_forward", "_check")), before
+        assert all(before[k] == 1 for k in ("_buckets", "_heap", "_dense", "_words", "_greedy", "_forward", "_check",
+                                        "_route_legs", "_lp_model", "_objective")), before
         print("ok")
     """)
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)

@@ -410,8 +410,9 @@ def test_highs_prints_nothing_on_standard_output():
     code = (
         "from wamp_cli.timetable import _run_highs\n"
         "import numpy as np\n"
-        "st, x, msg = _run_highs(np.array([1.0, -1.0]), [0, 0], [0, 1], [1.0, 1.0], [3.0],"
-        " np.zeros(2), np.array([np.inf, 2.0]), 1e-9)\n"
+        "i4 = np.int32\n"
+        "st, x, msg = _run_highs(np.array([1.0, -1.0]), np.zeros(2), np.array([np.inf, 2.0]), np.array([3.0]),"
+        " np.array([0, 1, 2], i4), np.array([0, 0], i4), np.array([1.0, 1.0]), 1e-9)\n"
         "import sys; sys.stderr.write(f'{st.name} {x.tolist()}')\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
@@ -432,3 +433,28 @@ def test_without_presolve_the_same_status_and_objective(seed):
         if on.status is LPStatus.OPTIMAL:
             check_feasible(inst, est, asg, off)
             assert off.objective == pytest.approx(on.objective, rel=1e-9, abs=1e-9)
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_route_lp_equals_solve_timetable(seed):
+    # The `lp` surrogate's RouteLP builds its legs in compiled code from the estimates' arrays;
+    # its value must be exactly the timetable's objective (without presolve, as it solves),
+    # under router bounds, makespan weights and free rates, and inf where that is not optimal.
+    from wamp_cli.timetable import RouteLP
+
+    rng = np.random.default_rng(3000 + seed)
+    inst, est, asg = random_case(rng, relative=seed % 2 == 0)
+    if seed % 5 == 4:  # a leg no vehicle can fly
+        v = next(v for v, r in enumerate(asg.routes) if r)
+        est.fast_len[v, asg.routes[v][0]] = np.inf
+    bounds = Bounds()
+    for v, route in enumerate(asg.routes):
+        for k, j in enumerate(route):
+            if rng.random() < 0.3:
+                bounds = bounds.with_bound(v, asg.node_before(v, k, est.n_vehicles), j, float(rng.uniform(0.5, 8.0)))
+    for rate, weight in ((0.0, None), (0.7, 0.0), (0.2, 0.5)):
+        tt = solve_timetable(inst, est, asg, bounds, method="lp", free_rate=rate, makespan_weight=weight, presolve=False)
+        got = RouteLP(inst, est, bounds, free_rate=rate, makespan_weight=weight).objective(asg.routes)
+        want = tt.objective if tt.status is LPStatus.OPTIMAL else math.inf
+        assert got == want, (rate, weight, tt.status, tt.message)
+    assert RouteLP(inst, est).objective(tuple(() for _ in asg.routes)) == 0.0

@@ -1,8 +1,9 @@
 """The Numba-compiled kernels, made ready up front so that their one-time costs stay out of solves.
 
-Four hot loops run compiled, each measured to pay (see its module): the grid searches of the
+Five hot loops run compiled, each measured to pay (see its module): the grid searches of the
 pre-computation (`dijkstra`), the Dubins words (`geometry.dubins._words`), the `greedy`
-surrogate (`sequencer.surrogates._greedy`) and the STN check (`sequencer.stn`). They cost twice,
+surrogate (`sequencer.surrogates._greedy`), the STN check (`sequencer.stn`) and the building of
+the timetable LP that the `lp` surrogate solves for every candidate (`timetable._lp_model`). They cost twice,
 once each, apart from any solve:
 
 - **compiling**, on the first run on a machine (or after an upgrade): about 10 s for all of
@@ -34,13 +35,14 @@ class Load:
 
 def dispatchers() -> list:
     """Every compiled kernel (Numba dispatchers)."""
-    from . import dijkstra
+    from . import dijkstra, timetable
     from .geometry import dubins
     from .sequencer import stn, surrogates
 
     return [dijkstra._buckets, dijkstra._heap, dijkstra._unpad, dijkstra._offsets, dijkstra._dense,
             dubins._words, dubins._turn, surrogates._greedy, surrogates._max, surrogates._min,
-            surrogates._push_earliest, surrogates._pull_latest, stn._forward, stn._check]  # fmt: skip
+            surrogates._push_earliest, surrogates._pull_latest, stn._forward, stn._check,
+            timetable._route_legs, timetable._lp_model, timetable._objective]  # fmt: skip
 
 
 _loaded: list[Load] = []
@@ -56,7 +58,7 @@ def load() -> Load:
 
 
 def _load() -> Load:
-    from . import dijkstra
+    from . import dijkstra, timetable
     from .geometry import dubins
     from .sequencer import stn, surrogates
 
@@ -80,5 +82,12 @@ def _load() -> Load:
     rel_i, rel_f = np.zeros(1, np.intp), np.zeros(1, f8)
     stn._check(np.zeros(1, i8), np.array([0, 1], i8), 1, 1, legs, win * 0, win, rel_i, rel_i, rel_f, rel_f,
                1e-9, np.empty(1))  # fmt: skip
+    # The timetable LP's legs, model and objective (the `lp` surrogate and the timetable stage).
+    tables = (np.ones((2, 1)),) * 4
+    arr = timetable._route_legs(np.zeros(1, i8), np.array([0, 1], i8), 1, *tables, np.ones(1), np.ones((1, 2, 1)))
+    ints = np.zeros(0, i8)
+    timetable._lp_model(arr[0], arr[1], arr[2], arr[7], arr[8], arr[9], arr[10], arr[11], np.zeros(1), win[:1],
+                        win[:1], ints, ints, win[:0], win[:0], 0.0, 1.0)  # fmt: skip
+    timetable._objective(arr[0], arr[3], arr[4], arr[5], arr[7], np.ones(1), 0.0, 1.0)
     compiled = sum(sum(k.stats.cache_misses.values()) for k in kernels) > misses
     return Load(time.perf_counter() - t0, compiled)

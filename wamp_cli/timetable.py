@@ -10,7 +10,11 @@ Two methods over the same model of a leg (a `LegEstimate`, Figure 1b of the pape
   beyond the cheapest path, priced at ``free_rate`` (0 in the paper: "additional time can be
   added for free"; the planner may pass the base cost rate instead). Arrival times are the
   running sums of the durations; windows and relative constraints bound them; a makespan
-  variable ``M >= t_last(v)`` carries the objective's makespan weight.
+  variable ``M >= t_last(v)`` carries the objective's makespan weight. The LP is built by a
+  compiled kernel (`_lp_model`) straight into HiGHS's column-wise arrays: the `lp` surrogate
+  (`RouteLP`) builds one per candidate the sequencer scores, and building it in Python took
+  three times as long as HiGHS's solve (1.25 ms per LP on the application set, 0.42 now, of
+  which HiGHS takes 0.24).
 - ``"greedy"``: the paper's greedy technique (optimal without relative constraints, Theorem 2,
   but not in general, Theorem 3). Every leg starts at its minimum duration; in decreasing
   order of improvement slope each leg is lengthened towards its cheapest duration as far as a
@@ -26,6 +30,7 @@ falls below its cheapest path's), so the reported objective always equals
 from __future__ import annotations
 
 import contextlib
+import itertools
 import math
 import os
 from collections.abc import Iterator, Sequence
@@ -33,6 +38,7 @@ from dataclasses import dataclass
 
 import highspy
 import numpy as np
+from numba import njit
 
 from .geometry.angles import range_width_deg
 from .geometry.dubins import dubins_shortest
@@ -40,7 +46,7 @@ from .model import Instance
 from .precompute import Estimates, LegEstimate
 from .stages import Assignment, Bounds, LPStatus, Timetable
 
-__all__ = ["solve_timetable"]
+__all__ = ["RouteLP", "solve_timetable"]
 
 # Tie-break towards earlier arrivals among equally cheap timetables: every unit of duration
 # costs this fraction of the smallest positive slope (or of max(1, free rate, makespan weight)). Far below any real price difference; the
@@ -189,20 +195,34 @@ def _report(
     message: str,
 ) -> Timetable:
     """Times from durations, and the estimated objective from `LegEstimate.cost_at`."""
+    arr = _leg_arrays(legs)
+    clock, objective = _objective(arr[0], arr[3], arr[4], arr[5], arr[7], np.asarray(durations, dtype=float),
+                                  rate, weight)  # fmt: skip
     times: list[list[float]] = [[] for _ in assignment.routes]
-    clock = [0.0] * len(assignment.routes)
+    for leg, t in zip(legs, clock.tolist(), strict=True):
+        times[leg.vehicle].append(t)
+    return Timetable(LPStatus.OPTIMAL, tuple(tuple(t) for t in times), objective, message)
+
+
+@njit(cache=True)
+def _objective(veh, t_min, c_fast, t_cheap, slope, durations, rate, weight):
+    """Arrival times (the running sum of each vehicle's durations) and the estimated objective:
+    the sum of `LegEstimate.cost_at(duration, rate)` in leg order plus weight times the latest
+    arrival. Compiled for the `lp` surrogate."""
+    n = veh.size
+    clock = np.empty(n)
     cost = 0.0
-    for leg, d in zip(legs, durations, strict=True):
-        clock[leg.vehicle] += float(d)
-        times[leg.vehicle].append(clock[leg.vehicle])
-        cost += leg.est.cost_at(float(d), rate)
-    makespan = max((t[-1] for t in times if t), default=0.0)
-    return Timetable(
-        LPStatus.OPTIMAL,
-        tuple(tuple(t) for t in times),
-        cost + weight * makespan,
-        message,
-    )
+    makespan = -np.inf if n > 0 else 0.0
+    for i in range(n):
+        d = durations[i]
+        clock[i] = (0.0 if i == 0 or veh[i] != veh[i - 1] else clock[i - 1]) + d
+        if (i == n - 1 or veh[i + 1] != veh[i]) and clock[i] > makespan:  # a vehicle's last arrival
+            makespan = clock[i]
+        dd = t_min[i] if t_min[i] > d else d  # LegEstimate.cost_at
+        reduced = (dd if dd < t_cheap[i] else t_cheap[i]) - t_min[i]
+        over = dd - t_cheap[i]
+        cost += c_fast[i] - slope[i] * reduced + rate * (over if over > 0.0 else 0.0)
+    return clock, cost + weight * makespan
 
 
 # ----------------------------------------------------------------------------- LP
@@ -218,96 +238,291 @@ def _solve_lp(
     presolve: bool = True,
 ) -> Timetable:
     """The paper's LP: min sum(-slope*dur_red + free_rate*dur_free) + w*M, HiGHS."""
-    n_legs = len(legs)
-    use_m = weight > 0.0
-    want = [0.0] * n_legs
+    want = np.zeros(len(legs))
     if allowance is not None:
         # The allowance is time beyond the estimate t_min; a router bound is an honest minimum
         # that already includes the turning, so only what the estimate wants beyond it counts.
-        want = [max(0.0, leg.est.t_min + float(allowance[leg.vehicle][leg.index]) - leg.t_bound) for leg in legs]
-    soft = [i for i in range(n_legs) if want[i] > 0.0]
-    n_base = 2 * n_legs + len(soft)  # [red_0, free_0, ..., short_s...]
-    n_var = n_base + (1 if use_m else 0)  # then M
-    slopes = [leg.slope for leg in legs if leg.slope > 0.0]
-    tie = _TIE_BREAK * min([max(1.0, rate, weight)] + slopes)  # never outweighs a real slope
+        want = np.array([max(0.0, leg.est.t_min + float(allowance[leg.vehicle][leg.index]) - leg.t_bound)
+                         for leg in legs])  # fmt: skip
+    arr = _leg_arrays(legs)
+    w_start = np.array([w.t_start for w in instance.waypoints], dtype=float)
+    w_end = np.array([w.t_end for w in instance.waypoints], dtype=float)
+    rel = _relative_arrays(instance)
+    model = _lp_model(arr[0], arr[1], arr[2], arr[7], arr[8], arr[9], arr[10], arr[11], want, w_start, w_end,
+                      *rel, rate, weight)  # fmt: skip
+    status, x, message = _run_highs(*model, presolve)
+    if status is LPStatus.INFEASIBLE:
+        return Timetable(LPStatus.INFEASIBLE, message=f"timetable LP infeasible: {message}")
+    if status is not LPStatus.OPTIMAL:
+        return Timetable(LPStatus.ERROR, message=f"timetable LP: {message}")
+    n = len(legs)
+    red = np.clip(x[0 : 2 * n : 2], arr[8], arr[9])
+    free = np.maximum(x[1 : 2 * n : 2], arr[10])
+    return _report(instance, assignment, legs, red + free, rate, weight, "lp")
+
+
+def _leg_arrays(legs: Sequence[_Leg]) -> tuple[np.ndarray, ...]:
+    """The legs as arrays, in the order `_route_legs` returns them: vehicle, index, waypoint
+    (int64), then t_min, c_fast, t_cheap, c_cheap, slope, red_lo, red_hi, free_lo, t_bound."""
+    ints = np.array([(leg.vehicle, leg.index, leg.waypoint) for leg in legs], dtype=np.int64).reshape(-1, 3)
+    floats = np.array(
+        [(leg.est.t_min, leg.est.c_fast, leg.est.t_cheap, leg.est.c_cheap, leg.slope, leg.red_lo, leg.red_hi,
+          leg.free_lo, leg.t_bound) for leg in legs], dtype=float).reshape(-1, 9)  # fmt: skip
+    return (*(np.ascontiguousarray(ints[:, k]) for k in range(3)), *(np.ascontiguousarray(floats[:, k]) for k in range(9)))
+
+
+def _relative_arrays(instance: Instance) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Every relative constraint, in the instance's order: waypoint indices a, b and lo, hi."""
+    index = instance.waypoint_index()
+    r = instance.relative
+    return (
+        np.array([index[x.from_] for x in r], dtype=np.int64),
+        np.array([index[x.to] for x in r], dtype=np.int64),
+        np.array([x.lo for x in r], dtype=float),
+        np.array([x.hi for x in r], dtype=float),
+    )
+
+
+@njit(cache=True)
+def _lp_model(veh, idx, wp, slope, red_lo, red_hi, free_lo, t_bound, want, w_start, w_end, rel_a, rel_b,
+              rel_lo, rel_hi, rate, weight):  # fmt: skip
+    """The timetable LP of legs given as arrays (a vehicle's legs consecutive, in route order),
+    as HiGHS takes it: column costs and bounds, row upper bounds (every row is `A x <= b`), the
+    column-wise matrix and the primal feasibility tolerance. Compiled: the `lp` surrogate builds
+    one for every candidate the sequencer scores.
+
+    Columns: red_0, free_0, red_1, free_1, ..., then a shortfall per leg that wants more time
+    (`want` > 0, the soft allowance), then the makespan M when `weight` > 0.
+    """
+    n_legs = veh.size
+    n_soft = 0
+    for i in range(n_legs):
+        if want[i] > 0.0:
+            n_soft += 1
+    use_m = weight > 0.0
+    n_base = 2 * n_legs + n_soft
+    n_var = n_base + (1 if use_m else 0)
+    top = weight if weight > rate else rate
+    tie = top if top > 1.0 else 1.0
+    for i in range(n_legs):
+        if 0.0 < slope[i] < tie:
+            tie = slope[i]
+        if slope[i] > top:
+            top = slope[i]
+    tie = 1e-7 * tie  # _TIE_BREAK times the smallest positive slope: never outweighs a real one
     # A unit of unmet allowance costs more than any slope, rate or makespan weight can save.
-    penalty = 2.0 * (max([rate, weight] + slopes) + 1.0)
+    penalty = 2.0 * (top + 1.0)
+
+    # Each vehicle's legs form a range; the arrival time at leg i is the sum of both durations
+    # of the legs first[i]..i of its vehicle.
+    first = np.empty(n_legs, np.int64)
+    route_len = np.zeros(n_legs, np.int64)
+    pos_of = np.full(w_start.size, -1, np.int64)  # waypoint -> its leg
+    for i in range(n_legs):
+        first[i] = i if i == 0 or veh[i] != veh[i - 1] else first[i - 1]
+        pos_of[wp[i]] = i
+    for i in range(n_legs - 1, -1, -1):
+        route_len[i] = idx[i] + 1 if i == n_legs - 1 or veh[i + 1] != veh[i] else route_len[i + 1]
 
     c = np.zeros(n_var)
     lb = np.zeros(n_var)
     ub = np.full(n_var, np.inf)
-    for s_i, i in enumerate(soft):
-        c[2 * n_legs + s_i] = penalty
-        ub[2 * n_legs + s_i] = want[i]
-    route_len = {leg.vehicle: leg.index + 1 for leg in legs}
-    for i, leg in enumerate(legs):
-        c[2 * i] = -leg.slope + tie
+    s_i = 0
+    for i in range(n_legs):
+        if want[i] > 0.0:
+            c[2 * n_legs + s_i] = penalty
+            ub[2 * n_legs + s_i] = want[i]
+            s_i += 1
+    for i in range(n_legs):
+        c[2 * i] = -slope[i] + tie
         # Waiting costs the same on every leg before a window, so the LP's choice among them is
         # arbitrary and moves between re-solves, and every leg whose duration moves is routed
         # again. The tie-break puts it as early as it can go. (Application set x seeds 0-3,
         # 300 iterations: 82 replans and mean objective 39.65, against 112 and 41.42 without
         # the tie-break and 77 and 42.63 with waiting as late as it can go.)
-        c[2 * i + 1] = rate + tie * (1.0 + leg.index / route_len[leg.vehicle])
-        lb[2 * i], ub[2 * i] = leg.red_lo, leg.red_hi
-        lb[2 * i + 1] = leg.free_lo
+        c[2 * i + 1] = rate + tie * (1.0 + idx[i] / route_len[i])
+        lb[2 * i], ub[2 * i] = red_lo[i], red_hi[i]
+        lb[2 * i + 1] = free_lo[i]
     if use_m:
-        c[-1] = weight
-        lb[-1] = 0.0
+        c[n_var - 1] = weight
+        lb[n_var - 1] = 0.0
 
-    # Arrival time of waypoint j: the sum of both durations of every leg of its vehicle up to j.
-    # A vehicle's legs are consecutive in `legs`, so each prefix is a range of leg indices.
-    row_of: dict[int, range] = {}
-    by_vehicle: dict[int, range] = {}
-    for i, leg in enumerate(legs):
-        first = by_vehicle[leg.vehicle].start if leg.vehicle in by_vehicle else i
-        by_vehicle[leg.vehicle] = row_of[leg.waypoint] = range(first, i + 1)
-
-    rows: list[int] = []
-    cols: list[int] = []
-    vals: list[float] = []
-    b: list[float] = []
-
-    def add(terms: list[tuple[range, float]], rhs: float, extra: tuple[int, float] | None = None) -> None:
-        r = len(b)
-        for leg_ids, sign in terms:  # both durations of legs first..last
-            k = 2 * len(leg_ids)
-            rows.extend([r] * k)
-            cols.extend(range(2 * leg_ids.start, 2 * leg_ids.stop))
-            vals.extend([sign] * k)
-        if extra is not None:
-            rows.append(r)
-            cols.append(extra[0])
-            vals.append(extra[1])
-        b.append(rhs)
-
-    for leg in legs:  # windows: -t_j <= -t_start, t_j <= t_end
-        w = instance.waypoints[leg.waypoint]
-        ids = row_of[leg.waypoint]
-        if w.t_start > 0.0:  # t_j >= 0 holds anyway
-            add([(ids, -1.0)], -w.t_start)
-        if math.isfinite(w.t_end):
-            add([(ids, 1.0)], w.t_end)
-    for a, bb, lo, hi in _relative_pairs(instance, assignment):  # lo <= t_b - t_a <= hi
-        ta, tb = row_of[a], row_of[bb]
-        if math.isfinite(hi):
-            add([(tb, 1.0), (ta, -1.0)], hi)
-        if math.isfinite(lo):
-            add([(tb, -1.0), (ta, 1.0)], -lo)
+    # Rows, each `sign1 * T(leg1) + sign2 * T(leg2) + extra <= rhs`, where T(i) sums both
+    # durations of legs first[i]..i; leg -1 is no term, extra_col -1 no extra entry.
+    n_rel = rel_a.size
+    max_rows = 2 * n_legs + 2 * n_rel + n_legs + n_soft
+    leg1, sign1 = np.full(max_rows, -1, np.int64), np.zeros(max_rows)
+    leg2, sign2 = np.full(max_rows, -1, np.int64), np.zeros(max_rows)
+    xcol, xval, rhs = np.full(max_rows, -1, np.int64), np.zeros(max_rows), np.zeros(max_rows)
+    m = 0
+    for i in range(n_legs):  # windows: -t_j <= -t_start, t_j <= t_end
+        ws, we = w_start[wp[i]], w_end[wp[i]]
+        if ws > 0.0:  # t_j >= 0 holds anyway
+            leg1[m], sign1[m], rhs[m] = i, -1.0, -ws
+            m += 1
+        if math.isfinite(we):
+            leg1[m], sign1[m], rhs[m] = i, 1.0, we
+            m += 1
+    for r in range(n_rel):  # lo <= t_b - t_a <= hi, when both are assigned
+        ia, ib = pos_of[rel_a[r]], pos_of[rel_b[r]]
+        if ia < 0 or ib < 0:
+            continue
+        if math.isfinite(rel_hi[r]):
+            leg1[m], sign1[m], leg2[m], sign2[m], rhs[m] = ib, 1.0, ia, -1.0, rel_hi[r]
+            m += 1
+        if math.isfinite(rel_lo[r]):
+            leg1[m], sign1[m], leg2[m], sign2[m], rhs[m] = ib, -1.0, ia, 1.0, -rel_lo[r]
+            m += 1
     if use_m:  # t_last(v) - M <= 0
-        for ids in by_vehicle.values():
-            add([(ids, 1.0)], 0.0, (n_var - 1, -1.0))
-    for s_i, i in enumerate(soft):  # red_i + free_i + short_i >= t_bound_i + want_i
-        add([(range(i, i + 1), -1.0)], -(legs[i].t_bound + want[i]), (2 * n_legs + s_i, -1.0))
+        for i in range(n_legs):
+            if i == n_legs - 1 or veh[i + 1] != veh[i]:
+                leg1[m], sign1[m], xcol[m], xval[m], rhs[m] = i, 1.0, n_var - 1, -1.0, 0.0
+                m += 1
+    s_i = 0
+    for i in range(n_legs):  # red_i + free_i + short_i >= t_bound_i + want_i
+        if want[i] > 0.0:
+            # Only leg i's own durations: a range of one leg, given as its own first.
+            leg1[m], sign1[m], xcol[m], xval[m], rhs[m] = i, -1.0, 2 * n_legs + s_i, -1.0, -(t_bound[i] + want[i])
+            leg2[m] = -2  # marks "leg1 alone, not its prefix"
+            m += 1
+            s_i += 1
 
-    tol = _REL_TOL * _time_scale(instance, legs)
-    status, x, message = _run_highs(c, rows, cols, vals, b, lb, ub, max(1e-10, min(1e-7, tol)), presolve)
-    if status is LPStatus.INFEASIBLE:
-        return Timetable(LPStatus.INFEASIBLE, message=f"timetable LP infeasible: {message}")
-    if status is not LPStatus.OPTIMAL:
-        return Timetable(LPStatus.ERROR, message=f"timetable LP: {message}")
-    red = np.clip(x[0 : 2 * n_legs : 2], [leg.red_lo for leg in legs], [leg.red_hi for leg in legs])
-    free = np.maximum(x[1 : 2 * n_legs : 2], [leg.free_lo for leg in legs])
-    return _report(instance, assignment, legs, red + free, rate, weight, "lp")
+    # Column-wise, rows ascending, zeros dropped: a relative constraint between two waypoints
+    # of one route has both prefixes, and the shared legs cancel. Both columns of a leg have
+    # the same entries: the rows whose prefix (or own leg) covers it.
+    lo1 = np.empty(m, np.int64)
+    lo2 = np.empty(m, np.int64)
+    for r in range(m):
+        lo1[r] = leg1[r] if leg2[r] == -2 else first[leg1[r]]
+        lo2[r] = first[leg2[r]] if leg2[r] >= 0 else 0
+    cap = 2 * n_legs * m + m  # room for every entry: each leg's two columns in every row, the extras
+    a_start = np.zeros(n_var + 1, np.int32)
+    a_index = np.empty(cap, np.int32)
+    a_value = np.empty(cap)
+    k = 0
+    for i in range(n_legs):
+        k0 = k
+        for r in range(m):
+            a = sign1[r] if lo1[r] <= i <= leg1[r] else 0.0
+            if leg2[r] >= 0 and lo2[r] <= i <= leg2[r]:
+                a += sign2[r]
+            if a != 0.0:
+                a_index[k], a_value[k] = r, a
+                k += 1
+        n_col = k - k0
+        a_index[k : k + n_col], a_value[k : k + n_col] = a_index[k0:k], a_value[k0:k]  # free_i as red_i
+        k += n_col
+        a_start[2 * i + 1], a_start[2 * i + 2] = k0 + n_col, k
+    for col in range(2 * n_legs, n_var):  # the shortfalls and M: their rows' extra entries
+        for r in range(m):
+            if xcol[r] == col:
+                a_index[k], a_value[k] = r, xval[r]
+                k += 1
+        a_start[col + 1] = k
+
+    # Feasibility tolerance relative to the time scale (`_time_scale`).
+    scale = 1.0
+    for j in range(w_start.size):
+        for t in (w_start[j], w_end[j]):
+            if math.isfinite(t) and abs(t) > scale:
+                scale = abs(t)
+    total = 0.0
+    for i in range(n_legs):
+        total += t_bound[i] + (red_hi[i] - red_lo[i])
+    tol = 1e-9 * (total if total > scale else scale)  # _REL_TOL times the time scale
+    tol = 1e-10 if tol < 1e-10 else (1e-7 if tol > 1e-7 else tol)
+    return c, lb, ub, rhs[:m].copy(), a_start, a_index[:k].copy(), a_value[:k].copy(), tol
+
+
+class RouteLP:
+    """The timetable LP's objective for many assignments of one instance: the `lp` surrogate.
+
+    `objective(routes)` equals `solve_timetable(instance, estimates, Assignment(routes), bounds,
+    method="lp", free_rate=..., makespan_weight=..., presolve=False).objective` (inf when that
+    is not optimal; a test compares them on random states) without making a `_Leg` per leg: the
+    legs come from the estimates' arrays in compiled code, and the same `_lp_model` and
+    `_objective` turn them into the LP and its value. Routes must not repeat a waypoint (the
+    sequencer's states never do; `solve_timetable` says so in its message).
+    """
+
+    def __init__(self, instance: Instance, estimates: Estimates, bounds: Bounds = Bounds(), *,
+                 free_rate: float = 0.0, makespan_weight: float | None = None):  # fmt: skip
+        V, W = estimates.n_vehicles, estimates.n_waypoints
+        self.rate = float(free_rate)
+        self.weight = float(instance.objective.makespan_weight if makespan_weight is None else makespan_weight)
+        self.speeds = np.ascontiguousarray(estimates.speeds, dtype=float)
+        self.tables = tuple(np.ascontiguousarray(a, dtype=float)
+                            for a in (estimates.fast_len, estimates.fast_int, estimates.cheap_len, estimates.cheap_int))  # fmt: skip
+        # Each leg's minimum duration: t_min, or a router bound above it (`Bounds.get`).
+        t_bound = self.tables[0][None, :, :] / self.speeds[:, None, None]
+        for (v, n, j), d in bounds.min_duration.items():
+            if 0 <= v < V and 0 <= n < V + W and 0 <= j < W:
+                t_bound[v, n, j] = max(float(t_bound[v, n, j]), float(d))
+        self.t_bound = np.ascontiguousarray(t_bound)
+        self.w_start = np.array([w.t_start for w in instance.waypoints], dtype=float)
+        self.w_end = np.array([w.t_end for w in instance.waypoints], dtype=float)
+        self.relative = _relative_arrays(instance)
+        self.n_vehicles = V
+
+    def objective(self, routes: Sequence[Sequence[int]]) -> float:
+        lengths = [len(r) for r in routes]
+        flat = np.fromiter(itertools.chain.from_iterable(routes), dtype=np.int64, count=sum(lengths))
+        if flat.size == 0:
+            return 0.0
+        starts = np.zeros(len(lengths) + 1, dtype=np.int64)
+        starts[1:] = np.cumsum(lengths)
+        arr = _route_legs(flat, starts, self.n_vehicles, *self.tables, self.speeds, self.t_bound)
+        if arr[0].size == 0:  # a leg no vehicle can fly
+            return math.inf
+        model = _lp_model(arr[0], arr[1], arr[2], arr[7], arr[8], arr[9], arr[10], arr[11], np.zeros(flat.size),
+                          self.w_start, self.w_end, *self.relative, self.rate, self.weight)  # fmt: skip
+        status, x, _ = _run_highs(*model, presolve=False)
+        if status is not LPStatus.OPTIMAL:
+            return math.inf
+        n = flat.size
+        red = np.clip(x[0 : 2 * n : 2], arr[8], arr[9])
+        free = np.maximum(x[1 : 2 * n : 2], arr[10])
+        return float(_objective(arr[0], arr[3], arr[4], arr[5], arr[7], red + free, self.rate, self.weight)[1])
+
+
+@njit(cache=True)
+def _route_legs(flat, starts, V, fast_len, fast_int, cheap_len, cheap_int, speeds, t_bound):
+    """`_legs` and `_leg_arrays` of the routes flat[starts[v]:starts[v + 1]], compiled: the
+    same twelve arrays, each value computed as `Estimates.leg` and `LegEstimate` compute it;
+    all empty when some leg is unreachable."""
+    n = flat.size
+    veh, idx, wp = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n, np.int64)
+    t_min, c_fast, t_cheap, c_cheap = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    slope, red_lo, red_hi, free_lo, tb = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    for v in range(starts.size - 1):
+        s = speeds[v]
+        for i in range(starts[v], starts[v + 1]):
+            j = flat[i]
+            node = v if i == starts[v] else V + flat[i - 1]
+            veh[i], idx[i], wp[i] = v, i - starts[v], j
+            t_min[i] = fast_len[node, j] / s
+            c_fast[i] = fast_int[node, j] / s
+            t_cheap[i] = cheap_len[node, j] / s
+            c_cheap[i] = cheap_int[node, j] / s
+            span = t_cheap[i] - t_min[i]
+            if span > 0.0 and math.isfinite(span):
+                q = (c_fast[i] - c_cheap[i]) / span
+                slope[i] = q if q > 0.0 else 0.0
+            else:
+                slope[i] = 0.0
+            tb[i] = t_bound[v, node, j]
+            if not (math.isfinite(t_min[i]) and math.isfinite(tb[i])):
+                e = np.empty(0, np.int64)
+                f = np.empty(0)
+                return e, e, e, f, f, f, f, f, f, f, f, f
+            hi = t_min[i]
+            if math.isfinite(t_cheap[i]) and t_cheap[i] > hi:
+                hi = t_cheap[i]
+            red_lo[i] = tb[i] if tb[i] < hi else hi
+            red_hi[i] = hi
+            over = tb[i] - hi
+            free_lo[i] = over if over > 0.0 else 0.0
+    return veh, idx, wp, t_min, c_fast, t_cheap, c_cheap, slope, red_lo, red_hi, free_lo, tb
 
 
 @contextlib.contextmanager
@@ -343,6 +558,7 @@ def _highs() -> highspy.Highs:
     h = _SOLVER.get(os.getpid())
     if h is None:
         _SOLVER.clear()
+        _OPTIONS.clear()
         with _stdout_to_devnull():
             h = highspy.Highs()
             h.setOptionValue("output_flag", False)
@@ -353,49 +569,41 @@ def _highs() -> highspy.Highs:
 
 
 def _run_highs(
-    c: np.ndarray, rows: list[int], cols: list[int], vals: list[float], b: list[float],
-    lb: np.ndarray, ub: np.ndarray, primal_tol: float, presolve: bool = True,
+    c: np.ndarray, lb: np.ndarray, ub: np.ndarray, row_upper: np.ndarray, a_start: np.ndarray,
+    a_index: np.ndarray, a_value: np.ndarray, primal_tol: float, presolve: bool = True,
 ) -> tuple[LPStatus, np.ndarray, str]:
-    """min c.x subject to A x <= b (A from triplets) and lb <= x <= ub."""
-    n, m = len(c), len(b)
-    lp = highspy.HighsLp()
-    lp.num_col_, lp.num_row_ = n, m
-    lp.col_cost_ = np.asarray(c, dtype=float)
-    lp.col_lower_ = np.asarray(lb, dtype=float)
-    lp.col_upper_ = np.asarray(ub, dtype=float)
-    lp.row_lower_ = np.full(m, -highspy.kHighsInf)
-    lp.row_upper_ = np.asarray(b, dtype=float)
-    # Column-wise, duplicate entries summed and zeros dropped (a relative constraint between
-    # two waypoints of one route has both prefixes: the shared legs cancel). By hand: the same
-    # through scipy.sparse's csc_matrix, sum_duplicates and eliminate_zeros took three times
-    # as long (0.43 against 0.14 ms, about half an LP solve).
-    stride = max(m, 1)
-    key, slot = np.unique(np.asarray(cols, dtype=np.int64) * stride + np.asarray(rows, dtype=np.int64),
-                          return_inverse=True)  # sorted column-major, one slot per entry
-    value = np.bincount(slot, weights=np.asarray(vals, dtype=float), minlength=key.size)
-    keep = value != 0.0
-    key, value = key[keep], value[keep]
-    col = key // stride
-    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
-    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = n, m
-    lp.a_matrix_.start_ = np.searchsorted(col, np.arange(n + 1)).astype(np.int32)
-    lp.a_matrix_.index_ = (key % stride).astype(np.int32)
-    lp.a_matrix_.value_ = value
+    """min c.x subject to A x <= row_upper and lb <= x <= ub, A column-wise (a_start has one
+    entry per column and a last one, int32 like a_index)."""
+    n, m = len(c), len(row_upper)
     h = _highs()
-    h.clearModel()
-    h.setOptionValue("primal_feasibility_tolerance", primal_tol)
-    h.setOptionValue("presolve", "choose" if presolve else "off")  # "choose": HiGHS's default
-    if h.passModel(lp) == highspy.HighsStatus.kError:  # pragma: no cover - a malformed model
+    h.clearModel()  # no basis carried over from the last LP: a solve depends on its LP alone
+    _option(h, "primal_feasibility_tolerance", primal_tol)
+    _option(h, "presolve", "choose" if presolve else "off")  # "choose": HiGHS's default
+    status = h.passModel(n, m, len(a_value), _COLWISE, _MINIMIZE, 0.0, c, lb, ub, np.full(m, -highspy.kHighsInf),
+                         row_upper, a_start, a_index, a_value, np.zeros(n, np.int32))  # fmt: skip; all continuous
+    if status == highspy.HighsStatus.kError:  # pragma: no cover - a malformed model
         return LPStatus.ERROR, np.zeros(0), "HiGHS rejected the model"
     h.run()
     status = h.getModelStatus()
-    message = h.modelStatusToString(status)
     if status == highspy.HighsModelStatus.kOptimal:
-        return LPStatus.OPTIMAL, np.asarray(h.getSolution().col_value, dtype=float), message
+        return LPStatus.OPTIMAL, np.asarray(h.getSolution().col_value, dtype=float), "Optimal"
+    message = h.modelStatusToString(status)
     if status in (highspy.HighsModelStatus.kInfeasible, highspy.HighsModelStatus.kUnboundedOrInfeasible):
         # Every variable with a negative price is bounded, so the LP is never unbounded.
         return LPStatus.INFEASIBLE, np.zeros(0), message
     return LPStatus.ERROR, np.zeros(0), message
+
+
+_COLWISE = int(highspy.MatrixFormat.kColwise)
+_MINIMIZE = int(highspy.ObjSense.kMinimize)
+_OPTIONS: dict[str, object] = {}  # the options last set on this process's HiGHS (`_highs`)
+
+
+def _option(h: highspy.Highs, name: str, value: object) -> None:
+    """Set an option of this process's HiGHS unless it already has that value."""
+    if _OPTIONS.get(name) != value:
+        h.setOptionValue(name, value)
+        _OPTIONS[name] = value
 
 
 # ----------------------------------------------------------------------------- greedy

@@ -15,8 +15,8 @@ different legs of each route ... we can use one of three techniques."
   slope may push the end later, the others only use slack before it. Optimal for a vehicle
   without relative constraints (Theorem 2); with several vehicles each vehicle's own end is
   charged, an estimate of the shared makespan.
-- `lp`: the timetable LP itself (`solve_timetable(..., method="lp").objective`), the most
-  accurate and by far the slowest.
+- `lp`: the timetable LP itself (`timetable.RouteLP`, equal to
+  `solve_timetable(..., method="lp").objective`), the most accurate and by far the slowest.
 
 All return inf for a state whose STN is inconsistent. A state's value is the sum of its routes'
 costs plus `makespan_weight` times the latest route end; `min` and `greedy` are computed per
@@ -33,7 +33,7 @@ from numba import njit
 
 from ..model import Instance
 from ..precompute import Estimates
-from ..stages import Assignment, Bounds, LPStatus
+from ..stages import Assignment, Bounds
 from . import stn
 from .problem import TIME_TOL, Problem, build_problem
 from .state import State
@@ -207,6 +207,7 @@ class Surrogate:
         self.cache_size = cache_size
         self._routes: dict[tuple[int, tuple[int, ...]], RouteValue] = {}
         self._states: dict[tuple[tuple[int, ...], ...], float] = {}
+        self._route_lp = None  # the timetable's RouteLP, made on the first `lp` value
         self.calls = 0
 
     def route(self, v: int, route: tuple[int, ...]) -> RouteValue:
@@ -233,20 +234,13 @@ class Surrogate:
         hit = self._states.get(state.routes)
         if hit is not None:
             return hit
-        from ..timetable import solve_timetable  # lazily: the timetable stage imports HiGHS
+        if self._route_lp is None:
+            from ..timetable import RouteLP  # lazily: the timetable stage imports HiGHS
 
+            self._route_lp = RouteLP(self.instance, self.estimates, self.bounds, free_rate=self.problem.free_rate,
+                                     makespan_weight=self.problem.makespan_weight)  # fmt: skip
         self.calls += 1
-        tt = solve_timetable(
-            self.instance,
-            self.estimates,
-            state.to_assignment(),
-            self.bounds,
-            method="lp",
-            free_rate=self.problem.free_rate,
-            makespan_weight=self.problem.makespan_weight,
-            presolve=False,  # only the objective is used: the same, sooner (solve_timetable)
-        )
-        val = tt.objective if tt.status is LPStatus.OPTIMAL else math.inf
+        val = self._route_lp.objective(state.routes)
         if len(self._states) >= self.cache_size:
             self._states.clear()
         self._states[state.routes] = val
