@@ -218,14 +218,14 @@ def write_csv(path: Path, headers: Sequence[str], rows: Sequence[Sequence[Any]])
 
 
 def save_figure(fig: Any, path: Path) -> None:
-    from wamp_cli.render import _write_bytes_atomic
+    from wamp_cli.files import write_bytes_atomic
 
     buf = io.BytesIO()
     try:
         fig.savefig(buf, format="png")
     finally:
         fig.clear()
-    _write_bytes_atomic(path, buf.getvalue())
+    write_bytes_atomic(path, buf.getvalue())
 
 
 def new_figure(w: float, h: float) -> Any:
@@ -548,7 +548,7 @@ Over all runs ({len(names)} instances x seeds):
 
 {summary}
 
-Target of issue 4 (median within 5% of optimal at the default time limit): {target or "-"}.
+Target (median within 5% of optimal at the default time limit): {target or "-"}.
 The paper's sequencer was about 20% above optimal.
 
 {fig_link(cfg, "tsp.png", "Box plots of the ratio to optimal")}

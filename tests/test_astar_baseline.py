@@ -175,6 +175,21 @@ def test_memory_limit_gives_up():
     assert validate_plan(res.plan) == []
 
 
+def test_time_limit_gives_up():
+    import time
+
+    inst, _ = planted(1, 6, 4, relative=0, heading_ranges=False, forbidden=False)
+    t0 = time.perf_counter()
+    res = solve_astar(inst, node_limit=10_000_000, time_limit=0.2)
+    assert res.status is AStarStatus.TIME_LIMIT, res.message
+    assert "the time limit ran out (0.2 s for the search)" in res.message
+    assert res.expanded < 10_000_000 and res.expanded % 1024 == 0
+    assert time.perf_counter() - t0 < 30  # a hang guard only; it stops within an expansion batch
+    assert validate_plan(res.plan) == []
+    with pytest.raises(ValueError, match="time_limit"):
+        solve_astar(inst, time_limit=0.0)
+
+
 def test_unreachable_waypoint_exhausts_the_search():
     box = [((18.0, 18.0), (22.0, 18.0), (20.0, 24.0))]
     # The circle lies wholly inside the keep-out: no state can achieve it.

@@ -19,6 +19,7 @@ from wamp_cli.files import (
     instance_to_data,
     load_any,
     load_instance,
+    load_plan,
     parse_document,
     plan_from_data,
 )
@@ -213,7 +214,7 @@ def test_load_any_tells_plan_from_instance(tmp_path: Path) -> None:
         "cost": 0,
         "makespan": 0,
         "unassigned": ["w1", {"waypoint": "w2", "reason": "window"}, "w3"],
-        "vehicles": [{"id": v.id, "cost": 0, "makespan": 0} for v in inst.vehicles],
+        "vehicles": [{"id": v.id, "visits": [], "path": [], "cost": 0, "makespan": 0} for v in inst.vehicles],
     }
     got = load_any(_write(tmp_path, "p.json", json.dumps(plan)))
     assert isinstance(got, Plan)
@@ -269,3 +270,83 @@ cost: {base: 1}
     assert [v.speed for v in inst.vehicles] == [10.0, 12.0]
     with pytest.raises(InputError, match="duplicate key 'speed'"):
         parse_document("v: {<<: {a: 1}, speed: 1, speed: 2}\n", "m.yaml")
+
+
+@pytest.mark.parametrize("key", ["unassigned", "vehicles[0].visits", "vehicles[0].path"])
+def test_a_plan_must_have_every_field(tmp_path: Path, key: str) -> None:
+    # The contract: "Everything here is required". A plan missing `unassigned`, `visits` or
+    # `path` is unreadable, not silently empty.
+    inst = load_instance(_write(tmp_path, "a.yaml", GOOD_YAML))
+    plan = {
+        "format": PLAN_FORMAT, "instance": instance_to_data(inst), "status": "infeasible",
+        "objective": 0, "cost": 0, "makespan": 0, "unassigned": [w.id for w in inst.waypoints],
+        "vehicles": [{"id": v.id, "visits": [], "path": [], "cost": 0, "makespan": 0} for v in inst.vehicles],
+    }  # fmt: skip
+    plan_from_data(plan)
+    if key == "unassigned":
+        del plan["unassigned"]
+    else:
+        del plan["vehicles"][0][key.split(".")[1]]
+    with pytest.raises(PlanError, match=re.escape(key) + ": required field is missing"):
+        plan_from_data(plan)
+
+
+def test_a_plan_for_an_instance_and_an_instance_for_a_plan_are_named(tmp_path: Path) -> None:
+    inst_path = _write(tmp_path, "a.yaml", GOOD_YAML)
+    inst = load_instance(inst_path)
+    plan = {"format": PLAN_FORMAT, "instance": instance_to_data(inst), "status": "infeasible"}
+    with pytest.raises(InstanceError, match=r"p\.json: this is a plan file \(format 'wamp-plan/1'\), not an instance"):
+        load_instance(_write(tmp_path, "p.json", json.dumps(plan)))
+    with pytest.raises(PlanError, match=r"a\.yaml: this is an instance file, not a plan"):
+        load_plan(inst_path)
+
+
+def test_writing_through_a_link_keeps_the_link(tmp_path: Path) -> None:
+    from wamp_cli.files import write_text_atomic
+
+    target = tmp_path / "target.json"
+    target.write_text("old")
+    target.chmod(0o640)
+    link = tmp_path / "link.json"
+    link.symlink_to("target.json")
+    write_text_atomic(link, "new")
+    assert link.is_symlink() and target.read_text() == "new"
+    assert target.stat().st_mode & 0o777 == 0o640  # a replaced file keeps its permissions
+    dangling = tmp_path / "dangling.json"
+    dangling.symlink_to("made.json")
+    write_text_atomic(dangling, "made")
+    assert dangling.is_symlink() and (tmp_path / "made.json").read_text() == "made"
+
+
+def test_writing_to_a_pipe_writes_into_it(tmp_path: Path) -> None:
+    # Devices and pipes (/dev/null, /dev/stdout, a FIFO) cannot be renamed over: a rename would
+    # replace the device node by an ordinary file.
+    import os
+    import stat
+    import threading
+
+    from wamp_cli.files import write_text_atomic
+
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    got: list[bytes] = []
+    reader = threading.Thread(target=lambda: got.append(fifo.read_bytes()), daemon=True)
+    reader.start()
+    write_text_atomic(fifo, "through the pipe")
+    reader.join(timeout=30)
+    assert got == [b"through the pipe"]
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fifo"]  # no temporary file left
+
+
+def test_unwritable_paths_are_output_errors(tmp_path: Path) -> None:
+    from wamp_cli.errors import OutputError
+    from wamp_cli.files import write_bytes_atomic
+
+    (tmp_path / "afile").write_text("x")
+    with pytest.raises(OutputError, match="is a folder"):
+        write_bytes_atomic(tmp_path, b"x")
+    with pytest.raises(OutputError, match="a file is in the way"):
+        write_bytes_atomic(tmp_path / "afile" / "p.json", b"x")
+    write_bytes_atomic(tmp_path / "new" / "deeper" / "p.json", b"x")  # missing folders are made
+    assert (tmp_path / "new" / "deeper" / "p.json").read_bytes() == b"x"

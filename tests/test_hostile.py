@@ -498,3 +498,37 @@ def test_solve_extreme_valid_instance(case: str, extreme_solves: dict[str, Any])
     out = check.stdout.decode("utf-8", "replace")
     assert check.returncode == proc.returncode, out + check.stderr.decode("utf-8", "replace")
     assert out.splitlines()[-1].startswith("valid: "), out
+
+
+# Bad option values and unwritable outputs: one line naming the option (or path), exit 2.
+BAD_OPTIONS = {
+    "surrogate_unknown": (["--surrogate", "foo"], "'--surrogate': 'foo' is not one of"),
+    "seed_not_a_number": (["--seed", "abc"], "'--seed'"),
+    "seed_negative": (["--seed", "-1"], "--seed: -1 must be a whole number >= 0"),
+    "cell_size_zero": (["--cell-size", "0"], "--cell-size: 0.0 must be a positive"),
+    "time_limit_negative": (["--time-limit", "-1"], "--time-limit: -1.0 must be a positive"),
+    "time_limit_nan": (["--time-limit", "nan"], "--time-limit: nan must be a positive"),
+    "max_iterations_zero": (["--max-iterations", "0"], "--max-iterations: 0 must be at least 1"),
+    "out_is_a_folder": (["-o", "."], ".: is a folder"),
+    "out_under_a_file": (["-o", "README.md/p.json"], "cannot make the folder 'README.md': a file is in the way"),
+    "report_under_a_file": (["-o", "-", "--report", "README.md/r.json"], "a file is in the way"),
+}
+
+
+@pytest.fixture(scope="module")
+def bad_option_solves() -> dict[str, Any]:
+    jobs = {case: (lambda args=args: run_cli("solve", "instances/example.yaml", "--max-iterations", "5", *args))
+            for case, (args, _) in BAD_OPTIONS.items()}  # fmt: skip
+    jobs["missing_argument"] = lambda: run_cli("solve")
+    jobs["unknown_command"] = lambda: run_cli("bogus")
+    jobs["schema_kind"] = lambda: run_cli("schema", "foo")
+    return run_many(jobs)
+
+
+@pytest.mark.parametrize("case", sorted(BAD_OPTIONS) + ["missing_argument", "unknown_command", "schema_kind"])
+def test_bad_options_get_one_line(case: str, bad_option_solves: dict[str, Any]) -> None:
+    proc, dt = bad_option_solves[case]
+    line = assert_one_line_exit_2(proc, dt)
+    want = {"missing_argument": "Missing argument 'instance'", "unknown_command": "No such command 'bogus'",
+            "schema_kind": "'foo' is not one of 'instance', 'plan'"}.get(case) or BAD_OPTIONS[case][1]  # fmt: skip
+    assert want in line, line

@@ -164,7 +164,8 @@ def test_plan_with_idle_vehicle_and_no_visits(tmp_path: Path) -> None:
         objective=0.0,
         cost=0.0,
         makespan=0.0,
-        vehicles=tuple(VehiclePlan(id=v.id, cost=0.0, makespan=0.0) for v in inst.vehicles),
+        unassigned=(),
+        vehicles=tuple(VehiclePlan(id=v.id, visits=(), path=(), cost=0.0, makespan=0.0) for v in inst.vehicles),
     )
     out = tmp_path / "idle.png"
     render(plan, out)

@@ -458,3 +458,24 @@ def test_route_lp_equals_solve_timetable(seed):
         want = tt.objective if tt.status is LPStatus.OPTIMAL else math.inf
         assert got == want, (rate, weight, tt.status, tt.message)
     assert RouteLP(inst, est).objective(tuple(() for _ in asg.routes)) == 0.0
+
+
+def test_route_lp_checks_its_routes():
+    # The compiled kernels do not check bounds: RouteLP refuses what would read outside them.
+    from wamp_cli.timetable import RouteLP
+
+    inst, est, asg = random_case(np.random.default_rng(7), relative=True)
+    lp = RouteLP(inst, est)
+    W = est.n_waypoints
+    with pytest.raises(ValueError, match="outside"):
+        lp.objective(((W,),) + tuple(() for _ in asg.routes[1:]))
+    with pytest.raises(ValueError, match="routes for"):
+        lp.objective(asg.routes + ((),))
+    twice = ((0, 0),) + tuple(() for _ in asg.routes[1:])
+    assert lp.objective(twice) == math.inf
+    assert solve_timetable(inst, est, Assignment(twice)).status is LPStatus.INFEASIBLE
+    small = make_instance(est.n_vehicles, [(0.0, None)])  # one waypoint, estimates for more
+    with pytest.raises(ValueError, match="estimates are for"):
+        RouteLP(small, est)
+    with pytest.raises(ValueError, match="estimates are for"):
+        solve_timetable(small, est, Assignment(tuple(() for _ in asg.routes)))

@@ -93,6 +93,7 @@ class AStarStatus(StrEnum):
     SOLVED = "solved"
     NODE_LIMIT = "node_limit"
     MEMORY_LIMIT = "memory_limit"
+    TIME_LIMIT = "time_limit"
     NO_SOLUTION = "no_solution"
 
 
@@ -245,6 +246,7 @@ def solve_astar(
     resolution: float | None = None,
     time_in_state: bool | None = None,
     heuristic: str = "paper",
+    time_limit: float | None = None,
 ) -> AStarResult:
     """Solve `instance` with the paper's unified A* (see the module docstring).
 
@@ -254,9 +256,14 @@ def solve_astar(
     supported. step_length: the straight operator's length (default: the smallest turn
     radius). resolution: position bucket of the duplicate key (default step / 2).
     time_in_state: put a time bucket in the key (default: only with temporal constraints).
-    heuristic: "paper" (grid-cost MST) or "euclid" (admissible straight-line MST).
+    heuristic: "paper" (grid-cost MST) or "euclid" (admissible straight-line MST). time_limit:
+    seconds from the call after which the search gives up (checked every 1,024 expansions;
+    None: no limit). Without it the result depends on the node and memory limits alone.
     """
     t0 = time.perf_counter()
+    if time_limit is not None and not (time_limit > 0 and math.isfinite(time_limit)):
+        raise ValueError(f"time_limit: {time_limit!r} must be a positive, finite number of seconds")
+    deadline = None if time_limit is None else t0 + time_limit
     if heading_step_deg != 45:
         raise ValueError("heading_step_deg: only the paper's 45 degree operators are supported.")
     if not (isinstance(node_limit, int) and node_limit >= 1):
@@ -293,13 +300,14 @@ def solve_astar(
     ]
     for vi, vehicle in enumerate(instance.vehicles):
         targets = [j for j in remaining if vehicle.id not in instance.waypoints[j].forbidden_vehicles]
-        stop = failure is not None and failure.status in (AStarStatus.NODE_LIMIT, AStarStatus.MEMORY_LIMIT)
+        stop = failure is not None and failure.status in (AStarStatus.NODE_LIMIT, AStarStatus.MEMORY_LIMIT,
+                                                          AStarStatus.TIME_LIMIT)  # fmt: skip
         if not targets or stop:
             flown.append(FlownVehicle())
             continue
         out = _search(
             instance, vi, targets, fixed_times, pair, rate, field, step, res, use_time,
-            node_limit - expanded, state_limit,
+            node_limit - expanded, state_limit, deadline,
         )  # fmt: skip
         expanded += out.expanded
         generated += out.generated
@@ -323,7 +331,7 @@ def solve_astar(
 
     seconds = time.perf_counter() - t0
     message, reasons = _explain(instance, status, failure, expanded, node_limit, memory_limit_mb,
-                                best_total, remaining, forbidden_all)  # fmt: skip
+                                best_total, remaining, forbidden_all, time_limit)  # fmt: skip
     unassigned = [Unassigned(waypoint=instance.waypoints[j].id, reason=reasons[j]) for j in remaining]
     stats = {
         "seconds": round(seconds, 6),
@@ -342,6 +350,7 @@ def solve_astar(
         "method": "astar",
         "node_limit": node_limit,
         "memory_limit_mb": memory_limit_mb,
+        "time_limit": time_limit,
         "step": step,
         "resolution": res,
         "heuristic": heuristic,
@@ -361,7 +370,8 @@ def solve_astar(
     )
 
 
-def _explain(instance, status, failure, expanded, node_limit, memory_limit_mb, best, remaining, forbidden_all):
+def _explain(instance, status, failure, expanded, node_limit, memory_limit_mb, best, remaining, forbidden_all,
+             time_limit=None):  # fmt: skip
     n_w = len(instance.waypoints)
     tail = f"{best} of {n_w} waypoints achieved at best"
     if status is AStarStatus.SOLVED:
@@ -372,6 +382,8 @@ def _explain(instance, status, failure, expanded, node_limit, memory_limit_mb, b
         mem = failure.mem_mb if failure is not None else 0.0
         msg = (f"gave up after {expanded} expansions: the search's memory reached an estimated "
                f"{mem:.1f} MB (memory limit {memory_limit_mb:g} MB); {tail}")  # fmt: skip
+    elif status is AStarStatus.TIME_LIMIT:
+        msg = f"gave up after {expanded} expansions: the time limit ran out ({time_limit:.3g} s for the search); {tail}"
     elif failure is None:
         msg = f"no solution: {len(remaining)} waypoint(s) cannot be achieved by any vehicle; {tail}"
     else:
@@ -427,6 +439,7 @@ def _search(
     use_time: bool,
     budget: int,
     state_limit: int | None,
+    deadline: float | None = None,
 ) -> _Search:
     vehicle = instance.vehicles[vi]
     speed = float(vehicle.speed)
@@ -610,6 +623,8 @@ def _search(
                            expanded, generated, n_t, h0)  # fmt: skip
         if expanded >= budget:
             return _Search(AStarStatus.NODE_LIMIT, expanded, generated, best_count, h_start=h0)
+        if deadline is not None and expanded % 1024 == 0 and time.perf_counter() > deadline:
+            return _Search(AStarStatus.TIME_LIMIT, expanded, generated, best_count, h_start=h0)
         if state_limit is not None and generated > state_limit:
             mem_mb = generated * STATE_BYTES / 2**20
             return _Search(AStarStatus.MEMORY_LIMIT, expanded, generated, best_count, h_start=h0, mem_mb=mem_mb)

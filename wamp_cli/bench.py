@@ -61,6 +61,7 @@ import math
 import multiprocessing
 import os
 import re
+import sys
 import time
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -619,7 +620,9 @@ _STATUS_STYLE = {"complete": "green", "partial": "yellow", "infeasible": "red", 
 
 def print_table(rows: Sequence[BenchRow], summaries: Sequence[GroupSummary], console: Console | None = None) -> None:
     """A table of every row, the problems (errors and first violations), then one of the groups."""
-    console = console or Console()
+    # Not a terminal (a pipe, a CI log): rich would squeeze the tables into 80 columns.
+    tty = sys.stdout is not None and sys.stdout.isatty()
+    console = console or Console(width=None if tty else 200)
     several = len({r.surrogate for r in rows}) > 1
     t = Table(title="instances", title_justify="left")
     t.add_column("instance", overflow="fold")
@@ -743,7 +746,7 @@ def plot_results(summaries: Sequence[GroupSummary], out: str | Path) -> None:
     import matplotlib
     from matplotlib.figure import Figure
 
-    from .render import _write_bytes_atomic
+    from .files import write_bytes_atomic
 
     panels = _panels(summaries) or [("", [])]
     cols = min(3, len(panels))
@@ -802,7 +805,7 @@ def plot_results(summaries: Sequence[GroupSummary], out: str | Path) -> None:
             fig.savefig(buf, format=fmt, metadata={"Date": None} if fmt == "svg" else None)
     finally:
         fig.clear()
-    _write_bytes_atomic(path, buf.getvalue())
+    write_bytes_atomic(path, buf.getvalue())
 
 
 def _bar(ci: float) -> float:

@@ -100,14 +100,18 @@ def solve(
             makespan_weight=makespan_weight,
             cell_size=cell_size,
         )
-    except ValueError as exc:
-        raise UsageError(str(exc)) from None
+    except ValueError as exc:  # "field: value rule" -> "--field: value rule"
+        field, _, rest = str(exc).partition(": ")
+        raise UsageError(f"--{field.replace('_', '-')}: {rest}" if rest else str(exc)) from None
     if method is Method.astar:
         from .astar_baseline import solve_astar
 
         if node_limit < 1:
             raise UsageError(f"--node-limit: {node_limit} must be positive")
-        result = solve_astar(load_instance(instance), node_limit=node_limit)
+        inst = load_instance(instance)
+        # Seconds left of the run (start-up counts), less a little for writing the plan.
+        left = max(0.05, time_limit - (time.perf_counter() - started) - 0.2)
+        result = solve_astar(inst, node_limit=node_limit, time_limit=left)
         typer.echo(f"astar: {result.status.value}: {result.message}", err=True)
         plan = result.plan
     else:
@@ -137,7 +141,7 @@ def solve(
         err=True,
     )
     for u in plan.unassigned:
-        typer.echo(f"unassigned {u.reason}", err=True)
+        typer.echo(_unassigned_line(u), err=True)
     if method is not Method.astar:
         sig = interrupt.requested()
         if sig is not None:
@@ -181,7 +185,7 @@ def validate(
         for v in violations:
             typer.echo(str(v))
         for u in p.unassigned:
-            typer.echo(f"unassigned {u.waypoint}: {u.reason or 'no reason given'}")
+            typer.echo(_unassigned_line(u))
         if valid:
             typer.echo(f"valid: {p.status}, cost {p.cost:.6g}, makespan {p.makespan:.6g}, objective {p.objective:.6g}")
         else:
@@ -207,6 +211,8 @@ def bench(
     Exit 0 only when every plan is valid.
     """
     from .bench import (
+        PLOT_FORMATS,
+        RESULT_FORMATS,
         BenchParams,
         bench_exit_code,
         plot_results,
@@ -223,6 +229,11 @@ def bench(
         seed=seed,
         max_iterations=max_iterations,
     )
+    # The output names are checked before any solve, not after minutes of them.
+    if out is not None and Path(out).suffix.lower() not in RESULT_FORMATS:
+        raise UsageError(f"--out: {str(out)!r} must end in {' or '.join(RESULT_FORMATS)}")
+    if plot is not None and Path(plot).suffix.lower() not in PLOT_FORMATS:
+        raise UsageError(f"--plot: {str(plot)!r} must end in {' or '.join(PLOT_FORMATS)}")
     rows = run_bench(folder, params)
     summaries = summarize(rows)
     print_table(rows, summaries)
@@ -233,6 +244,12 @@ def bench(
         plot_results(summaries, plot)
         typer.echo(f"wrote {plot}", err=True)
     raise typer.Exit(bench_exit_code(rows))
+
+
+def _unassigned_line(u) -> str:
+    """`unassigned w7: reason`; wamp's own reasons already begin with the waypoint's id."""
+    reason = u.reason or "no reason given"
+    return f"unassigned {reason}" if reason.startswith(f"{u.waypoint}:") else f"unassigned {u.waypoint}: {reason}"
 
 
 @app.command()
@@ -302,8 +319,26 @@ _FAST_EXIT = False  # set by `solve` once it has started (see `main`)
 
 
 def _run_app() -> int:
+    from typer._click import (
+        exceptions as click_errors,  # typer's own click (typer has no public name for it)
+    )
+
     try:
-        app()  # standalone: typer/click handle --help, usage errors (exit 2) and Exit
+        # Not standalone: --help and Exit return their code; a usage error (a bad option value,
+        # a missing argument) comes here as an exception, to be told in one line.
+        code = app(standalone_mode=False)
+        return code if isinstance(code, int) else 0
+    except click_errors.NoArgsIsHelpError as exc:  # plain `wamp` or `wamp generate`: the help
+        typer.echo(exc.format_message(), err=True)
+        return exc.exit_code
+    except click_errors.ClickException as exc:
+        where = f" (see: {exc.ctx.command_path} --help)" if getattr(exc, "ctx", None) is not None else ""
+        message = " ".join(exc.format_message().replace("Value error, ", "").split())
+        typer.echo(f"error: {message}{where}", err=True)
+        return exc.exit_code
+    except typer.Abort:
+        typer.echo("interrupted", err=True)
+        return 130
     except SystemExit as exc:
         if exc.code is None or isinstance(exc.code, int):
             return exc.code or 0

@@ -21,6 +21,11 @@ class InstanceError(WampError):
     """An instance breaks a rule of the contract. The message names field, value and rule."""
 
 
+class OutputError(WampError):
+    """A file could not be written (a folder at that path, a file where a folder should be, no
+    permission, a full disk)."""
+
+
 class PlanError(WampError):
     """A plan file is structurally malformed (not a rule violation, which the validator lists)."""
 

@@ -11,6 +11,7 @@ import difflib
 import json
 import os
 import re
+import stat
 import sys
 import tempfile
 from pathlib import Path
@@ -19,7 +20,7 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from .errors import InputError, InstanceError, PlanError
+from .errors import InputError, InstanceError, OutputError, PlanError
 from .model import Instance, Plan
 
 MAX_BYTES = 64 * 1024 * 1024
@@ -231,6 +232,11 @@ def _validate(model: type[BaseModel], data: Any, name: str, error: type, what: s
 
 
 def instance_from_data(data: Any, name: str = "instance") -> Instance:
+    if isinstance(data, dict) and "format" in data and "waypoints" not in data:
+        raise InstanceError(
+            f"{name}: this is a plan file (format {_short(data['format'])}), not an instance; "
+            "give the instance it was made from (a plan carries it under its `instance` key)"
+        )
     return _validate(Instance, data, name, InstanceError, "instance")
 
 
@@ -241,6 +247,11 @@ def load_instance(source: str | Path) -> Instance:
 
 
 def plan_from_data(data: Any, name: str = "plan") -> Plan:
+    if isinstance(data, dict) and "format" not in data and "waypoints" in data:
+        raise PlanError(
+            f"{name}: this is an instance file, not a plan (a plan starts with "
+            '"format": "wamp-plan/1"); `wamp solve` makes a plan from it'
+        )
     if isinstance(data, dict) and "instance" in data:
         # Name an invalid embedded instance as such: it is tampered, not merely a bad plan.
         try:
@@ -273,30 +284,81 @@ def plan_to_json(plan: Plan) -> str:
 
 
 def write_text_atomic(target: str | Path, text: str) -> None:
-    """Write via a temporary file in the same folder and a rename: never a torn file.
-
-    '-' writes to standard output.
-    """
+    """`write_bytes_atomic` of UTF-8 text; '-' writes to standard output."""
     if str(target) == "-":
         sys.stdout.write(text)
         sys.stdout.flush()
         return
-    path = Path(target)
-    folder = path.parent if str(path.parent) else Path(".")
-    folder.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+    write_bytes_atomic(target, text.encode("utf-8"))
+
+
+def write_bytes_atomic(target: str | Path, data: bytes) -> None:
+    """Write a file via a temporary file in the same folder and a rename: never a torn file.
+
+    - A symbolic link stays a link: the file it points to is written.
+    - A device, pipe or socket (``/dev/null``, ``/dev/stdout``, a FIFO) cannot be renamed
+      over; it is written to directly.
+    - Missing folders are made. A replaced file keeps its permissions; a new one gets those of
+      a plainly created file (0o666 less the umask; mkstemp alone would make it private).
+    - A path that cannot be written (a folder, a file where a folder should be, no permission)
+      is an `OutputError` naming it, never a traceback.
+    """
+    if str(target) == "-":
+        sys.stdout.buffer.write(data)
+        sys.stdout.flush()
+        return
     try:
-        umask = os.umask(0)
-        os.umask(umask)
-        os.fchmod(fd, 0o666 & ~umask)  # mkstemp makes files private; give the usual mode
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
+        st = os.stat(target)  # through any links
+    except (FileNotFoundError, NotADirectoryError):  # new; or a file in the way (mkdir says so)
+        st = None
+    except OSError as exc:
+        raise OutputError(f"{target}: cannot write there: {exc.strerror or exc}") from None
+    if st is not None and stat.S_ISDIR(st.st_mode):
+        raise OutputError(f"{target}: is a folder; give the name of a file to write")
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        try:
+            with open(target, "wb") as fh:
+                fh.write(data)
+        except OSError as exc:
+            raise OutputError(f"{target}: cannot write there: {exc.strerror or exc}") from None
+        return
+    path = Path(os.path.realpath(target)) if os.path.islink(target) else Path(target)
+    folder = path.parent if str(path.parent) else Path(".")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except (FileExistsError, NotADirectoryError):
+        raise OutputError(f"{target}: cannot make the folder {str(folder)!r}: a file is in the way") from None
+    except OSError as exc:
+        raise OutputError(f"{target}: cannot make the folder {str(folder)!r}: {exc.strerror or exc}") from None
+    mode = stat.S_IMODE(st.st_mode) if st is not None else 0o666 & ~_umask()
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+    except OSError as exc:
+        raise OutputError(f"{target}: cannot write in {str(folder)!r}: {exc.strerror or exc}") from None
+    try:
+        os.fchmod(fd, mode)
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as exc:
         try:
             os.unlink(tmp)
         except OSError:
             pass
+        if isinstance(exc, OSError):
+            raise OutputError(f"{target}: cannot write there: {exc.strerror or exc}") from None
         raise
+
+
+def _umask() -> int:
+    # Linux exposes it without the set-and-restore race; elsewhere fall back to the usual 022.
+    try:
+        with open("/proc/self/status", encoding="ascii") as fh:
+            for line in fh:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError):
+        pass
+    return 0o022

@@ -259,8 +259,8 @@ class Unassigned(_Frozen):
 
 class VehiclePlan(_Frozen):
     id: Id
-    visits: tuple[Visit, ...] = ()
-    path: tuple[Segment, ...] = ()
+    visits: tuple[Visit, ...]
+    path: tuple[Segment, ...]
     cost: Real
     makespan: Real
 
@@ -275,7 +275,7 @@ class Plan(_Frozen):
     objective: Real
     cost: Real
     makespan: Real
-    unassigned: tuple[Unassigned, ...] = ()
+    unassigned: tuple[Unassigned, ...]
     vehicles: tuple[VehiclePlan, ...]
     stats: dict[str, Any] | None = None
     solver: dict[str, Any] | None = None

@@ -65,22 +65,30 @@ class SolveParams:
     parallel: bool = True  # use a free second core (pre-computation, routing); never changes the plan
 
     def __post_init__(self) -> None:
+        """Each bad value is a ValueError "field: value rule" (the command line names the option)."""
+        def bad(name: str, rule: str) -> ValueError:
+            return ValueError(f"{name}: {getattr(self, name)!r} {rule}")
+
         if self.surrogate not in SURROGATES:
-            raise ValueError(f"surrogate must be one of {', '.join(SURROGATES)}.")
+            raise bad("surrogate", f"is not one of {', '.join(SURROGATES)}")
         if self.sequencer not in ("tabu", "nn"):
-            raise ValueError("sequencer must be tabu or nn.")
+            raise bad("sequencer", "is not one of tabu, nn")
         if self.timetable not in ("lp", "greedy"):
-            raise ValueError("timetable must be lp or greedy.")
+            raise bad("timetable", "is not one of lp, greedy")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise bad("seed", "must be a whole number >= 0")
         if not (self.time_limit > 0 and math.isfinite(self.time_limit)):
-            raise ValueError("time_limit must be a positive number of seconds.")
+            raise bad("time_limit", "must be a positive, finite number of seconds")
         if self.max_iterations is not None and self.max_iterations < 1:
-            raise ValueError("max_iterations must be positive.")
+            raise bad("max_iterations", "must be at least 1")
         if self.makespan_weight is not None and not (self.makespan_weight >= 0 and math.isfinite(self.makespan_weight)):
-            raise ValueError("makespan_weight must be a finite number >= 0.")
+            raise bad("makespan_weight", "must be a finite number >= 0")
+        if self.cell_size is not None and not (self.cell_size > 0 and math.isfinite(self.cell_size)):
+            raise bad("cell_size", "must be a positive, finite length")
         if self.max_replans < 0:
-            raise ValueError("max_replans must be >= 0.")
+            raise bad("max_replans", "must be >= 0")
         if self.free_rate not in ("base", "zero"):
-            raise ValueError("free_rate must be base or zero.")
+            raise bad("free_rate", "is not one of base, zero")
 
 
 @dataclass

@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import io
 import math
-import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -31,6 +29,7 @@ from matplotlib.path import Path as MplPath
 from matplotlib.transforms import Affine2D, offset_copy
 
 from .errors import UsageError
+from .files import write_bytes_atomic
 from .geometry.angles import range_width_deg
 from .geometry.costfield import Field
 from .geometry.segments import from_model
@@ -101,7 +100,7 @@ def render(obj: Instance | Plan, out: str | Path, *, title: str | None = None) -
     finally:
         fig.clear()
         del fig
-    _write_bytes_atomic(path, buf.getvalue())
+    write_bytes_atomic(path, buf.getvalue())
 
 
 # ----------------------------------------------------------------------------- drawing
@@ -535,46 +534,3 @@ def _title(instance: Instance, plan: Plan | None, title: str | None) -> str:
         f" · objective {_fmt_num(plan.objective)}"
     )
     return f"{head} ({counts})\n{stats}" if head else stats
-
-
-# ----------------------------------------------------------------------------- files
-
-
-def _write_bytes_atomic(target: Path, data: bytes) -> None:
-    """Via a temporary file in the same folder and a rename: never a torn picture.
-
-    The file gets the permissions of a plainly created one (0o666 less the umask), or keeps
-    those of the file it replaces; mkstemp alone would leave it private (0o600).
-    """
-    try:
-        mode = target.stat().st_mode & 0o777
-    except OSError:
-        mode = 0o666 & ~_umask()
-    folder = target.parent if str(target.parent) else Path(".")
-    folder.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.chmod(tmp, mode)
-        os.replace(tmp, target)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-
-
-def _umask() -> int:
-    # Linux exposes it without the set-and-restore race; elsewhere fall back to the usual 022.
-    try:
-        with open("/proc/self/status", encoding="ascii") as fh:
-            for line in fh:
-                if line.startswith("Umask:"):
-                    return int(line.split()[1], 8)
-    except (OSError, ValueError):
-        pass
-    return 0o022

@@ -114,6 +114,7 @@ def solve_timetable(
     if not (weight >= 0.0 and math.isfinite(weight)):
         raise ValueError(f"makespan_weight must be a finite number >= 0, not {makespan_weight!r}")
 
+    _check_sizes(instance, estimates)
     legs, problem = _legs(instance, estimates, assignment, bounds)
     if problem:
         return Timetable(LPStatus.INFEASIBLE, message=problem)
@@ -125,6 +126,15 @@ def solve_timetable(
 
 
 # ----------------------------------------------------------------------------- legs
+
+
+def _check_sizes(instance: Instance, estimates: Estimates) -> None:
+    """The compiled kernels index the instance's waypoints by the estimates' indices."""
+    if (estimates.n_vehicles, estimates.n_waypoints) != (len(instance.vehicles), len(instance.waypoints)):
+        raise ValueError(
+            f"estimates are for {estimates.n_vehicles} vehicles and {estimates.n_waypoints} waypoints, "
+            f"the instance has {len(instance.vehicles)} and {len(instance.waypoints)}"
+        )
 
 
 def _legs(
@@ -441,12 +451,14 @@ class RouteLP:
     method="lp", free_rate=..., makespan_weight=..., presolve=False).objective` (inf when that
     is not optimal; a test compares them on random states) without making a `_Leg` per leg: the
     legs come from the estimates' arrays in compiled code, and the same `_lp_model` and
-    `_objective` turn them into the LP and its value. Routes must not repeat a waypoint (the
-    sequencer's states never do; `solve_timetable` says so in its message).
+    `_objective` turn them into the LP and its value. Routes (one per vehicle) are checked,
+    since the kernels index by them: a waypoint index out of range is a ValueError, a waypoint
+    assigned twice gives inf (`solve_timetable`: infeasible).
     """
 
     def __init__(self, instance: Instance, estimates: Estimates, bounds: Bounds = Bounds(), *,
                  free_rate: float = 0.0, makespan_weight: float | None = None):  # fmt: skip
+        _check_sizes(instance, estimates)
         V, W = estimates.n_vehicles, estimates.n_waypoints
         self.rate = float(free_rate)
         self.weight = float(instance.objective.makespan_weight if makespan_weight is None else makespan_weight)
@@ -462,13 +474,19 @@ class RouteLP:
         self.w_start = np.array([w.t_start for w in instance.waypoints], dtype=float)
         self.w_end = np.array([w.t_end for w in instance.waypoints], dtype=float)
         self.relative = _relative_arrays(instance)
-        self.n_vehicles = V
+        self.n_vehicles, self.n_waypoints = V, W
 
     def objective(self, routes: Sequence[Sequence[int]]) -> float:
+        if len(routes) != self.n_vehicles:
+            raise ValueError(f"{len(routes)} routes for {self.n_vehicles} vehicles")
         lengths = [len(r) for r in routes]
         flat = np.fromiter(itertools.chain.from_iterable(routes), dtype=np.int64, count=sum(lengths))
         if flat.size == 0:
             return 0.0
+        if flat.min() < 0 or flat.max() >= self.n_waypoints:
+            raise ValueError(f"a waypoint index outside 0..{self.n_waypoints - 1} in {routes!r}")
+        if np.bincount(flat).max() > 1:  # a waypoint assigned twice
+            return math.inf
         starts = np.zeros(len(lengths) + 1, dtype=np.int64)
         starts[1:] = np.cumsum(lengths)
         arr = _route_legs(flat, starts, self.n_vehicles, *self.tables, self.speeds, self.t_bound)

@@ -34,6 +34,7 @@ from numba import njit
 from ..model import Instance
 from ..precompute import Estimates
 from ..stages import Assignment, Bounds
+from ..timetable import RouteLP
 from . import stn
 from .problem import TIME_TOL, Problem, build_problem
 from .state import State
@@ -207,7 +208,7 @@ class Surrogate:
         self.cache_size = cache_size
         self._routes: dict[tuple[int, tuple[int, ...]], RouteValue] = {}
         self._states: dict[tuple[tuple[int, ...], ...], float] = {}
-        self._route_lp = None  # the timetable's RouteLP, made on the first `lp` value
+        self._route_lp: RouteLP | None = None  # made on the first `lp` value
         self.calls = 0
 
     def route(self, v: int, route: tuple[int, ...]) -> RouteValue:
@@ -235,8 +236,6 @@ class Surrogate:
         if hit is not None:
             return hit
         if self._route_lp is None:
-            from ..timetable import RouteLP  # lazily: the timetable stage imports HiGHS
-
             self._route_lp = RouteLP(self.instance, self.estimates, self.bounds, free_rate=self.problem.free_rate,
                                      makespan_weight=self.problem.makespan_weight)  # fmt: skip
         self.calls += 1
