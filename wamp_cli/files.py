@@ -197,9 +197,20 @@ def describe_validation_error(exc: ValidationError, prefix: str = "") -> str:
     msg = first["msg"]
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, ") :]
-    if first["type"] == "missing":
+    kind, ctx = first["type"], first.get("ctx") or {}
+    if kind == "missing" and loc and isinstance(loc[-1], int):  # a short fixed-size list: [x, y]
+        text = f"{format_loc(loc[:-1])}: needs more values (got {_short(first['input'])})"
+    elif kind == "missing":
         text = f"{path}: required field is missing"
-    elif first["type"] == "extra_forbidden":
+    elif kind == "too_short":
+        n = ctx.get("min_length")
+        text = f"{path}: needs at least {n} item{'s' if n != 1 else ''} (got {_short(first['input'])})"
+    elif kind == "too_long":
+        n = ctx.get("max_length")
+        text = f"{path}: takes at most {n} item{'s' if n != 1 else ''} (got {_short(first['input'])})"
+    elif kind in ("tuple_type", "list_type"):
+        text = f"{path}: must be a list (got {_short(first['input'])})"
+    elif kind == "extra_forbidden":
         missing = [
             str(e["loc"][-1])
             for e in errors
@@ -208,7 +219,7 @@ def describe_validation_error(exc: ValidationError, prefix: str = "") -> str:
         close = difflib.get_close_matches(str(first["loc"][-1]), missing, n=1)
         hint = f"did you mean {close[0]!r}?" if close else "check the spelling"
         text = f"{path}: unknown key (value {_short(first['input'])}); {hint}"
-    elif first["type"] == "value_error":
+    elif kind == "value_error":
         # Our own rules already state the value in the message.
         text = f"{path}: {msg}" if path else msg
     else:

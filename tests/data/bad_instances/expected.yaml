@@ -18,8 +18,8 @@ duplicate_vehicle_id.yaml: "vehicles\\[1\\]\\.id: 'uav1' repeats vehicles\\[0\\]
 duplicate_waypoint_id.json: "waypoints\\[1\\]\\.id: 'w1' repeats waypoints\\[0\\]\\.id; ids must be unique"
 empty.yaml: 'empty file'
 forbidden_unknown_vehicle.yaml: "waypoints\\[1\\]\\.forbidden_vehicles\\[0\\]: 'uav3' is not a vehicle id"
-forbidden_vehicles_string.json: "waypoints\\[1\\]\\.forbidden_vehicles: Input should be a valid tuple \\(got 'uav2'\\)"
-heading_range_string.yaml: "waypoints\\[0\\]\\.heading: Input should be a valid tuple \\(got '0-90'\\)"
+forbidden_vehicles_string.json: "waypoints\\[1\\]\\.forbidden_vehicles: must be a list \\(got 'uav2'\\)"
+heading_range_string.yaml: "waypoints\\[0\\]\\.heading: must be a list \\(got '0-90'\\)"
 heading_string.json: "vehicles\\[0\\]\\.heading: Input should be a valid number \\(got 'north'\\)"
 height_negative.json: 'cost\.gaussians\[0\]\.height: Input should be greater than or equal to 0 \(got -3\)'
 huge_value.json: 'vehicles\[0\]\.speed: Input should be less than or equal to 1000000000 \(got 1e\+300\)'
@@ -31,9 +31,9 @@ int_too_long.yaml: 'invalid YAML value \(Exceeds the limit \(4300 digits\)'
 json_infinity_literal.json: '-Infinity is not a finite number'
 json_nan_literal.json: 'NaN is not a finite number'
 keepout_collinear.json: 'keepouts\[0\]: area 0 is not above 1e-08 \(1e-12 x max\(size\)\^2\); the triangle is degenerate'
-keepout_point_three_numbers.yaml: 'keepouts\[0\]\[0\]: Tuple should have at most 2 items.*\(got \[70, 70, 0\]\)'
+keepout_point_three_numbers.yaml: 'keepouts\[0\]\[0\]: takes at most 2 items \(got \[70, 70, 0\]\)'
 keepout_sliver.json: 'keepouts\[0\]: area 5e-10 is not above 1e-08 .*degenerate'
-keepout_two_points.yaml: 'keepouts\[0\]\[2\]: required field is missing'
+keepout_two_points.yaml: 'keepouts\[0\]: needs more values \(got \[\[10, 10\], \[20, 20\]\]\)'
 makespan_weight_negative.yaml: 'objective\.makespan_weight: Input should be greater than or equal to 0 \(got -1\)'
 missing_cost.yaml: '\.yaml: cost: required field is missing'
 missing_cost_base.json: 'cost\.base: required field is missing'
@@ -52,10 +52,10 @@ relative_from_equals_to.yaml: "relative\\[0\\]: from and to are both 'w1'; they 
 relative_min_above_max.json: 'relative\[0\]: min 2 is above max 1; need min <= max'
 relative_unknown_waypoint.json: "relative\\[0\\]\\.to: 'w9' is not a waypoint id"
 sigma_negative.yaml: 'cost\.gaussians\[0\]\.sigma\[1\]: Input should be greater than 0 \(got -5\)'
-sigma_three_numbers.json: 'cost\.gaussians\[0\]\.sigma: Tuple should have at most 2 items.*\(got \[1, 2, 3\]\)'
+sigma_three_numbers.json: 'cost\.gaussians\[0\]\.sigma: takes at most 2 items \(got \[1, 2, 3\]\)'
 sigma_zero.yaml: 'cost\.gaussians\[0\]\.sigma\[0\]: Input should be greater than 0 \(got 0\)'
 size_negative.yaml: 'size\[0\]: Input should be greater than 0 \(got -100\)'
-size_one_number.json: 'size\[1\]: required field is missing'
+size_one_number.json: 'size: needs more values \(got \[100\]\)'
 speed_negative.json: 'vehicles\[1\]\.speed: Input should be greater than 0 \(got -5\)'
 speed_zero.yaml: 'vehicles\[0\]\.speed: Input should be greater than 0 \(got 0\)'
 start_outside_map.yaml: 'vehicles\[1\]\.start: \[120\.0, 10\.0\] lies outside the map \[0, 100\] x \[0, 100\]'
@@ -70,9 +70,9 @@ unknown_key_turn_raduis.yaml: "vehicles\\[0\\]\\.turn_raduis: unknown key \\(val
 unknown_key_units.yaml: "units\\.speed: unknown key \\(value 'mph'\\)"
 unknown_key_waypoint.json: "waypoints\\[1\\]\\.forbiden_vehicles: unknown key \\(value \\['uav2'\\]\\)"
 vehicle_not_mapping.json: "vehicles\\[0\\]: Input should be a valid dictionary.*\\(got 'uav1'\\)"
-vehicles_empty.yaml: 'vehicles: Tuple should have at least 1 item.*\(got \[\]\)'
+vehicles_empty.yaml: 'vehicles: needs at least 1 item \(got \[\]\)'
 waypoint_center_outside_map.json: 'waypoints\[0\]\.center: \[50\.0, -1\.0\] lies outside the map \[0, 100\] x \[0, 100\]'
-waypoints_not_list.json: "waypoints: Input should be a valid tuple \\(got \\{'w1'"
+waypoints_not_list.json: "waypoints: must be a list \\(got \\{'w1'"
 whitespace_only.json: 'empty file'
 window_end_not_number.json: "waypoints\\[0\\]\\.window\\[1\\]: Input should be a valid number \\(got 'later'\\)"
 window_start_after_end.yaml: 'waypoints\[0\]\.window: start 50 is after end 10'
