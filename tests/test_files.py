@@ -350,3 +350,41 @@ def test_unwritable_paths_are_output_errors(tmp_path: Path) -> None:
         write_bytes_atomic(tmp_path / "afile" / "p.json", b"x")
     write_bytes_atomic(tmp_path / "new" / "deeper" / "p.json", b"x")  # missing folders are made
     assert (tmp_path / "new" / "deeper" / "p.json").read_bytes() == b"x"
+
+
+def test_writing_to_an_inherited_descriptor_keeps_the_shells_file(tmp_path: Path) -> None:
+    # `-o /dev/stdout` after `>> log`: the plan goes to the descriptor the shell opened (so it
+    # appends), never a new file renamed over the old one.
+
+    from wamp_cli.files import write_text_atomic
+
+    log = tmp_path / "log.txt"
+    log.write_text("earlier\n")
+    inode = log.stat().st_ino
+    with open(log, "a") as fh:
+        link = tmp_path / "fdlink"
+        link.symlink_to(f"/proc/self/fd/{fh.fileno()}")
+        write_text_atomic(link, "plan\n")
+        write_text_atomic(f"/dev/fd/{fh.fileno()}", "again\n")
+    assert log.read_text() == "earlier\nplan\nagain\n"
+    assert log.stat().st_ino == inode and link.is_symlink()
+
+
+@pytest.mark.parametrize(("name", "message"), [
+    ("", "the output path is empty"),
+    ("f.json/", "names a folder"),
+    (".", "is a folder"),
+    ("afile/p.json", "a file is in the way"),
+    ("afile/deeper/p.json", "a file is in the way"),
+])  # fmt: skip
+def test_output_paths_are_checked_before_any_work(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                                  name: str, message: str) -> None:  # fmt: skip
+    from wamp_cli.errors import OutputError
+    from wamp_cli.files import check_output_path
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "afile").write_text("x")
+    with pytest.raises(OutputError, match=re.escape(message)):
+        check_output_path(name)
+    check_output_path("new/folder/p.json")  # fine, and nothing is made
+    assert not (tmp_path / "new").exists()

@@ -282,6 +282,7 @@ def solve_astar(
 
     n_w = len(instance.waypoints)
     pair = _pair_costs(instance, heuristic)  # (W, W) integrals, divide by speed per vehicle
+    setup = time.perf_counter() - t0  # the heuristic's pre-computation, which no limit cuts short
     field = Field(instance.cost)
     rate = _Rate(field)
     state_limit = None if memory_limit_mb is None else int(memory_limit_mb * 2**20 / STATE_BYTES)
@@ -331,7 +332,7 @@ def solve_astar(
 
     seconds = time.perf_counter() - t0
     message, reasons = _explain(instance, status, failure, expanded, node_limit, memory_limit_mb,
-                                best_total, remaining, forbidden_all, time_limit)  # fmt: skip
+                                best_total, remaining, forbidden_all, time_limit, setup)  # fmt: skip
     unassigned = [Unassigned(waypoint=instance.waypoints[j].id, reason=reasons[j]) for j in remaining]
     stats = {
         "seconds": round(seconds, 6),
@@ -371,7 +372,7 @@ def solve_astar(
 
 
 def _explain(instance, status, failure, expanded, node_limit, memory_limit_mb, best, remaining, forbidden_all,
-             time_limit=None):  # fmt: skip
+             time_limit=None, setup=0.0):  # fmt: skip
     n_w = len(instance.waypoints)
     tail = f"{best} of {n_w} waypoints achieved at best"
     if status is AStarStatus.SOLVED:
@@ -382,6 +383,9 @@ def _explain(instance, status, failure, expanded, node_limit, memory_limit_mb, b
         mem = failure.mem_mb if failure is not None else 0.0
         msg = (f"gave up after {expanded} expansions: the search's memory reached an estimated "
                f"{mem:.1f} MB (memory limit {memory_limit_mb:g} MB); {tail}")  # fmt: skip
+    elif status is AStarStatus.TIME_LIMIT and expanded == 0:
+        msg = (f"the time limit ({time_limit:.3g} s) ran out before the search began: the heuristic's "
+               f"pre-computation took {setup:.3g} s")  # fmt: skip
     elif status is AStarStatus.TIME_LIMIT:
         msg = f"gave up after {expanded} expansions: the time limit ran out ({time_limit:.3g} s for the search); {tail}"
     elif failure is None:

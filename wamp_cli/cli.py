@@ -82,9 +82,10 @@ def solve(
     Exit 0 complete, 1 partial or infeasible (the plan is still written), 2 bad input.
     """
     from . import STARTED, compiled, interrupt
-    from .files import load_instance, plan_to_json, write_text_atomic
+    from .files import check_output_path, load_instance, plan_to_json, write_text_atomic
     from .planner import SolveParams
     from .planner import solve as run_solver
+    from .precompute import check_cell_size
 
     global _FAST_EXIT
     _FAST_EXIT = True
@@ -103,6 +104,9 @@ def solve(
     except ValueError as exc:  # "field: value rule" -> "--field: value rule"
         field, _, rest = str(exc).partition(": ")
         raise UsageError(f"--{field.replace('_', '-')}: {rest}" if rest else str(exc)) from None
+    check_output_path(out)  # before the solve, not after it
+    if report:
+        check_output_path(report)
     if method is Method.astar:
         from .astar_baseline import solve_astar
 
@@ -118,6 +122,10 @@ def solve(
         try:
             with interrupt.handle_signals():
                 inst = load_instance(instance)
+                try:
+                    check_cell_size(inst, cell_size)
+                except ValueError as exc:
+                    raise UsageError(f"--cell-size{str(exc).removeprefix('cell_size')}") from None
                 if interrupt.requested() is not None:
                     raise interrupt.Interrupted(interrupt.requested(), "loading")
                 loaded = compiled.load()
@@ -203,8 +211,8 @@ def bench(
     ),
     seed: int = typer.Option(0, "--seed", help="Random seed for every solve."),
     max_iterations: int | None = typer.Option(None, "--max-iterations", help="Deterministic iteration budget."),
-    out: Path | None = typer.Option(None, "--out", help="Results file: .csv or .json."),
-    plot: Path | None = typer.Option(None, "--plot", help="Time against cost picture: .png or .svg."),
+    out: str | None = typer.Option(None, "--out", help="Results file: .csv or .json."),
+    plot: str | None = typer.Option(None, "--plot", help="Time against cost picture: .png or .svg."),
 ) -> None:
     """Solve and validate every instance in FOLDER, with progress, a summary table and results.
 
@@ -221,6 +229,7 @@ def bench(
         summarize,
         write_results,
     )
+    from .files import check_output_path
 
     params = BenchParams(
         jobs=jobs,
@@ -234,6 +243,9 @@ def bench(
         raise UsageError(f"--out: {str(out)!r} must end in {' or '.join(RESULT_FORMATS)}")
     if plot is not None and Path(plot).suffix.lower() not in PLOT_FORMATS:
         raise UsageError(f"--plot: {str(plot)!r} must end in {' or '.join(PLOT_FORMATS)}")
+    for path in (out, plot):
+        if path is not None:
+            check_output_path(path)
     rows = run_bench(folder, params)
     summaries = summarize(rows)
     print_table(rows, summaries)
@@ -255,14 +267,15 @@ def _unassigned_line(u) -> str:
 @app.command()
 def render(
     file: str = typer.Argument(..., help="An instance (YAML/JSON) or a plan (JSON), or -."),
-    out: Path = typer.Option(..., "-o", "--out", help="Picture to write: .png or .svg."),
+    out: str = typer.Option(..., "-o", "--out", help="Picture to write: .png or .svg."),
 ) -> None:
     """Draw an instance or a plan: cost heat map, keep-outs, waypoints, starts and paths."""
-    from .files import load_any
+    from .files import check_output_path, load_any
     from .render import render as draw
 
-    if out.suffix.lower() not in {".png", ".svg"}:
-        raise UsageError(f"--out: {out.name!r} must end in .png or .svg")
+    if Path(out).suffix.lower() not in {".png", ".svg"}:
+        raise UsageError(f"--out: {out!r} must end in .png or .svg")
+    check_output_path(out)
     draw(load_any(file), out)
     typer.echo(f"wrote {out}", err=True)
 
@@ -329,7 +342,8 @@ def _run_app() -> int:
         code = app(standalone_mode=False)
         return code if isinstance(code, int) else 0
     except click_errors.NoArgsIsHelpError as exc:  # plain `wamp` or `wamp generate`: the help
-        typer.echo(exc.format_message(), err=True)
+        if exc.format_message().strip():  # (typer's rich help has printed itself already)
+            typer.echo(exc.format_message(), err=True)
         return exc.exit_code
     except click_errors.ClickException as exc:
         where = f" (see: {exc.ctx.command_path} --help)" if getattr(exc, "ctx", None) is not None else ""

@@ -226,6 +226,8 @@ def describe_validation_error(exc: ValidationError, prefix: str = "") -> str:
         text = f"{path}: {msg} (got {_short(first['input'])})"
     if prefix:
         text = f"{prefix}.{text}" if path else f"{prefix}: {text}"
+    if kind == "missing" and loc and isinstance(loc[-1], int):  # the list's other missing values are this one
+        errors = [e for e in errors if not (e["type"] == "missing" and e["loc"][:-1] == first["loc"][:-1])] + [first]
     if len(errors) > 1:
         text += f" [+{len(errors) - 1} more]"
     return text
@@ -243,7 +245,7 @@ def _validate(model: type[BaseModel], data: Any, name: str, error: type, what: s
 
 
 def instance_from_data(data: Any, name: str = "instance") -> Instance:
-    if isinstance(data, dict) and "format" in data and "waypoints" not in data:
+    if isinstance(data, dict) and "format" in data and "size" not in data:  # a plan has no top-level size
         raise InstanceError(
             f"{name}: this is a plan file (format {_short(data['format'])}), not an instance; "
             "give the instance it was made from (a plan carries it under its `instance` key)"
@@ -258,7 +260,7 @@ def load_instance(source: str | Path) -> Instance:
 
 
 def plan_from_data(data: Any, name: str = "plan") -> Plan:
-    if isinstance(data, dict) and "format" not in data and "waypoints" in data:
+    if isinstance(data, dict) and "format" not in data and "size" in data:  # every instance has a size
         raise PlanError(
             f"{name}: this is an instance file, not a plan (a plan starts with "
             '"format": "wamp-plan/1"); `wamp solve` makes a plan from it'
@@ -297,6 +299,8 @@ def plan_to_json(plan: Plan) -> str:
 def write_text_atomic(target: str | Path, text: str) -> None:
     """`write_bytes_atomic` of UTF-8 text; '-' writes to standard output."""
     if str(target) == "-":
+        if sys.stdout is None:
+            raise OutputError("-: standard output is closed")
         sys.stdout.write(text)
         sys.stdout.flush()
         return
@@ -307,31 +311,40 @@ def write_bytes_atomic(target: str | Path, data: bytes) -> None:
     """Write a file via a temporary file in the same folder and a rename: never a torn file.
 
     - A symbolic link stays a link: the file it points to is written.
-    - A device, pipe or socket (``/dev/null``, ``/dev/stdout``, a FIFO) cannot be renamed
-      over; it is written to directly.
+    - `/dev/stdout`, `/dev/stderr`, `/dev/fd/N` and `/proc/self/fd/N` (or a link to one) write
+      to this process's descriptor, as the shell set it up (appending after `>>`).
+    - A device or pipe (`/dev/null`, a FIFO) cannot be renamed over; it is written to directly
+      (a FIFO blocks until something reads it, as with the shell's `>`).
     - Missing folders are made. A replaced file keeps its permissions; a new one gets those of
-      a plainly created file (0o666 less the umask; mkstemp alone would make it private).
-    - A path that cannot be written (a folder, a file where a folder should be, no permission)
-      is an `OutputError` naming it, never a traceback.
+      a plainly created file (0o666 less the umask; mkstemp alone would make it private). A file
+      this process may not write is refused, as the shell's `>` refuses it; a writable file in a
+      folder this process may not write is written in place.
+    - A path that cannot be written is an `OutputError` naming it, never a traceback
+      (`check_output_path` finds most of them before any work is done).
     """
     if str(target) == "-":
+        if sys.stdout is None:
+            raise OutputError("-: standard output is closed")
         sys.stdout.buffer.write(data)
         sys.stdout.flush()
         return
-    try:
-        st = os.stat(target)  # through any links
-    except (FileNotFoundError, NotADirectoryError):  # new; or a file in the way (mkdir says so)
-        st = None
-    except OSError as exc:
-        raise OutputError(f"{target}: cannot write there: {exc.strerror or exc}") from None
-    if st is not None and stat.S_ISDIR(st.st_mode):
-        raise OutputError(f"{target}: is a folder; give the name of a file to write")
-    if st is not None and not stat.S_ISREG(st.st_mode):
+    check_output_path(target)
+    fd = _inherited_fd(target)
+    if fd is not None:
         try:
-            with open(target, "wb") as fh:
+            with os.fdopen(os.dup(fd), "wb") as fh:
                 fh.write(data)
         except OSError as exc:
             raise OutputError(f"{target}: cannot write there: {exc.strerror or exc}") from None
+        return
+    try:
+        st = os.stat(target)  # through any links
+    except (FileNotFoundError, NotADirectoryError):
+        st = None
+    except OSError as exc:
+        raise OutputError(f"{target}: cannot write there: {exc.strerror or exc}") from None
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        _write_in_place(target, data)
         return
     path = Path(os.path.realpath(target)) if os.path.islink(target) else Path(target)
     folder = path.parent if str(path.parent) else Path(".")
@@ -344,6 +357,11 @@ def write_bytes_atomic(target: str | Path, data: bytes) -> None:
     mode = stat.S_IMODE(st.st_mode) if st is not None else 0o666 & ~_umask()
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+    except PermissionError:
+        if st is not None:  # a writable file in a folder we may not write: in place, like `>`
+            _write_in_place(target, data)
+            return
+        raise OutputError(f"{target}: cannot write in {str(folder)!r}: permission denied") from None
     except OSError as exc:
         raise OutputError(f"{target}: cannot write in {str(folder)!r}: {exc.strerror or exc}") from None
     try:
@@ -361,6 +379,80 @@ def write_bytes_atomic(target: str | Path, data: bytes) -> None:
         if isinstance(exc, OSError):
             raise OutputError(f"{target}: cannot write there: {exc.strerror or exc}") from None
         raise
+
+
+def check_output_path(target: str | Path) -> None:
+    """Raise `OutputError` when `target` clearly cannot be written: empty, ending in a slash, a
+    folder, a file this process may not write, or a file where a folder should be. Nothing is
+    created; commands call it before their work, so that a typo does not cost a whole solve."""
+    name = str(target)
+    if name == "-":
+        return
+    if name == "":
+        raise OutputError("the output path is empty; give a file name or - for standard output")
+    if name.endswith(os.sep) or name.endswith("/."):
+        raise OutputError(f"{name}: names a folder; give the name of a file to write")
+    if _inherited_fd(target) is not None:
+        return
+    try:
+        st = os.stat(target)
+    except (FileNotFoundError, NotADirectoryError):
+        st = None
+    except OSError as exc:
+        raise OutputError(f"{name}: cannot write there: {exc.strerror or exc}") from None
+    if st is not None:
+        if stat.S_ISDIR(st.st_mode):
+            raise OutputError(f"{name}: is a folder; give the name of a file to write")
+        if not os.access(target, os.W_OK):
+            raise OutputError(f"{name}: cannot write there: permission denied")
+        return
+    path = Path(os.path.realpath(target)) if os.path.islink(target) else Path(target)
+    folder = path.parent if str(path.parent) else Path(".")
+    while True:  # the nearest existing folder on the way must be a folder we may write in
+        try:
+            fst = os.stat(folder)
+        except (FileNotFoundError, NotADirectoryError):
+            if folder.parent == folder:
+                return
+            folder = folder.parent
+            continue
+        except OSError as exc:
+            raise OutputError(f"{name}: cannot write there: {exc.strerror or exc}") from None
+        if not stat.S_ISDIR(fst.st_mode):
+            raise OutputError(f"{name}: cannot make the folder {str(folder)!r}: a file is in the way")
+        if not os.access(folder, os.W_OK | os.X_OK):
+            raise OutputError(f"{name}: cannot write in {str(folder)!r}: permission denied")
+        return
+
+
+_FD_PATH = re.compile(r"/(?:dev/fd|proc/self/fd|proc/(\d+)/fd)/(\d+)")
+_STD_PATHS = {"/dev/stdin": 0, "/dev/stdout": 1, "/dev/stderr": 2}
+
+
+def _inherited_fd(target: str | Path) -> int | None:
+    """This process's descriptor that `target` names (`/dev/stdout`, `/dev/fd/N`,
+    `/proc/self/fd/N`, or a chain of links ending in one), else None."""
+    path = os.path.abspath(str(target))
+    for _ in range(40):  # the kernel's own limit on a chain of links
+        if path in _STD_PATHS:
+            return _STD_PATHS[path]
+        m = _FD_PATH.fullmatch(path)
+        if m and (m.group(1) is None or int(m.group(1)) == os.getpid()):
+            return int(m.group(2))
+        try:
+            link = os.readlink(path)
+        except OSError:
+            return None
+        path = os.path.normpath(os.path.join(os.path.dirname(path), link))
+    return None
+
+
+def _write_in_place(target: str | Path, data: bytes) -> None:
+    try:
+        with open(target, "wb") as fh:
+            fh.write(data)
+    except OSError as exc:
+        raise OutputError(f"{target}: cannot write there: {exc.strerror or exc}") from None
 
 
 def _umask() -> int:

@@ -20,7 +20,7 @@ import numpy as np
 from . import __version__, compiled, interrupt
 from .assemble import FlownVehicle, assemble_plan
 from .diagnose import explain_unassigned
-from .model import Instance, Objective, Plan, Unassigned
+from .model import MAX_ABS, Instance, Objective, Plan, Unassigned
 from .parallel import Worker, can_fork
 from .precompute import Estimates, PrecomputeParams, precompute
 from .router import LegCache, RouterParams, VehicleRoute, cached_legs, route_vehicle
@@ -81,8 +81,8 @@ class SolveParams:
             raise bad("time_limit", "must be a positive, finite number of seconds")
         if self.max_iterations is not None and self.max_iterations < 1:
             raise bad("max_iterations", "must be at least 1")
-        if self.makespan_weight is not None and not (self.makespan_weight >= 0 and math.isfinite(self.makespan_weight)):
-            raise bad("makespan_weight", "must be a finite number >= 0")
+        if self.makespan_weight is not None and not (0 <= self.makespan_weight <= MAX_ABS):  # as the instance's
+            raise bad("makespan_weight", f"must be a number from 0 to {MAX_ABS:g}")
         if self.cell_size is not None and not (self.cell_size > 0 and math.isfinite(self.cell_size)):
             raise bad("cell_size", "must be a positive, finite length")
         if self.max_replans < 0:

@@ -311,8 +311,16 @@ def choose_cell(instance: Instance, params: PrecomputeParams) -> tuple[float, li
     return new, [f"grid coarsened: cell {cell:g} -> {new:g} to stay under {params.max_cells} cells"]
 
 
+def check_cell_size(instance: Instance, cell_size: float | None) -> None:
+    """A cell may be at most as large as the map (one cell covers it all)."""
+    side = max(float(instance.size[0]), float(instance.size[1]))
+    if cell_size is not None and cell_size > side:
+        raise ValueError(f"cell_size: {cell_size!r} is larger than the map ({instance.size[0]:g} x {instance.size[1]:g})")
+
+
 def build_grid(instance: Instance, params: PrecomputeParams = PrecomputeParams()) -> tuple[Grid, list[str]]:
     """The 8-connected grid of "Pre-computation" with cell costs and blocked cells."""
+    check_cell_size(instance, params.cell_size)
     cell, notes = choose_cell(instance, params)
     nx, ny = _n_cells((float(instance.size[0]), float(instance.size[1])), cell)
     field_ = Field(instance.cost)
