@@ -86,8 +86,9 @@ def _load() -> Load:
     tables = (np.ones((2, 1)),) * 4
     arr = timetable._route_legs(np.zeros(1, i8), np.array([0, 1], i8), 1, *tables, np.ones(1), np.ones((1, 2, 1)))
     ints = np.zeros(0, i8)
-    timetable._lp_model(arr[0], arr[1], arr[2], arr[7], arr[8], arr[9], arr[10], arr[11], np.zeros(1), win[:1],
-                        win[:1], ints, ints, win[:0], win[:0], 0.0, 1.0)  # fmt: skip
-    timetable._objective(arr[0], arr[3], arr[4], arr[5], arr[7], np.ones(1), 0.0, 1.0)
+    arr = timetable._LegArrays(*arr)
+    inst = timetable._InstanceArrays(win[:1], win[:1], ints, ints, win[:0], win[:0], 1.0)
+    timetable._build_lp(arr, np.zeros(1), inst, 0.0, 1.0)
+    timetable._objective(arr.veh, arr.t_min, arr.c_fast, arr.t_cheap, arr.slope, np.ones(1), 0.0, 1.0)
     compiled = sum(sum(k.stats.cache_misses.values()) for k in kernels) > misses
     return Load(time.perf_counter() - t0, compiled)

@@ -35,6 +35,7 @@ import math
 import os
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import highspy
 import numpy as np
@@ -186,13 +187,18 @@ def _relative_pairs(instance: Instance, assignment: Assignment) -> list[tuple[in
 
 
 def _time_scale(instance: Instance, legs: Sequence[_Leg]) -> float:
+    total = sum(leg.t_bound + (leg.red_hi - leg.red_lo) for leg in legs)
+    return max(_window_scale(instance), total)
+
+
+def _window_scale(instance: Instance) -> float:
+    """The largest finite window bound, at least 1: the time scale of the instance alone."""
     scale = 1.0
     for w in instance.waypoints:
         for t in (w.t_start, w.t_end):
             if math.isfinite(t):
                 scale = max(scale, abs(t))
-    total = sum(leg.t_bound + (leg.red_hi - leg.red_lo) for leg in legs)
-    return max(scale, total)
+    return scale
 
 
 def _report(
@@ -203,11 +209,12 @@ def _report(
     rate: float,
     weight: float,
     message: str,
+    arr: _LegArrays | None = None,
 ) -> Timetable:
     """Times from durations, and the estimated objective from `LegEstimate.cost_at`."""
-    arr = _leg_arrays(legs)
-    clock, objective = _objective(arr[0], arr[3], arr[4], arr[5], arr[7], np.asarray(durations, dtype=float),
-                                  rate, weight)  # fmt: skip
+    arr = _leg_arrays(legs) if arr is None else arr
+    clock, objective = _objective(arr.veh, arr.t_min, arr.c_fast, arr.t_cheap, arr.slope,
+                                  np.asarray(durations, dtype=float), rate, weight)  # fmt: skip
     times: list[list[float]] = [[] for _ in assignment.routes]
     for leg, t in zip(legs, clock.tolist(), strict=True):
         times[leg.vehicle].append(t)
@@ -255,51 +262,88 @@ def _solve_lp(
         want = np.array([max(0.0, leg.est.t_min + float(allowance[leg.vehicle][leg.index]) - leg.t_bound)
                          for leg in legs])  # fmt: skip
     arr = _leg_arrays(legs)
-    w_start = np.array([w.t_start for w in instance.waypoints], dtype=float)
-    w_end = np.array([w.t_end for w in instance.waypoints], dtype=float)
-    rel = _relative_arrays(instance)
-    model = _lp_model(arr[0], arr[1], arr[2], arr[7], arr[8], arr[9], arr[10], arr[11], want, w_start, w_end,
-                      *rel, rate, weight)  # fmt: skip
-    status, x, message = _run_highs(*model, presolve)
+    status, x, message = _run_highs(*_build_lp(arr, want, _InstanceArrays.of(instance), rate, weight), presolve)
     if status is LPStatus.INFEASIBLE:
         return Timetable(LPStatus.INFEASIBLE, message=f"timetable LP infeasible: {message}")
     if status is not LPStatus.OPTIMAL:
         return Timetable(LPStatus.ERROR, message=f"timetable LP: {message}")
-    n = len(legs)
-    red = np.clip(x[0 : 2 * n : 2], arr[8], arr[9])
-    free = np.maximum(x[1 : 2 * n : 2], arr[10])
-    return _report(instance, assignment, legs, red + free, rate, weight, "lp")
+    return _report(instance, assignment, legs, _durations(x, arr), rate, weight, "lp", arr)
 
 
-def _leg_arrays(legs: Sequence[_Leg]) -> tuple[np.ndarray, ...]:
-    """The legs as arrays, in the order `_route_legs` returns them: vehicle, index, waypoint
-    (int64), then t_min, c_fast, t_cheap, c_cheap, slope, red_lo, red_hi, free_lo, t_bound."""
+class _LegArrays(NamedTuple):
+    """The legs as arrays, a vehicle's legs consecutive and in route order (`_leg_arrays` from
+    `_Leg`s, `_route_legs` in compiled code from the estimates)."""
+
+    veh: np.ndarray  # int64
+    idx: np.ndarray  # int64, position in the vehicle's route
+    wp: np.ndarray  # int64, waypoint index
+    t_min: np.ndarray
+    c_fast: np.ndarray
+    t_cheap: np.ndarray
+    c_cheap: np.ndarray
+    slope: np.ndarray
+    red_lo: np.ndarray
+    red_hi: np.ndarray
+    free_lo: np.ndarray
+    t_bound: np.ndarray
+
+
+def _leg_arrays(legs: Sequence[_Leg]) -> _LegArrays:
     ints = np.array([(leg.vehicle, leg.index, leg.waypoint) for leg in legs], dtype=np.int64).reshape(-1, 3)
     floats = np.array(
         [(leg.est.t_min, leg.est.c_fast, leg.est.t_cheap, leg.est.c_cheap, leg.slope, leg.red_lo, leg.red_hi,
           leg.free_lo, leg.t_bound) for leg in legs], dtype=float).reshape(-1, 9)  # fmt: skip
-    return (*(np.ascontiguousarray(ints[:, k]) for k in range(3)), *(np.ascontiguousarray(floats[:, k]) for k in range(9)))
+    return _LegArrays(*(np.ascontiguousarray(ints[:, k]) for k in range(3)),
+                      *(np.ascontiguousarray(floats[:, k]) for k in range(9)))  # fmt: skip
 
 
-def _relative_arrays(instance: Instance) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Every relative constraint, in the instance's order: waypoint indices a, b and lo, hi."""
-    index = instance.waypoint_index()
-    r = instance.relative
-    return (
-        np.array([index[x.from_] for x in r], dtype=np.int64),
-        np.array([index[x.to] for x in r], dtype=np.int64),
-        np.array([x.lo for x in r], dtype=float),
-        np.array([x.hi for x in r], dtype=float),
-    )
+class _InstanceArrays(NamedTuple):
+    """What the LP needs of the instance, as arrays: the windows of every waypoint, every
+    relative constraint in the instance's order (waypoint indices a, b and lo, hi), and the
+    window time scale (`_window_scale`)."""
+
+    w_start: np.ndarray
+    w_end: np.ndarray
+    rel_a: np.ndarray
+    rel_b: np.ndarray
+    rel_lo: np.ndarray
+    rel_hi: np.ndarray
+    scale: float
+
+    @classmethod
+    def of(cls, instance: Instance) -> _InstanceArrays:
+        index = instance.waypoint_index()
+        r = instance.relative
+        return cls(
+            np.array([w.t_start for w in instance.waypoints], dtype=float),
+            np.array([w.t_end for w in instance.waypoints], dtype=float),
+            np.array([index[x.from_] for x in r], dtype=np.int64),
+            np.array([index[x.to] for x in r], dtype=np.int64),
+            np.array([x.lo for x in r], dtype=float),
+            np.array([x.hi for x in r], dtype=float),
+            _window_scale(instance),
+        )
+
+
+def _build_lp(arr: _LegArrays, want: np.ndarray, inst: _InstanceArrays, rate: float, weight: float) -> tuple:
+    """`_lp_model` of these legs: the arguments of `_run_highs` (less presolve)."""
+    return _lp_model(arr.veh, arr.idx, arr.wp, arr.slope, arr.red_lo, arr.red_hi, arr.free_lo, arr.t_bound, want,
+                     *inst, rate, weight)  # fmt: skip
+
+
+def _durations(x: np.ndarray, arr: _LegArrays) -> np.ndarray:
+    """Each leg's duration from the LP's solution: its reduction and free time, within bounds."""
+    n = arr.veh.size
+    return np.clip(x[0 : 2 * n : 2], arr.red_lo, arr.red_hi) + np.maximum(x[1 : 2 * n : 2], arr.free_lo)
 
 
 @njit(cache=True)
 def _lp_model(veh, idx, wp, slope, red_lo, red_hi, free_lo, t_bound, want, w_start, w_end, rel_a, rel_b,
-              rel_lo, rel_hi, rate, weight):  # fmt: skip
+              rel_lo, rel_hi, scale, rate, weight):  # fmt: skip
     """The timetable LP of legs given as arrays (a vehicle's legs consecutive, in route order),
     as HiGHS takes it: column costs and bounds, row upper bounds (every row is `A x <= b`), the
-    column-wise matrix and the primal feasibility tolerance. Compiled: the `lp` surrogate builds
-    one for every candidate the sequencer scores.
+    column-wise matrix and the primal feasibility tolerance (`scale` is `_window_scale`).
+    Compiled: the `lp` surrogate builds one for every candidate the sequencer scores.
 
     Columns: red_0, free_0, red_1, free_1, ..., then a shortfall per leg that wants more time
     (`want` > 0, the soft allowance), then the makespan M when `weight` > 0.
@@ -431,11 +475,6 @@ def _lp_model(veh, idx, wp, slope, red_lo, red_hi, free_lo, t_bound, want, w_sta
         a_start[col + 1] = k
 
     # Feasibility tolerance relative to the time scale (`_time_scale`).
-    scale = 1.0
-    for j in range(w_start.size):
-        for t in (w_start[j], w_end[j]):
-            if math.isfinite(t) and abs(t) > scale:
-                scale = abs(t)
     total = 0.0
     for i in range(n_legs):
         total += t_bound[i] + (red_hi[i] - red_lo[i])
@@ -471,9 +510,7 @@ class RouteLP:
             if 0 <= v < V and 0 <= n < V + W and 0 <= j < W:
                 t_bound[v, n, j] = max(float(t_bound[v, n, j]), float(d))
         self.t_bound = np.ascontiguousarray(t_bound)
-        self.w_start = np.array([w.t_start for w in instance.waypoints], dtype=float)
-        self.w_end = np.array([w.t_end for w in instance.waypoints], dtype=float)
-        self.relative = _relative_arrays(instance)
+        self.inst = _InstanceArrays.of(instance)
         self.n_vehicles, self.n_waypoints = V, W
 
     def objective(self, routes: Sequence[Sequence[int]]) -> float:
@@ -489,24 +526,21 @@ class RouteLP:
             return math.inf
         starts = np.zeros(len(lengths) + 1, dtype=np.int64)
         starts[1:] = np.cumsum(lengths)
-        arr = _route_legs(flat, starts, self.n_vehicles, *self.tables, self.speeds, self.t_bound)
-        if arr[0].size == 0:  # a leg no vehicle can fly
+        arr = _LegArrays(*_route_legs(flat, starts, self.n_vehicles, *self.tables, self.speeds, self.t_bound))
+        if arr.veh.size == 0:  # a leg no vehicle can fly
             return math.inf
-        model = _lp_model(arr[0], arr[1], arr[2], arr[7], arr[8], arr[9], arr[10], arr[11], np.zeros(flat.size),
-                          self.w_start, self.w_end, *self.relative, self.rate, self.weight)  # fmt: skip
+        model = _build_lp(arr, np.zeros(flat.size), self.inst, self.rate, self.weight)
         status, x, _ = _run_highs(*model, presolve=False)
         if status is not LPStatus.OPTIMAL:
             return math.inf
-        n = flat.size
-        red = np.clip(x[0 : 2 * n : 2], arr[8], arr[9])
-        free = np.maximum(x[1 : 2 * n : 2], arr[10])
-        return float(_objective(arr[0], arr[3], arr[4], arr[5], arr[7], red + free, self.rate, self.weight)[1])
+        return float(_objective(arr.veh, arr.t_min, arr.c_fast, arr.t_cheap, arr.slope, _durations(x, arr),
+                                self.rate, self.weight)[1])  # fmt: skip
 
 
 @njit(cache=True)
 def _route_legs(flat, starts, V, fast_len, fast_int, cheap_len, cheap_int, speeds, t_bound):
     """`_legs` and `_leg_arrays` of the routes flat[starts[v]:starts[v + 1]], compiled: the
-    same twelve arrays, each value computed as `Estimates.leg` and `LegEstimate` compute it;
+    twelve arrays of a `_LegArrays`, each value computed as `Estimates.leg` and `LegEstimate` compute it;
     all empty when some leg is unreachable."""
     n = flat.size
     veh, idx, wp = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n, np.int64)
