@@ -687,15 +687,28 @@ def _csv_cell(v: Any) -> str:
     return str(v)
 
 
+def check_outputs(out: str | Path | None, plot: str | Path | None) -> None:
+    """UsageError/OutputError for a results file or picture that `write_results` or
+    `plot_results` would refuse; `wamp bench` asks before its solves, not after them."""
+    from .files import check_output_path
+
+    for path, formats, what in ((out, RESULT_FORMATS, "results"), (plot, PLOT_FORMATS, "picture")):
+        if path is None:
+            continue
+        ext = Path(path).suffix.lower()
+        if ext not in formats:
+            shown = repr(ext) if ext else "none"
+            raise UsageError(f"{Path(path)}: unsupported {what} extension {shown}; use one of {', '.join(formats)}")
+        check_output_path(path)
+
+
 def write_results(rows: Sequence[BenchRow], summaries: Sequence[GroupSummary], out: str | Path) -> None:
     """Rows as `.csv`, or rows and groups as `.json`; atomically. Other extensions: UsageError."""
     from .files import write_text_atomic
 
+    check_outputs(out, None)
     path = Path(out)
     ext = path.suffix.lower()
-    if ext not in RESULT_FORMATS:
-        shown = repr(ext) if ext else "none"
-        raise UsageError(f"{path}: unsupported results extension {shown}; use one of {', '.join(RESULT_FORMATS)}")
     if ext == ".csv":
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
@@ -738,11 +751,9 @@ def _panels(summaries: Sequence[GroupSummary]) -> list[tuple[str, list[GroupSumm
 
 def plot_results(summaries: Sequence[GroupSummary], out: str | Path) -> None:
     """Figure 3 of the paper: mean time vs mean cost per group, 95% error bars, size-ordered lines."""
+    check_outputs(None, out)
     path = Path(out)
     ext = path.suffix.lower()
-    if ext not in PLOT_FORMATS:
-        shown = repr(ext) if ext else "none"
-        raise UsageError(f"{path}: unsupported picture extension {shown}; use one of {', '.join(PLOT_FORMATS)}")
     import matplotlib
     from matplotlib.figure import Figure
 

@@ -101,9 +101,8 @@ def solve(
             makespan_weight=makespan_weight,
             cell_size=cell_size,
         )
-    except ValueError as exc:  # "field: value rule" -> "--field: value rule"
-        field, _, rest = str(exc).partition(": ")
-        raise UsageError(f"--{field.replace('_', '-')}: {rest}" if rest else str(exc)) from None
+    except ValueError as exc:
+        raise _option_error(exc) from None
     check_output_path(out)  # before the solve, not after it
     if report:
         check_output_path(report)
@@ -125,7 +124,7 @@ def solve(
                 try:
                     check_cell_size(inst, cell_size)
                 except ValueError as exc:
-                    raise UsageError(f"--cell-size{str(exc).removeprefix('cell_size')}") from None
+                    raise _option_error(exc) from None
                 if interrupt.requested() is not None:
                     raise interrupt.Interrupted(interrupt.requested(), "loading")
                 loaded = compiled.load()
@@ -219,17 +218,15 @@ def bench(
     Exit 0 only when every plan is valid.
     """
     from .bench import (
-        PLOT_FORMATS,
-        RESULT_FORMATS,
         BenchParams,
         bench_exit_code,
+        check_outputs,
         plot_results,
         print_table,
         run_bench,
         summarize,
         write_results,
     )
-    from .files import check_output_path
 
     params = BenchParams(
         jobs=jobs,
@@ -238,14 +235,7 @@ def bench(
         seed=seed,
         max_iterations=max_iterations,
     )
-    # The output names are checked before any solve, not after minutes of them.
-    if out is not None and Path(out).suffix.lower() not in RESULT_FORMATS:
-        raise UsageError(f"--out: {str(out)!r} must end in {' or '.join(RESULT_FORMATS)}")
-    if plot is not None and Path(plot).suffix.lower() not in PLOT_FORMATS:
-        raise UsageError(f"--plot: {str(plot)!r} must end in {' or '.join(PLOT_FORMATS)}")
-    for path in (out, plot):
-        if path is not None:
-            check_output_path(path)
+    check_outputs(out, plot)  # before any solve, not after minutes of them
     rows = run_bench(folder, params)
     summaries = summarize(rows)
     print_table(rows, summaries)
@@ -256,6 +246,12 @@ def bench(
         plot_results(summaries, plot)
         typer.echo(f"wrote {plot}", err=True)
     raise typer.Exit(bench_exit_code(rows))
+
+
+def _option_error(exc: ValueError) -> UsageError:
+    """A "field: value rule" ValueError (SolveParams, check_cell_size) as "--field: value rule"."""
+    field, _, rest = str(exc).partition(": ")
+    return UsageError(f"--{field.replace('_', '-')}: {rest}" if rest else str(exc))
 
 
 def _unassigned_line(u) -> str:
