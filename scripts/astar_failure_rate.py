@@ -18,7 +18,7 @@ import statistics
 import sys
 import time
 
-from wamp_cli.astar_baseline import AStarStatus, solve_astar
+from wamp_cli.astar_baseline import BaselineStatus, solve_astar
 from wamp_cli.generate import planted
 from wamp_cli.model import Instance
 from wamp_cli.validate import validate_plan
@@ -65,7 +65,7 @@ def main(argv: list[str] | None = None) -> int:
             bad = validate_plan(res.plan)
             if bad:
                 print(f"  INVALID A* plan for {inst.name}: {bad[0]}", file=sys.stderr)
-            solved = res.status is AStarStatus.SOLVED and not bad
+            solved = res.status is BaselineStatus.SOLVED and not bad
             fails += not solved
             exp.append(res.expanded)
             secs.append(res.seconds)

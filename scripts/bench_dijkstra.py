@@ -20,9 +20,10 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
 from wamp_cli import compiled
-from wamp_cli import dijkstra as dj
 from wamp_cli.files import load_instance
-from wamp_cli.precompute import SQRT2, build_grid, goal_cells
+from wamp_cli.precompute import build_grid, goal_cells
+from wamp_cli.precompute import searches as dj
+from wamp_cli.stages import SQRT2
 
 MOVES = ((-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1))
 

@@ -28,8 +28,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from wamp_cli.model import Instance  # noqa: E402
-from wamp_cli.precompute import Estimates, Grid  # noqa: E402
 from wamp_cli.sequencer import SequencerParams, sequence  # noqa: E402
+from wamp_cli.stages import Estimates, Grid  # noqa: E402
 
 TSPLIB = Path(__file__).resolve().parents[1] / "instances" / "tsplib"
 DEFAULT = ("eil51", "berlin52", "kroA100")

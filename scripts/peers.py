@@ -274,35 +274,35 @@ def solve_pyvrp(p: VRPTW, time_limit: float, seed: int = 0) -> PeerResult:
 
 def fly(instance: Any, routes: list[list[int]], time_limit: float) -> tuple[Any | None, str]:
     """Fly the given routes (waypoint indices per vehicle) with WAMP's own stages: the same
-    pre-computation as `wamp solve --time-limit time_limit`, the timetable LP, the router, the
-    router's feedback (true minimum leg durations, padded for a leg that fails again, as in
-    `wamp solve`: `Planner._escalated`) until every leg flies, then the validator.
-    Returns (plan, "") or (None, why). The order is never changed (no sequencer)."""
-    from wamp_cli.planner import Planner, SolveParams
-    from wamp_cli.stages import Assignment, Bounds, LPStatus
+    pre-computation as `wamp solve --time-limit time_limit`, then rounds of `wamp_cli.fly.fly`
+    (the timetable LP and the router) with the planner's feedback rule (`feedback.BoundRule`:
+    true minimum leg durations, padded for a leg that fails again) until every leg flies, then
+    the validator. Returns (plan, "") or (None, why). The order is never changed (no sequencer)."""
+    from wamp_cli.assemble import assemble_plan
+    from wamp_cli.feedback import BoundRule
+    from wamp_cli.fly import fly as fly_round
+    from wamp_cli.planner import SolveParams, estimates_for
+    from wamp_cli.router import LegCache
+    from wamp_cli.stages import Assignment, Bounds, TimetableStatus
     from wamp_cli.validate import validate_plan
 
     if len(routes) != len(instance.vehicles) or sum(map(len, routes)) != len(instance.waypoints):
         return None, "no complete set of routes to fly"
-    planner = Planner(instance, SolveParams(time_limit=time_limit))  # same grid as `wamp solve`
-    planner.deadline = math.inf  # no clock here: fly every leg, however long it takes
-    est = planner._precompute()
+    params = SolveParams(time_limit=time_limit)
+    est = estimates_for(instance, params)  # the same grid as `wamp solve`
     asg = Assignment(tuple(tuple(r) for r in routes), ())
-    bounds = Bounds()
-    for _ in range(planner.params.max_replans + 1):
-        tt = planner._timetable(est, asg, bounds)
-        if tt.status is not LPStatus.OPTIMAL:
+    cache, rule, bounds = LegCache(), BoundRule(), Bounds()
+    for _ in range(params.max_replans + 1):
+        flight = fly_round(instance, est, asg, bounds, cache)  # no clock here: every leg is flown
+        if flight.timetable.status is not TimetableStatus.OPTIMAL:
             return None, "WAMP's timetable is infeasible for this order with flyable leg durations"
-        routed, failures = planner._route(est, asg, tt, bounds)
-        if not failures and any(r is None for r in routed):
-            return None, "the router did not route every vehicle"
-        if not failures:
-            plan = planner._assemble(est, asg, routed)
+        if flight.flown:
+            plan = assemble_plan(instance, flight.vehicles(instance))
             bad = validate_plan(plan)
             if plan.status != "complete" or bad:
                 return None, f"the flown plan is {plan.status}, {len(bad)} violations"
             return plan, ""
-        for f in (g for first in failures for g in (first, *first.later)):
-            # The planner's own rule: the reported minimum, padded when the leg failed before.
-            bounds = bounds.with_bound(f.vehicle, f.node, f.waypoint, planner._escalated(f))
+        if not flight.failures:
+            return None, "the router did not route every vehicle"
+        bounds = rule.learn(bounds, flight.failures)
     return None, "the router still fails after the feedback budget"

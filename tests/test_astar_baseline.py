@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from wamp_cli.astar_baseline import STATE_BYTES, AStarStatus, _primitives, solve_astar
+from wamp_cli.astar_baseline import STATE_BYTES, BaselineStatus, _primitives, solve_astar
 from wamp_cli.generate import planted
 from wamp_cli.geometry import Seg
 from wamp_cli.geometry.keepout import segment_hits_triangle
@@ -31,7 +31,7 @@ def _inst(waypoints, *, size=(40.0, 40.0), start=(5.0, 20.0), heading=0.0, gauss
 def _valid_complete(res):
     violations = validate_plan(res.plan)
     assert violations == [], [str(v) for v in violations[:5]]
-    assert res.status is AStarStatus.SOLVED, res.message
+    assert res.status is BaselineStatus.SOLVED, res.message
     assert res.plan.status == "complete"
     assert res.plan.unassigned == ()
     # A*'s own cost (fast quadrature) agrees with the exactly recomputed plan cost.
@@ -156,7 +156,7 @@ def test_forbidden_waypoint_goes_to_the_second_vehicle():
 def test_node_limit_gives_a_valid_infeasible_plan_and_says_so():
     inst, _ = planted(1, 6, 4, relative=0, heading_ranges=False, forbidden=False)
     res = solve_astar(inst, node_limit=300)
-    assert res.status is AStarStatus.NODE_LIMIT
+    assert res.status is BaselineStatus.NODE_LIMIT
     assert res.expanded == 300
     assert "gave up after 300 expansions" in res.message and "node limit" in res.message
     assert "of 6 waypoints achieved at best" in res.message
@@ -169,7 +169,7 @@ def test_node_limit_gives_a_valid_infeasible_plan_and_says_so():
 def test_memory_limit_gives_up():
     inst, _ = planted(1, 6, 4, relative=0, heading_ranges=False, forbidden=False)
     res = solve_astar(inst, node_limit=100_000, memory_limit_mb=1.0)
-    assert res.status is AStarStatus.MEMORY_LIMIT, res.message
+    assert res.status is BaselineStatus.MEMORY_LIMIT, res.message
     assert "memory limit 1 MB" in res.message
     assert res.generated <= 2**20 // STATE_BYTES + 10
     assert validate_plan(res.plan) == []
@@ -181,7 +181,7 @@ def test_time_limit_gives_up():
     inst, _ = planted(1, 6, 4, relative=0, heading_ranges=False, forbidden=False)
     t0 = time.perf_counter()
     res = solve_astar(inst, node_limit=10_000_000, time_limit=0.2)
-    assert res.status is AStarStatus.TIME_LIMIT, res.message
+    assert res.status is BaselineStatus.TIME_LIMIT, res.message
     assert "the time limit ran out (0.2 s for the search)" in res.message
     assert res.expanded < 10_000_000 and res.expanded % 1024 == 0
     assert time.perf_counter() - t0 < 30  # a hang guard only; it stops within an expansion batch
@@ -196,7 +196,7 @@ def test_unreachable_waypoint_exhausts_the_search():
     inst = _inst([{"id": "w1", "center": [20.0, 20.0], "radius": 0.5}], size=(30.0, 30.0), start=(5.0, 5.0),
                  keepouts=box)  # fmt: skip
     res = solve_astar(inst, node_limit=200_000)
-    assert res.status is AStarStatus.NO_SOLUTION
+    assert res.status is BaselineStatus.NO_SOLUTION
     assert "no solution" in res.message
     assert validate_plan(res.plan) == []
     assert res.plan.status == "infeasible"
@@ -222,7 +222,7 @@ def test_bad_arguments():
 
 def test_no_waypoints_is_trivially_solved():
     res = solve_astar(_inst([]))
-    assert res.status is AStarStatus.SOLVED
+    assert res.status is BaselineStatus.SOLVED
     assert validate_plan(res.plan) == [] and res.plan.status == "complete"
 
 
@@ -234,7 +234,7 @@ def test_waypoint_forbidden_for_every_vehicle_is_unassigned_with_its_reason():
         ]
     )
     res = solve_astar(inst)
-    assert res.status is AStarStatus.NO_SOLUTION
+    assert res.status is BaselineStatus.NO_SOLUTION
     assert validate_plan(res.plan) == [] and res.plan.status == "partial"
     assert [u.reason for u in res.plan.unassigned] == ["forbidden for every vehicle"]
     assert [v.waypoint for v in res.plan.vehicles[0].visits] == ["a"]

@@ -19,7 +19,6 @@ import pytest
 from rich.console import Console
 
 from wamp_cli.bench import (
-    BenchParamError,
     BenchParams,
     BenchRow,
     GroupSummary,
@@ -34,10 +33,10 @@ from wamp_cli.bench import (
     summarize,
     write_results,
 )
-from wamp_cli.errors import InputError, InstanceError, UsageError
+from wamp_cli.errors import InputError, InstanceError, ParamError, UsageError
 from wamp_cli.files import instance_to_data, plan_to_json
 from wamp_cli.generate import planted
-from wamp_cli.generate._common import instance_yaml
+from wamp_cli.generate.common import instance_yaml
 
 NAME = re.compile(r"v(\d+)-wp(\d+)-s(\d+)")
 TIMING_FIELDS = {"seconds", "precompute_s", "sequencer_s", "timetable_s", "router_s"}
@@ -172,21 +171,22 @@ def test_groups_from_subfolders_else_the_name_without_its_seed(tmp_path):
 @pytest.mark.parametrize(
     ("changes", "message"),
     [
-        ({"jobs": 0}, "jobs must be positive"),
-        ({"jobs": 1.5}, "jobs must be positive"),
-        ({"time_limit": 0}, "time_limit must be a positive"),
-        ({"time_limit": math.inf}, "time_limit must be a positive"),
-        ({"surrogates": ()}, "at least one surrogate"),
-        ({"surrogates": ("greedy", "best")}, "'best' is not one of min, greedy, lp"),
-        ({"surrogates": ("lp", "lp")}, "'lp' is given more than once"),
-        ({"seed": -1}, "seed must be an integer >= 0"),
-        ({"max_iterations": 0}, "max_iterations must be positive"),
+        ({"jobs": 0}, "jobs: 0 must be a whole number >= 1"),
+        ({"jobs": 1.5}, "jobs: 1.5 must be a whole number >= 1"),
+        ({"time_limit": 0}, "time_limit: 0 must be a positive, finite number of seconds"),
+        ({"time_limit": math.inf}, "time_limit: inf must be a positive"),
+        ({"surrogates": ()}, "surrogate: () must name at least one surrogate"),
+        ({"surrogates": ("greedy", "best")}, "surrogate: 'best' is not one of min, greedy, lp"),
+        ({"surrogates": ("lp", "lp")}, "surrogate: 'lp' is given more than once"),
+        ({"seed": -1}, "seed: -1 must be a whole number >= 0"),
+        ({"max_iterations": 0}, "max_iterations: 0 must be a whole number >= 1"),
     ],
 )
 def test_params_check_themselves(changes, message):
-    with pytest.raises(BenchParamError, match=re.escape(message)) as info:
+    with pytest.raises(ParamError, match=re.escape(message)) as info:
         BenchParams(**changes)
     assert isinstance(info.value, UsageError) and isinstance(info.value, ValueError)
+    assert info.value.as_option().args[0].startswith(f"--{info.value.field.replace('_', '-')}: ")
 
 
 def test_params_accept_a_list_or_a_single_surrogate():

@@ -29,7 +29,7 @@ def test_after_load_a_solve_compiles_nothing_new():
         assert not new, new
         # Each kernel the solver calls from Python has exactly one type signature.
         assert all(before[k] == 1 for k in ("_buckets", "_heap", "_dense", "_words", "_greedy", "_forward", "_check",
-                                        "_route_legs", "_lp_model", "_objective")), before
+                                        "route_legs", "lp_model", "arrivals")), before
         print("ok")
     """)
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)

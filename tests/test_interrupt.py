@@ -12,10 +12,11 @@ from pathlib import Path
 
 import pytest
 
-from wamp_cli import interrupt, planner
+from wamp_cli import fly, interrupt
 from wamp_cli.files import instance_to_data, load_plan
 from wamp_cli.generate import planted
 from wamp_cli.planner import SolveParams, solve
+from wamp_cli.router import VehicleRoute
 from wamp_cli.validate import validate_plan
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -41,16 +42,16 @@ def test_interrupt_before_any_plan_raises():
 
 def test_interrupt_while_routing_keeps_routed_vehicles(monkeypatch):
     inst, _ = planted(3, 12, 2)  # its first routed vehicle (the longest route) flies
-    real = planner.route_vehicle
+    real = fly.route_vehicle
     calls = []
 
     def route_then_signal(*args, **kwargs):
         res = real(*args, **kwargs)
-        calls.append((args[2], isinstance(res, planner.VehicleRoute)))
+        calls.append((args[2], isinstance(res, VehicleRoute)))
         interrupt.request(signal.SIGTERM)  # arrives while the first vehicle is being routed
         return res
 
-    monkeypatch.setattr(planner, "route_vehicle", route_then_signal)
+    monkeypatch.setattr(fly, "route_vehicle", route_then_signal)
     # One process: a forked router would see (and signal) in its own copy of the flag.
     plan = solve(inst, SolveParams(max_iterations=60, parallel=False))
     assert validate_plan(plan) == []

@@ -87,21 +87,3 @@ def test_a_limit_too_short_to_sequence_says_time_ran_out():
     assert validate_plan(plan) == []
     assert plan.unassigned
     assert all("time ran out" in u.reason for u in plan.unassigned), plan.unassigned[0].reason
-
-
-def test_a_leg_that_fails_again_gets_an_escalating_pad():
-    """The first failure of a leg feeds back its reported minimum; each repeat of the same leg
-    (vehicle, from-node, waypoint) pads it by CREEP_PAD, doubling, so that a minimum creeping
-    up by a fraction of a percent per round cannot use up every replan."""
-    from wamp_cli import planner as pl
-    from wamp_cli.stages import RouteFailure
-
-    p = pl.Planner(planted(1, 5, 0)[0], SolveParams(seed=0, max_iterations=10))
-    leg = RouteFailure(vehicle=0, leg=2, node=3, waypoint=4, min_duration=1.0)
-    other = RouteFailure(vehicle=0, leg=3, node=5, waypoint=1, min_duration=2.0)
-    got = [p._escalated(leg) for _ in range(4)]
-    assert got[0] == 1.0
-    assert got[1:] == pytest.approx([1.0 + pl.CREEP_PAD, 1.0 + 2 * pl.CREEP_PAD, 1.0 + 4 * pl.CREEP_PAD])
-    assert p._escalated(other) == 2.0  # another leg: its own count
-    inf = RouteFailure(vehicle=0, leg=2, node=3, waypoint=4, min_duration=float("inf"))
-    assert p._escalated(inf) == float("inf")

@@ -28,7 +28,11 @@ import os
 
 from hypothesis import HealthCheck, example, given, note, settings
 from hypothesis.control import currently_in_test_context
-from strategies import (
+
+from wamp_cli.files import instance_from_data
+from wamp_cli.planner import SolveParams, solve
+
+from .strategies import (
     by_category,
     check_plan,
     instance_dicts,
@@ -36,9 +40,6 @@ from strategies import (
     scaled_instance_dicts,
     to_yaml,
 )
-
-from wamp_cli.files import instance_from_data
-from wamp_cli.planner import SolveParams, solve
 
 EXAMPLES = int(os.environ.get("WAMP_PROPERTY_EXAMPLES", "120"))
 

@@ -89,7 +89,7 @@ _REACH_SIGMAS = 10.0  # a Gaussian is ignored beyond this many (largest) standar
 STATE_BYTES = 350
 
 
-class AStarStatus(StrEnum):
+class BaselineStatus(StrEnum):
     SOLVED = "solved"
     NODE_LIMIT = "node_limit"
     MEMORY_LIMIT = "memory_limit"
@@ -99,7 +99,7 @@ class AStarStatus(StrEnum):
 
 @dataclass(frozen=True)
 class AStarResult:
-    status: AStarStatus
+    status: BaselineStatus
     plan: Plan
     expanded: int
     generated: int
@@ -222,7 +222,7 @@ def _primitives(theta0: float, radius: float, step: float, piece: float) -> list
 class _Search:
     """Outcome of one vehicle's search."""
 
-    status: AStarStatus
+    status: BaselineStatus
     expanded: int
     generated: int
     best: int
@@ -292,7 +292,7 @@ def solve_astar(
     flown: list[FlownVehicle] = []
     expanded = generated = 0
     best_total = 0
-    status = AStarStatus.SOLVED
+    status = BaselineStatus.SOLVED
     total_cost = 0.0
     h_start = math.nan
     failure: _Search | None = None
@@ -301,8 +301,8 @@ def solve_astar(
     ]
     for vi, vehicle in enumerate(instance.vehicles):
         targets = [j for j in remaining if vehicle.id not in instance.waypoints[j].forbidden_vehicles]
-        stop = failure is not None and failure.status in (AStarStatus.NODE_LIMIT, AStarStatus.MEMORY_LIMIT,
-                                                          AStarStatus.TIME_LIMIT)  # fmt: skip
+        stop = failure is not None and failure.status in (BaselineStatus.NODE_LIMIT, BaselineStatus.MEMORY_LIMIT,
+                                                          BaselineStatus.TIME_LIMIT)  # fmt: skip
         if not targets or stop:
             flown.append(FlownVehicle())
             continue
@@ -315,7 +315,7 @@ def solve_astar(
         best_total = max(best_total, len(fixed_times) + out.best)
         if math.isnan(h_start):
             h_start = out.h_start
-        if out.status is AStarStatus.SOLVED:
+        if out.status is BaselineStatus.SOLVED:
             ids = instance.waypoints
             flown.append(FlownVehicle(out.segs, tuple((ids[j].id, t) for j, t in out.visits)))
             for j, t in out.visits:
@@ -324,10 +324,10 @@ def solve_astar(
             total_cost += out.cost
         else:
             flown.append(FlownVehicle())
-            if failure is None or out.status is not AStarStatus.NO_SOLUTION:
+            if failure is None or out.status is not BaselineStatus.NO_SOLUTION:
                 failure = out
     if remaining:
-        status = failure.status if failure is not None else AStarStatus.NO_SOLUTION
+        status = failure.status if failure is not None else BaselineStatus.NO_SOLUTION
     best_total = max(best_total, len(fixed_times))
 
     seconds = time.perf_counter() - t0
@@ -365,7 +365,7 @@ def solve_astar(
         generated=generated,
         seconds=seconds,
         message=message,
-        cost=total_cost if status is AStarStatus.SOLVED else math.inf,
+        cost=total_cost if status is BaselineStatus.SOLVED else math.inf,
         h_start=h_start,
         best_achieved=best_total,
     )
@@ -375,18 +375,18 @@ def _explain(instance, status, failure, expanded, node_limit, memory_limit_mb, b
              time_limit=None, setup=0.0):  # fmt: skip
     n_w = len(instance.waypoints)
     tail = f"{best} of {n_w} waypoints achieved at best"
-    if status is AStarStatus.SOLVED:
+    if status is BaselineStatus.SOLVED:
         msg = f"solved after {expanded} expansions; all {n_w} waypoints achieved"
-    elif status is AStarStatus.NODE_LIMIT:
+    elif status is BaselineStatus.NODE_LIMIT:
         msg = f"gave up after {expanded} expansions (node limit {node_limit}); {tail}"
-    elif status is AStarStatus.MEMORY_LIMIT:
+    elif status is BaselineStatus.MEMORY_LIMIT:
         mem = failure.mem_mb if failure is not None else 0.0
         msg = (f"gave up after {expanded} expansions: the search's memory reached an estimated "
                f"{mem:.1f} MB (memory limit {memory_limit_mb:g} MB); {tail}")  # fmt: skip
-    elif status is AStarStatus.TIME_LIMIT and expanded == 0:
+    elif status is BaselineStatus.TIME_LIMIT and expanded == 0:
         msg = (f"the time limit ({time_limit:.3g} s) ran out before the search began: the heuristic's "
                f"pre-computation took {setup:.3g} s")  # fmt: skip
-    elif status is AStarStatus.TIME_LIMIT:
+    elif status is BaselineStatus.TIME_LIMIT:
         msg = f"gave up after {expanded} expansions: the time limit ran out ({time_limit:.3g} s for the search); {tail}"
     elif failure is None:
         msg = f"no solution: {len(remaining)} waypoint(s) cannot be achieved by any vehicle; {tail}"
@@ -626,12 +626,12 @@ def _search(
             return _finish(prims, theta0, x0, y0, npar, nprim, nk, nx_, ny_, ncut, nvis, ng, idx,
                            expanded, generated, n_t, h0)  # fmt: skip
         if expanded >= budget:
-            return _Search(AStarStatus.NODE_LIMIT, expanded, generated, best_count, h_start=h0)
+            return _Search(BaselineStatus.NODE_LIMIT, expanded, generated, best_count, h_start=h0)
         if deadline is not None and expanded % 1024 == 0 and time.perf_counter() > deadline:
-            return _Search(AStarStatus.TIME_LIMIT, expanded, generated, best_count, h_start=h0)
+            return _Search(BaselineStatus.TIME_LIMIT, expanded, generated, best_count, h_start=h0)
         if state_limit is not None and generated > state_limit:
             mem_mb = generated * STATE_BYTES / 2**20
-            return _Search(AStarStatus.MEMORY_LIMIT, expanded, generated, best_count, h_start=h0, mem_mb=mem_mb)
+            return _Search(BaselineStatus.MEMORY_LIMIT, expanded, generated, best_count, h_start=h0, mem_mb=mem_mb)
         expanded += 1
         x, y, k, s0, g0, times = nx_[idx], ny_[idx], nk[idx], ns[idx], ng[idx], ntimes[idx]
         theta = theta0 + k * QUARTER
@@ -711,7 +711,7 @@ def _search(
                 if vis:
                     best_count = max(best_count, bin(vmask).count("1"))
                 heapq.heappush(heap, (g + hh, hh, child))
-    return _Search(AStarStatus.NO_SOLUTION, expanded, generated, best_count, h_start=h0)
+    return _Search(BaselineStatus.NO_SOLUTION, expanded, generated, best_count, h_start=h0)
 
 
 def _finish(prims, theta0, x0, y0, npar, nprim, nk, nx_, ny_, ncut, nvis, ng, idx, expanded, generated, n_t, h0):
@@ -733,6 +733,6 @@ def _finish(prims, theta0, x0, y0, npar, nprim, nk, nx_, ny_, ncut, nvis, ng, id
             visits.extend(nvis[i])
     visits.sort(key=lambda v: v[1])
     return _Search(
-        AStarStatus.SOLVED, expanded, generated, n_t, segs=tuple(segs), visits=tuple(visits),
+        BaselineStatus.SOLVED, expanded, generated, n_t, segs=tuple(segs), visits=tuple(visits),
         cost=ng[idx], h_start=h0,
     )  # fmt: skip

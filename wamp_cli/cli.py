@@ -13,7 +13,8 @@ from pathlib import Path
 import typer
 
 from . import __version__
-from .errors import UsageError, WampError
+from .errors import ParamError, UsageError, WampError
+from .options import PlannerMethod, SequencerMethod, Surrogate, TimetableMethod
 
 app = typer.Typer(
     name="wamp",
@@ -34,27 +35,6 @@ class SchemaKind(StrEnum):
     plan = "plan"
 
 
-class Surrogate(StrEnum):
-    min = "min"
-    greedy = "greedy"
-    lp = "lp"
-
-
-class SequencerKind(StrEnum):
-    tabu = "tabu"
-    nn = "nn"
-
-
-class Method(StrEnum):
-    wamp = "wamp"
-    astar = "astar"
-
-
-class TimetableKind(StrEnum):
-    lp = "lp"
-    greedy = "greedy"
-
-
 @app.command()
 def solve(
     instance: str = typer.Argument(..., help="Instance file (YAML or JSON), or - for standard input."),
@@ -63,17 +43,17 @@ def solve(
     max_iterations: int | None = typer.Option(
         None, "--max-iterations", help="Sequencer iteration budget; replaces every clock-based stop (deterministic)."
     ),
-    surrogate: Surrogate = typer.Option(Surrogate.greedy, "--surrogate", help="Sequencer's estimate of a schedule's cost."),
+    surrogate: Surrogate = typer.Option(Surrogate.GREEDY, "--surrogate", help="Sequencer's estimate of a schedule's cost."),
     seed: int = typer.Option(0, "--seed", help="Random seed."),
     makespan_weight: float | None = typer.Option(
         None, "--makespan-weight", help="Override the instance's objective.makespan_weight (the plan embeds it)."
     ),
     report: str | None = typer.Option(None, "--report", help="Also write the timing report (JSON) here."),
-    sequencer: SequencerKind = typer.Option(SequencerKind.tabu, "--sequencer", help="tabu search, or the nearest-neighbour baseline."),
-    timetable: TimetableKind = typer.Option(TimetableKind.lp, "--timetable", help="Final timetable: HiGHS LP or greedy."),
+    sequencer: SequencerMethod = typer.Option(SequencerMethod.TABU, "--sequencer", help="tabu search, or the nearest-neighbour baseline."),
+    timetable: TimetableMethod = typer.Option(TimetableMethod.LP, "--timetable", help="Final timetable: HiGHS LP or greedy."),
     cell_size: float | None = typer.Option(None, "--cell-size", help="Grid cell size (default: the smallest turn radius)."),
-    method: Method = typer.Option(
-        Method.wamp, "--method", help="wamp: the staged planner; astar: the paper's unified A* baseline."
+    method: PlannerMethod = typer.Option(
+        PlannerMethod.WAMP, "--method", help="wamp: the staged planner; astar: the paper's unified A* baseline."
     ),
     node_limit: int = typer.Option(200_000, "--node-limit", help="Expansion limit of --method astar."),
 ) -> None:
@@ -92,21 +72,21 @@ def solve(
     started = STARTED  # --time-limit counts from the first import: start-up and loading are part of the run
     try:
         params = SolveParams(
-            surrogate=surrogate.value,
-            sequencer=sequencer.value,
-            timetable=timetable.value,
+            surrogate=surrogate,
+            sequencer=sequencer,
+            timetable=timetable,
             seed=seed,
             time_limit=time_limit,
             max_iterations=max_iterations,
             makespan_weight=makespan_weight,
             cell_size=cell_size,
         )
-    except ValueError as exc:
-        raise _option_error(exc) from None
+    except ParamError as exc:
+        raise exc.as_option() from None
     check_output_path(out)  # before the solve, not after it
     if report:
         check_output_path(report)
-    if method is Method.astar:
+    if method is PlannerMethod.ASTAR:
         from .astar_baseline import solve_astar
 
         if node_limit < 1:
@@ -123,8 +103,8 @@ def solve(
                 inst = load_instance(instance)
                 try:
                     check_cell_size(inst, cell_size)
-                except ValueError as exc:
-                    raise _option_error(exc) from None
+                except ParamError as exc:
+                    raise exc.as_option() from None
                 if interrupt.requested() is not None:
                     raise interrupt.Interrupted(interrupt.requested(), "loading")
                 loaded = compiled.load()
@@ -149,7 +129,7 @@ def solve(
     )
     for u in plan.unassigned:
         typer.echo(_unassigned_line(u), err=True)
-    if method is not Method.astar:
+    if method is not PlannerMethod.ASTAR:
         sig = interrupt.requested()
         if sig is not None:
             typer.echo(f"interrupted by {signal.Signals(sig).name}: wrote the best plan found so far", err=True)
@@ -206,7 +186,7 @@ def bench(
     jobs: int = typer.Option(1, "--jobs", help="Worker processes."),
     time_limit: float = typer.Option(10.0, "--time-limit", help="Seconds per solve."),
     surrogate: list[Surrogate] = typer.Option(
-        [Surrogate.greedy], "--surrogate", help="Surrogate(s) to run; repeat the option for several."
+        [Surrogate.GREEDY], "--surrogate", help="Surrogate(s) to run; repeat the option for several."
     ),
     seed: int = typer.Option(0, "--seed", help="Random seed for every solve."),
     max_iterations: int | None = typer.Option(None, "--max-iterations", help="Deterministic iteration budget."),
@@ -228,13 +208,11 @@ def bench(
         write_results,
     )
 
-    params = BenchParams(
-        jobs=jobs,
-        time_limit=time_limit,
-        surrogates=tuple(s.value for s in surrogate),
-        seed=seed,
-        max_iterations=max_iterations,
-    )
+    try:
+        params = BenchParams(jobs=jobs, time_limit=time_limit, surrogates=tuple(surrogate), seed=seed,
+                             max_iterations=max_iterations)  # fmt: skip
+    except ParamError as exc:
+        raise exc.as_option() from None
     check_outputs(out, plot)  # before any solve, not after minutes of them
     rows = run_bench(folder, params)
     summaries = summarize(rows)
@@ -246,12 +224,6 @@ def bench(
         plot_results(summaries, plot)
         typer.echo(f"wrote {plot}", err=True)
     raise typer.Exit(bench_exit_code(rows))
-
-
-def _option_error(exc: ValueError) -> UsageError:
-    """A "field: value rule" ValueError (SolveParams, check_cell_size) as "--field: value rule"."""
-    field, _, rest = str(exc).partition(": ")
-    return UsageError(f"--{field.replace('_', '-')}: {rest}" if rest else str(exc))
 
 
 def _unassigned_line(u) -> str:

@@ -18,29 +18,17 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 
-import numpy as np
-
-from .geometry.keepout import point_in_triangle
+from .geometry.keepout import point_in_triangle, starts_in_keepouts
 from .model import Instance
-from .precompute import Estimates
+from .numeric import InstanceArrays
+from .stages import Estimates
+from .timetable.stn import STN
 
 _MAX_IDS = 5  # waypoint ids named in one relative-constraint reason
 
 
 def _fmt_time(t: float, unit: str | None) -> str:
     return f"{t:.3g} {unit}" if unit else f"{t:.3g}"
-
-
-def starts_in_keepouts(instance: Instance) -> dict[int, int]:
-    """Vehicles (by index) whose start lies strictly inside a keep-out, with that keep-out."""
-    tol = instance.pos_tol
-    out: dict[int, int] = {}
-    for v, veh in enumerate(instance.vehicles):
-        for t, tri in enumerate(instance.keepouts):
-            if point_in_triangle(veh.start[0], veh.start[1], tri, tol):
-                out[v] = t
-                break
-    return out
 
 
 def _straight_line_time(instance: Instance, v: int, j: int) -> float:
@@ -82,7 +70,7 @@ def explain_unassigned(
     if not unassigned:
         return {}
     unit = instance.units.time if instance.units else None
-    trapped = starts_in_keepouts(instance)
+    trapped = starts_in_keepouts([v.start for v in instance.vehicles], instance.keepouts, instance.pos_tol)
     alone = {j: _alone(instance, est, j, trapped, unit) for j in range(len(instance.waypoints))}
     conflicts = relative_conflicts(instance, {j for j, why in alone.items() if why is None})
     out: dict[int, str] = {}
@@ -108,54 +96,33 @@ def relative_conflicts(instance: Instance, possible: set[int]) -> dict[int, str]
     max; t(from) - t(to) <= -min). A node on a negative closed walk cannot be achieved together
     with the other waypoints of that walk; the reason names them, this waypoint first.
     """
-    idx = instance.waypoint_index()
-    rels = [
-        (idx[r.from_], idx[r.to], r)
-        for r in instance.relative
-        if idx[r.from_] in possible and idx[r.to] in possible
-    ]
+    rels = [(a, b, lo, hi) for a, b, lo, hi in InstanceArrays.of(instance).relative() if a in possible and b in possible]
     if not rels:
         return {}
-    nodes = sorted({a for a, _, _ in rels} | {b for _, b, _ in rels})
+    nodes = sorted({a for a, _, _, _ in rels} | {b for _, b, _, _ in rels})
     pos = {j: i + 1 for i, j in enumerate(nodes)}  # node 0 is time zero
     n = len(nodes) + 1
     tol = instance.time_tol
-    dist = np.full((n, n), np.inf)
-    np.fill_diagonal(dist, 0.0)
+    stn = STN(n, hops=True)
 
     def edge(a: int, b: int, w: float) -> None:
         if w < math.inf:
-            dist[a, b] = min(dist[a, b], w + tol)
+            stn.add(a, b, w + tol)
 
     for j in nodes:
         wp = instance.waypoints[j]
         edge(0, pos[j], wp.t_end)
         edge(pos[j], 0, -max(wp.t_start, 0.0))
-    for a, b, r in rels:
-        edge(pos[a], pos[b], r.hi)
-        edge(pos[b], pos[a], -r.lo)
-    # Floyd-Warshall with next hops; values are floored so a negative cycle cannot reach -inf.
-    hop = np.where(np.isfinite(dist), np.arange(n)[None, :], -1)
-    for k in range(n):
-        via = dist[:, k : k + 1] + dist[k : k + 1, :]
-        better = via < dist
-        if better.any():
-            dist = np.maximum(np.where(better, via, dist), -1e300)
-            hop = np.where(better, hop[:, k : k + 1], hop)
+    for a, b, lo, hi in rels:
+        edge(pos[a], pos[b], hi)
+        edge(pos[b], pos[a], -lo)
+    stn.close()
     out: dict[int, str] = {}
     order = {p: j for j, p in pos.items()}
     for p in range(1, n):
-        if not dist[p, p] < 0.0:
+        if not stn.on_negative_cycle(p):
             continue
-        walk, seen, cur = [], set(), p
-        for _ in range(2 * n):  # follow next hops from p back to p (or until they repeat)
-            cur = int(hop[cur, p])
-            if cur < 0 or cur in seen:
-                break
-            seen.add(cur)
-            walk.append(cur)
-            if cur == p:
-                break
+        walk, seen = stn.cycle_through(p)
         others = [order[q] for q in walk if q not in (0, p)]
         ids = [instance.waypoints[order[p]].id] + list(dict.fromkeys(instance.waypoints[q].id for q in others))
         windows = 0 in seen

@@ -32,3 +32,20 @@ class PlanError(WampError):
 
 class UsageError(WampError):
     """A command-line option has a bad value."""
+
+
+class ParamError(UsageError, ValueError):
+    """A parameter with a bad value: names the parameter, the value and the rule it breaks.
+
+    Raised by the parameter classes (`SolveParams`, `SequencerParams`, `BenchParams`, ...),
+    which name their fields; the command line names the option instead (`as_option`). Also a
+    `ValueError`, as a bad argument is in Python.
+    """
+
+    def __init__(self, field: str, value: object, rule: str):
+        self.field, self.value, self.rule = field, value, rule
+        super().__init__(f"{field}: {value!r} {rule}")
+
+    def as_option(self) -> UsageError:
+        """The same error as the command line tells it: `--time-limit: -1.0 must be ...`."""
+        return UsageError(f"--{self.field.replace('_', '-')}: {self.value!r} {self.rule}")

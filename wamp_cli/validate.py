@@ -9,7 +9,7 @@ times, and every constraint is checked against the embedded instance. Each broke
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -36,12 +36,13 @@ class Violation:
     rule: str  # a short stable name, e.g. "window", "keepout"
     where: str  # a path into the plan, e.g. "vehicles[0].visits[2]"
     message: str
+    vehicle: int | None = field(default=None, compare=False)  # the vehicle (index) it is about, if one
 
     def __str__(self) -> str:
         return f"{self.where}: {self.message} [{self.rule}]"
 
     def to_dict(self) -> dict[str, str]:
-        return asdict(self)
+        return {"rule": self.rule, "where": self.where, "message": self.message}
 
 
 def _angle_diff_deg(a: float, b: float) -> float:
@@ -93,10 +94,10 @@ def _validate(plan: Plan) -> list[Violation]:
         for k, visit in enumerate(vp.visits):
             where = f"vehicles[{vi}].visits[{k}]"
             if visit.waypoint not in wp_index:
-                out.append(Violation("unknown-waypoint", where, f"{visit.waypoint!r} is not a waypoint of the instance"))
+                out.append(Violation("unknown-waypoint", where, f"{visit.waypoint!r} is not a waypoint of the instance", vi))
                 continue
             if visit.waypoint in seen:
-                out.append(Violation("duplicate", where, f"{visit.waypoint!r} is already listed at {seen[visit.waypoint]}"))
+                out.append(Violation("duplicate", where, f"{visit.waypoint!r} is already listed at {seen[visit.waypoint]}", vi))
             else:
                 seen[visit.waypoint] = where
     for k, un in enumerate(plan.unassigned):
@@ -127,7 +128,9 @@ def _validate(plan: Plan) -> list[Violation]:
         vehicle = by_id.get(vp.id)
         if vehicle is None:
             continue
+        first = len(out)
         results.append(_check_vehicle(inst, field, vi, vp, vehicle, out))
+        out[first:] = [replace(v, vehicle=vi) for v in out[first:]]
 
     # Relative constraints between achieved waypoints (any vehicles).
     times: dict[str, float] = {}

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import pytest
-from _generate_checks import assert_valid_plan
+
+from ._generate_checks import assert_valid_plan
 
 
 @pytest.fixture

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from _generate_checks import roundtrip
-
 from wamp_cli.files import instance_to_data
 from wamp_cli.generate import application, application_with_plan
 from wamp_cli.geometry.keepout import point_in_triangle
+
+from ._generate_checks import roundtrip
 
 
 def test_shape_and_feasibility(check_plan):

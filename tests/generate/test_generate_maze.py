@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from _generate_checks import roundtrip
 
 from wamp_cli.errors import UsageError
 from wamp_cli.files import instance_to_data
 from wamp_cli.generate import maze
 from wamp_cli.geometry.costfield import Field
+
+from ._generate_checks import roundtrip
 
 
 @pytest.mark.parametrize("seed,walls", [(0, 4), (1, 3), (2, 6)])

@@ -6,13 +6,14 @@ import math
 
 import numpy as np
 import pytest
-from _generate_checks import plan_roundtrip, roundtrip
 
 from wamp_cli.errors import UsageError
 from wamp_cli.files import instance_to_data
 from wamp_cli.generate import planted
 from wamp_cli.geometry.angles import range_width_deg
 from wamp_cli.geometry.keepout import point_in_triangle
+
+from ._generate_checks import plan_roundtrip, roundtrip
 
 
 def test_same_seed_same_data_different_seed_differs():

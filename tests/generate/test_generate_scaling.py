@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import re
 
-from _generate_checks import roundtrip
-
 from wamp_cli.files import instance_to_data
 from wamp_cli.generate import scaling
+
+from ._generate_checks import roundtrip
 
 
 def test_default_set(check_plan):

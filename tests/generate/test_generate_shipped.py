@@ -5,11 +5,12 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from _generate_checks import assert_valid_plan
 from typer.testing import CliRunner
 
 from wamp_cli.files import load_instance, load_plan
 from wamp_cli.generate.commands import app
+
+from ._generate_checks import assert_valid_plan
 
 ROOT = Path(__file__).resolve().parents[2] / "instances"
 

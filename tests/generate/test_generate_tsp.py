@@ -6,11 +6,12 @@ import math
 from pathlib import Path
 
 import pytest
-from _generate_checks import roundtrip
 
 from wamp_cli.errors import InputError
 from wamp_cli.files import instance_to_data
 from wamp_cli.generate import read_optima, read_tour, read_tsplib, tour_length, tsp
+
+from ._generate_checks import roundtrip
 
 DATA = Path(__file__).resolve().parents[2] / "instances" / "tsplib"
 

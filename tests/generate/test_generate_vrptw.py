@@ -5,10 +5,11 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from _generate_checks import roundtrip
 
 from wamp_cli.errors import InputError, UsageError
 from wamp_cli.generate import read_best_known, read_solomon, vrptw
+
+from ._generate_checks import roundtrip
 
 DATA = Path(__file__).resolve().parents[2] / "instances" / "solomon"
 

@@ -13,6 +13,7 @@ from wamp_cli import precompute as pre
 from wamp_cli.assemble import FlownVehicle, assemble_plan
 from wamp_cli.geometry.costfield import Field
 from wamp_cli.model import Instance
+from wamp_cli.stages import Estimates, Grid
 from wamp_cli.validate import validate_plan
 
 SQRT2 = math.sqrt(2.0)
@@ -65,7 +66,7 @@ def grid_edges(nx: int, ny: int, blocked: np.ndarray, rate: np.ndarray, cell: fl
     return np.concatenate(rows)
 
 
-def mini_grid(inst: Instance, cell: float | None = None, samples: int = 4) -> pre.Grid:
+def mini_grid(inst: Instance, cell: float | None = None, samples: int = 4) -> Grid:
     cell = cell or min(v.turn_radius for v in inst.vehicles)
     nx = max(1, math.ceil(inst.size[0] / cell))
     ny = max(1, math.ceil(inst.size[1] / cell))
@@ -84,10 +85,10 @@ def mini_grid(inst: Instance, cell: float | None = None, samples: int = 4) -> pr
             for ix in range(max(ix0, 0), min(ix1, nx - 1) + 1):
                 if _tri_box_overlap(tri, ix * cell, iy * cell, (ix + 1) * cell, (iy + 1) * cell):
                     blocked[iy, ix] = True
-    return pre.Grid(cell=cell, nx=nx, ny=ny, cost=rate, blocked=blocked)
+    return Grid(cell=cell, nx=nx, ny=ny, cost=rate, blocked=blocked)
 
 
-def mini_estimates(inst: Instance, cell: float | None = None) -> pre.Estimates:
+def mini_estimates(inst: Instance, cell: float | None = None) -> Estimates:
     """Estimates with the documented fields: Dijkstra from each waypoint's goal cells."""
     grid = mini_grid(inst, cell)
     nx, ny, n = grid.nx, grid.ny, grid.nx * grid.ny
@@ -111,14 +112,14 @@ def mini_estimates(inst: Instance, cell: float | None = None) -> pre.Estimates:
     ]
     fast = np.array([[dist_to[j][c] for j in range(W)] for c in nodes]).reshape(V + W, W)
     cheap = np.array([[cost_to[j][c] for j in range(W)] for c in nodes]).reshape(V + W, W)
-    return pre.Estimates(
+    return Estimates(
         grid=grid, speeds=np.array([v.speed for v in inst.vehicles], dtype=float),
         n_vehicles=V, n_waypoints=W, fast_len=fast, fast_int=fast, cheap_len=fast,
         cheap_int=cheap, dist_to=dist_to, cost_to=cost_to, goal_cells=tuple(goals),
     )
 
 
-def estimates_for(inst: Instance) -> pre.Estimates:
+def estimates_for(inst: Instance) -> Estimates:
     """The real pre-computation when it exists, else the stand-in."""
     real = getattr(pre, "precompute", None)
     if real is not None:

@@ -8,12 +8,13 @@ import math
 import networkx as nx
 import numpy as np
 import pytest
-from _router_support import grid_edges
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from wamp_cli.precompute import Grid
 from wamp_cli.router.grid_astar import AStarStatus, GridSearch
+from wamp_cli.stages import Grid
+
+from ._router_support import grid_edges
 
 SQRT2 = math.sqrt(2.0)
 

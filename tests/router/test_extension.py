@@ -11,8 +11,8 @@ from wamp_cli.geometry.costfield import Field
 from wamp_cli.geometry.keepout import segment_hits_triangle
 from wamp_cli.geometry.segments import Pose
 from wamp_cli.model import CostField, Gaussian, Instance, Vehicle
-from wamp_cli.router._geom import Clearance, end_pose, rechain
 from wamp_cli.router.extension import bump_alpha, bump_extra, extend
+from wamp_cli.router.pieces import Clearance, end_pose, rechain
 
 R = 1.2
 TWO_PI_R = 2.0 * math.pi * R

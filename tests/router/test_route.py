@@ -6,12 +6,13 @@ import itertools
 import math
 
 import pytest
-from _router_support import estimates_for, plan_for, planted_schedule, violations
 
 from wamp_cli.generate.planted import planted
 from wamp_cli.model import CostField, Gaussian, Instance, Relative, Vehicle, Waypoint
 from wamp_cli.router import LegCache, RouterParams, VehicleRoute, route_vehicle
 from wamp_cli.stages import RouteFailure
+
+from ._router_support import estimates_for, plan_for, planted_schedule, violations
 
 
 def hand_instance() -> Instance:
@@ -289,7 +290,7 @@ def test_solves_do_not_keep_each_others_grids_alive():
     import gc
 
     from wamp_cli.planner import SolveParams, solve
-    from wamp_cli.precompute import Estimates
+    from wamp_cli.stages import Estimates
 
     def alive() -> int:
         gc.collect()

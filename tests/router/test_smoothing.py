@@ -5,15 +5,16 @@ from __future__ import annotations
 import math
 
 import pytest
-from _router_support import estimates_for, planted_schedule
 
 from wamp_cli.generate.planted import planted
 from wamp_cli.geometry.keepout import segment_hits_triangle, segment_in_map
 from wamp_cli.geometry.segments import Pose
-from wamp_cli.router._geom import end_pose, rechain
 from wamp_cli.router.params import RouterParams
+from wamp_cli.router.pieces import end_pose, rechain
 from wamp_cli.router.route import _LegOk, _VehicleRouter
 from wamp_cli.router.smoothing import SmoothContext, smooth
+
+from ._router_support import estimates_for, planted_schedule
 
 
 def assert_flyable(segs, start: Pose, radius: float, inst, tol_keepout: float = 0.0):
@@ -47,7 +48,7 @@ def test_smoothed_grid_paths_are_flyable(world):
     for j in range(len(inst.waypoints)):
         start = router.start
         cell = est.grid.cell_of(start.x, start.y)
-        gp = router.search.astar(cell, router.rows.g(j), router.rows.c(j), router.rows.d(j))
+        gp = router.search.astar(cell, router.rows.goals_of(j), router.rows.cost_to(j), router.rows.dist_to(j))
         if not gp.found or len(gp.cells) < 3:
             continue
         s = smooth(ctx, (start.x, start.y), gp.cells)

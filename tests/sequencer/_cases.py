@@ -7,7 +7,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from wamp_cli.model import Instance
-from wamp_cli.precompute import Estimates, Grid
+from wamp_cli.stages import Estimates, Grid
 
 
 def make_estimates(

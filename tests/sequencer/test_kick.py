@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import numpy as np
-from _cases import euclid
 
 from wamp_cli.sequencer import stn
 from wamp_cli.sequencer.kick import kick
 from wamp_cli.sequencer.problem import build_problem
 from wamp_cli.sequencer.state import State
+
+from ._cases import euclid
 
 
 def test_kicks_are_consistent_permutations_of_the_same_waypoints() -> None:

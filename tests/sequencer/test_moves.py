@@ -6,7 +6,6 @@ import math
 
 import numpy as np
 import pytest
-from _cases import euclid
 
 from wamp_cli.sequencer import stn
 from wamp_cli.sequencer.moves import (
@@ -23,7 +22,9 @@ from wamp_cli.sequencer.moves import (
 from wamp_cli.sequencer.problem import build_problem
 from wamp_cli.sequencer.segments import Flags, RouteTable
 from wamp_cli.sequencer.state import State
-from wamp_cli.sequencer.surrogates import Surrogate
+from wamp_cli.sequencer.surrogates import SurrogateObjective
+
+from ._cases import euclid
 
 S = State(((0, 1, 2, 3, 4), (5, 6)), (7, 8))
 
@@ -145,7 +146,7 @@ def test_vectorised_scores_match_direct_evaluation(seed: int) -> None:
     pinned = seed % 5 == 4
     _, _, problem = random_problem(rng, windows=windows, mw=mw, free_rate=fr, pinned=pinned)
     flags = Flags.of(problem)
-    sur = Surrogate("min", problem)
+    sur = SurrogateObjective("min", problem)
     for _ in range(4):
         state = random_state(rng, problem)
         nb = Neighbourhood(problem, flags, state, lambda v, r: RouteTable(problem, flags, v, r))

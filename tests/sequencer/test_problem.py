@@ -5,21 +5,22 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from _cases import euclid
 
 from wamp_cli.sequencer.problem import build_problem
 from wamp_cli.stages import Bounds
+
+from ._cases import euclid
 
 
 def test_leg_tables_follow_the_node_convention_and_speeds() -> None:
     inst, est = euclid([(0.0, 0.0), (0.0, 10.0)], [(30.0, 0.0), (30.0, 40.0)], speeds=[1.0, 2.0])
     p = build_problem(inst, est, Bounds().with_bound(1, 0 + 2, 1, 99.0))
     V = 2
-    assert p.tmin[0, 0, V + 0] == 30.0  # vehicle 0 from its start to w0
-    assert p.tmin[1, V + 0, V + 1] == 99.0  # the bound raised w0 -> w1 for vehicle 1 (40 / 2 = 20)
-    assert p.tmin_est[1, V + 0, V + 1] == 20.0
-    assert p.tcheap[1, V + 0, V + 1] == 99.0  # never below the minimum
-    assert p.tmin[0, V + 1, p.end_node] == 0.0 and math.isinf(p.tmin[0, p.end_node, V])
+    assert p.t_min[0, 0, V + 0] == 30.0  # vehicle 0 from its start to w0
+    assert p.t_min[1, V + 0, V + 1] == 99.0  # the bound raised w0 -> w1 for vehicle 1 (40 / 2 = 20)
+    assert p.t_min_est[1, V + 0, V + 1] == 20.0
+    assert p.t_cheap[1, V + 0, V + 1] == 99.0  # never below the minimum
+    assert p.t_min[0, V + 1, p.end_node] == 0.0 and math.isinf(p.t_min[0, p.end_node, V])
 
 
 def test_forbidden_and_unreachable_waypoints_are_not_allowed() -> None:

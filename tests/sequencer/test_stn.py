@@ -6,12 +6,13 @@ import math
 
 import numpy as np
 import pytest
-from _cases import euclid
 
 from wamp_cli.sequencer import stn
 from wamp_cli.sequencer.problem import Problem, build_problem
 from wamp_cli.sequencer.state import State
 from wamp_cli.stages import Bounds
+
+from ._cases import euclid
 
 
 def oracle_consistent(problem: Problem, state: State, tol: float = 1e-7) -> bool:
@@ -33,15 +34,15 @@ def oracle_consistent(problem: Problem, state: State, tol: float = 1e-7) -> bool
         prev = 0
         prev_node = v
         for j in r:
-            lo = problem.tmin[v, prev_node, V + j]
+            lo = problem.t_min[v, prev_node, V + j]
             if not math.isfinite(lo):
                 return False
             edge(idx[j], prev, -lo)  # t(j) - t(prev) >= lo
             prev, prev_node = idx[j], V + j
     for j in pts:
-        edge(idx[j], 0, -problem.s[V + j])
-        if math.isfinite(problem.e[V + j]):
-            edge(0, idx[j], problem.e[V + j])
+        edge(idx[j], 0, -problem.window_start[V + j])
+        if math.isfinite(problem.window_end[V + j]):
+            edge(0, idx[j], problem.window_end[V + j])
     for r in problem.relative:
         if r.a in idx and r.b in idx:
             if math.isfinite(r.hi):
@@ -109,8 +110,8 @@ def assert_times_satisfy(problem: Problem, state: State, times, tol: float = 1e-
     for v, (r, ts) in enumerate(zip(state.routes, times, strict=True)):
         prev_t, prev_node = 0.0, v
         for j, t in zip(r, ts, strict=True):
-            assert t >= prev_t + problem.tmin[v, prev_node, V + j] - tol
-            assert problem.s[V + j] - tol <= t <= problem.e[V + j] + tol
+            assert t >= prev_t + problem.t_min[v, prev_node, V + j] - tol
+            assert problem.window_start[V + j] - tol <= t <= problem.window_end[V + j] + tol
             at[j] = t
             prev_t, prev_node = t, V + j
     for rel in problem.relative:

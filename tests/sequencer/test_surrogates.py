@@ -6,14 +6,15 @@ import math
 
 import numpy as np
 import pytest
-from _cases import euclid, make_estimates
 from scipy.optimize import linprog
 
 from wamp_cli.model import Instance
 from wamp_cli.sequencer.problem import build_problem
 from wamp_cli.sequencer.state import State
-from wamp_cli.sequencer.surrogates import Surrogate, evaluate, greedy_route, min_route
+from wamp_cli.sequencer.surrogates import SurrogateObjective, evaluate, greedy_route, min_route
 from wamp_cli.stages import Assignment
+
+from ._cases import euclid, make_estimates
 
 
 def two_leg_case(*, windows=None, makespan_weight: float = 0.0, speed: float = 1.0):
@@ -54,7 +55,7 @@ def test_min_waits_for_windows_and_charges_makespan() -> None:
     p = build_problem(inst, est, free_rate=0.5)
     cost, end = min_route(p, 0, (0, 1))
     assert end == 70.0 and cost == 30.0 + 0.5 * 20.0
-    assert Surrogate("min", p)(State(((0, 1),), ())) == cost + 2.0 * 70.0
+    assert SurrogateObjective("min", p)(State(((0, 1),), ())) == cost + 2.0 * 70.0
 
 
 def test_greedy_gives_slack_to_the_best_slope_first() -> None:
@@ -74,14 +75,14 @@ def test_greedy_weighs_makespan_against_slopes() -> None:
     p = build_problem(inst, est)
     cost, end = greedy_route(p, 0, (0, 1))
     assert (cost, end) == (pytest.approx(50.0), pytest.approx(30.0))
-    assert Surrogate("greedy", p)(State(((0, 1),), ())) == pytest.approx(50.0 + 2.0 * 30.0)
+    assert SurrogateObjective("greedy", p)(State(((0, 1),), ())) == pytest.approx(50.0 + 2.0 * 30.0)
 
 
 def test_every_surrogate_is_inf_when_infeasible() -> None:
     inst, est = two_leg_case(windows={1: (0, 15)})  # w1 cannot be reached by 15
     p = build_problem(inst, est)
     for kind in ("min", "greedy"):
-        assert Surrogate(kind, p)(State(((0, 1),), ())) == math.inf
+        assert SurrogateObjective(kind, p)(State(((0, 1),), ())) == math.inf
     assert greedy_route(p, 0, (0, 1))[0] == math.inf
     assert min_route(p, 0, (0, 1))[0] == math.inf
 
@@ -94,22 +95,22 @@ def lp_oracle(p, v: int, route: tuple[int, ...]) -> float:
     c, bounds, const = [], [], 0.0
     for k in range(1, m + 1):
         a, b = nodes[k - 1], nodes[k]
-        t0, tc = p.tmin[v, a, b], p.tcheap_est[v, a, b]
+        t0, tc = p.t_min[v, a, b], p.t_cheap_est[v, a, b]
         c += [-p.slope[v, a, b], p.free_rate]
         bounds += [(0.0, max(0.0, tc - t0)), (max(0.0, t0 - tc), None)]
-        const += p.cfast[v, a, b]
+        const += p.c_fast[v, a, b]
     # t_k = sum_{i<=k} (tmin_i + red_i + free_i)
     A, ub = [], []
-    base = np.cumsum([p.tmin[v, nodes[k - 1], nodes[k]] for k in range(1, m + 1)])
+    base = np.cumsum([p.t_min[v, nodes[k - 1], nodes[k]] for k in range(1, m + 1)])
     for k in range(m):
         row = np.zeros(2 * m)
         row[: 2 * (k + 1)] = 1.0
         n = nodes[k + 1]
-        if math.isfinite(p.e[n]):
+        if math.isfinite(p.window_end[n]):
             A.append(row.copy())
-            ub.append(p.e[n] - base[k])
+            ub.append(p.window_end[n] - base[k])
         A.append(-row)
-        ub.append(base[k] - p.s[n])
+        ub.append(base[k] - p.window_start[n])
     cost_vec = np.array(c) + p.makespan_weight  # the end time is the sum of all durations
     res = linprog(cost_vec, A_ub=np.array(A), b_ub=np.array(ub), bounds=bounds, method="highs")
     assert res.status in (0, 2)
@@ -176,8 +177,8 @@ def test_lp_equals_greedy_without_relative_constraints(seed: int) -> None:
     asg = Assignment(tuple(tuple(r) for r in routes))
     p = build_problem(inst, est, free_rate=0.2)
     state = State.from_assignment(asg, W)
-    greedy = Surrogate("greedy", p)(state)
-    lp = Surrogate("lp", p, instance=inst, estimates=est)(state)
+    greedy = SurrogateObjective("greedy", p)(state)
+    lp = SurrogateObjective("lp", p, instance=inst, estimates=est)(state)
     tt = solve_timetable(inst, est, asg, method="lp", free_rate=0.2)
     assert lp == pytest.approx(tt.objective)
     if math.isinf(greedy):

@@ -4,15 +4,18 @@ from __future__ import annotations
 
 import itertools
 import math
+import re
 
 import numpy as np
 import pytest
-from _cases import euclid
 
+from wamp_cli.errors import ParamError
 from wamp_cli.sequencer import SequencerParams, sequence, stn
 from wamp_cli.sequencer.problem import build_problem
 from wamp_cli.sequencer.state import State
 from wamp_cli.stages import Assignment, Bounds
+
+from ._cases import euclid
 
 FAST = dict(max_iterations=300, stall_iterations=60)
 
@@ -157,19 +160,21 @@ def test_time_limit_and_deadline_are_respected() -> None:
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        ({"tabu_tenure": 0}, "tabu_tenure must be positive"),
-        ({"surrogate": "max"}, "surrogate must be one of"),
-        ({"method": "ga"}, "method must be one of"),
-        ({"time_limit": 0.0}, "time_limit must be a positive"),
-        ({"max_iterations": -1}, "max_iterations"),
-        ({"stall_seconds": 0.0}, "stall_seconds must be positive"),
-        ({"stall_iterations": 0}, "stall_iterations must be positive"),
-        ({"free_rate": math.inf}, "free_rate"),
+        ({"tabu_tenure": 0}, "tabu_tenure: 0 must be at least 1"),
+        ({"surrogate": "max"}, "surrogate: 'max' is not one of min, greedy, lp"),
+        ({"method": "ga"}, "method: 'ga' is not one of tabu, nn"),
+        ({"time_limit": 0.0}, "time_limit: 0.0 must be a positive number of seconds"),
+        ({"max_iterations": -1}, "max_iterations: -1 must be a whole number >= 0"),
+        ({"stall_seconds": 0.0}, "stall_seconds: 0.0 must be positive"),
+        ({"stall_iterations": 0}, "stall_iterations: 0 must be at least 1"),
+        ({"free_rate": math.inf}, "free_rate: inf must be a finite number >= 0"),
     ],
 )
 def test_params_check_themselves(kwargs, message) -> None:
-    with pytest.raises(ValueError, match=message):
+    field = next(iter(kwargs))
+    with pytest.raises(ParamError, match=re.escape(message)) as info:
         SequencerParams(**kwargs)
+    assert info.value.field == field and info.value.value == kwargs[field]
 
 
 def test_lp_surrogate_runs_when_the_timetable_exists() -> None:

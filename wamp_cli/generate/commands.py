@@ -15,8 +15,8 @@ import typer
 from ..errors import UsageError
 from ..files import plan_to_json, write_text_atomic
 from ..model import Instance, Plan
-from ._common import check, instance_yaml
 from .application import application_with_plan
+from .common import check, instance_yaml
 from .maze import maze as make_maze
 from .planted import planted as make_planted
 from .scaling import VEHICLE_COUNTS, WAYPOINT_COUNTS

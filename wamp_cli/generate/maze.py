@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..model import CostField, Gaussian, Instance, Vehicle, Waypoint
-from ._common import check, check_size, round_to
+from .common import check, check_size, round_to
 
 WALL_HEIGHT = 50.0  # x base rate
 

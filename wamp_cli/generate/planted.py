@@ -44,7 +44,7 @@ from ..model import (
     Waypoint,
     triangle_signed_area,
 )
-from ._common import (
+from .common import (
     ceil_to,
     check,
     check_fraction,

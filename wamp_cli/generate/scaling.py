@@ -13,7 +13,7 @@ from collections.abc import Iterator, Sequence
 import numpy as np
 
 from ..model import Instance, Plan
-from ._common import check
+from .common import check
 from .planted import planted
 
 WAYPOINT_COUNTS = (10, 20, 30, 40)

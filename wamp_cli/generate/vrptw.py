@@ -19,7 +19,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..model import CostField, Instance, Vehicle, Waypoint
-from ._common import check
+from .common import check
 
 
 def read_solomon(path: str | Path) -> tuple[str, int, float, list[tuple[int, float, float, float, float, float, float]]]:

@@ -70,3 +70,16 @@ def range_samples_deg(lo: float, hi: float, n: int) -> list[float]:
     if width == 0.0 or n == 1:
         return [norm_deg(lo + width / 2.0)] if n == 1 else [norm_deg(lo)]
     return [norm_deg(lo + width * k / (n - 1)) for k in range(n)]
+
+
+def clip_heading_rad(h: float, lo_deg: float, hi_deg: float) -> float:
+    """The heading (radians) inside the range [lo, hi] (degrees, CCW) nearest to h."""
+    width = range_width_deg(lo_deg, hi_deg)
+    if width >= 360.0:
+        return h
+    off = math.degrees(h) - lo_deg
+    off = off % 360.0
+    if off <= width:
+        return h
+    to_hi, to_lo = off - width, 360.0 - off
+    return math.radians(hi_deg if to_hi <= to_lo else lo_deg)

@@ -248,3 +248,11 @@ def dubins_path(start: Pose, end: Pose, radius: float) -> list[Seg]:
     """Segments of the shortest Dubins path, zero pieces dropped (empty when start == end)."""
     b = dubins_shortest(start.x, start.y, start.theta, end.x, end.y, end.theta, radius)
     return _to_segs(start, float(radius), int(b.word), b.seg_lengths)
+
+
+KERNELS = (_words, _turn)
+
+
+def warm() -> None:
+    """Compile (or load) the Dubins words on one pose pair."""
+    dubins_all_segments(0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0)

@@ -158,3 +158,16 @@ def point_in_triangle(x: float, y: float, tri: Tri, tol: float = 0.0) -> bool:
     """Strictly inside, deeper than `tol`."""
     hps = _halfplanes(tri, tol)
     return hps is not None and _inside(hps, x, y)
+
+
+def starts_in_keepouts(starts: Sequence[Sequence[float]], keepouts: Sequence[Tri], tol: float) -> dict[int, int]:
+    """Starts (by index) that lie strictly inside a keep-out, deeper than `tol`, with the
+    first such keep-out: a vehicle starting there cannot fly at all (no point of a path may
+    lie inside a keep-out, its first included)."""
+    out: dict[int, int] = {}
+    for v, (x, y) in enumerate(starts):
+        for t, tri in enumerate(keepouts):
+            if point_in_triangle(x, y, tri, tol):
+                out[v] = t
+                break
+    return out

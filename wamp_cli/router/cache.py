@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..geometry.segments import Pose
-from ._geom import Piece
+from .pieces import Piece
 
 LegKey = tuple[int, float, float, float, int, float]
 

@@ -33,7 +33,7 @@ import numpy as np
 from ..geometry.angles import heading_in_range_deg, range_width_deg
 from ..geometry.dubins import WORD_TURNS, dubins_all_segments
 from ..geometry.segments import Pose, Seg
-from ._geom import Clearance, Piece, RateField, fractions, pieces_of, rechain
+from .pieces import Clearance, Piece, RateField, fractions, pieces_of, rechain
 from .smoothing import Smoothed
 
 LEN_RTOL = 1e-9  # a leg this much (relative) too long still lands within the position tolerance

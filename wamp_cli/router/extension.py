@@ -41,7 +41,7 @@ import numpy as np
 
 from ..geometry.dubins import WORD_TURNS, dubins_all_segments
 from ..geometry.segments import Pose, Seg
-from ._geom import ChainGeom, Clearance, Piece, RateField, pieces_of, rechain
+from .pieces import ChainGeom, Clearance, Piece, RateField, pieces_of, rechain
 
 TWO_PI = 2.0 * math.pi
 EXACT_RTOL = 1e-12  # a leg within this (relative) of its required length needs nothing

@@ -28,7 +28,7 @@ from itertools import count
 
 import numpy as np
 
-from ..precompute import Grid
+from ..stages import Grid
 
 SQRT2 = math.sqrt(2.0)
 

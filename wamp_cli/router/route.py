@@ -16,14 +16,13 @@ import numpy as np
 
 from ..geometry.segments import Pose, Seg
 from ..model import Instance
-from ..precompute import Estimates
-from ..stages import RouteFailure
-from ._geom import Clearance, GridRate, Piece, end_pose, rechain
+from ..stages import Estimates, RouteFailure
 from .cache import CachedLeg, LegCache
 from .connect import LEN_RTOL, CandidateSet, Egress, LegGoal
 from .extension import TWO_PI, extend, run_on
 from .grid_astar import AStarStatus, GridSearch
 from .params import RouterParams
+from .pieces import Clearance, GridRate, Piece, end_pose, rechain
 from .smoothing import SmoothContext, Smoothed, smooth
 
 BOUND_PAD = 1e-4  # relative slack added to a reported minimum when it still verifies
@@ -66,7 +65,7 @@ def _memo(kind: str, obj: object, make, extra: object = None):
 
 
 class _Rows:
-    """dist_to / cost_to rows and goal sets of one Estimates."""
+    """What the router reads of one Estimates, per waypoint, and paths it found on its grid."""
 
     def __init__(self, est: Estimates):
         self.est = est
@@ -75,13 +74,13 @@ class _Rows:
         self.fastest: dict[tuple[int, int], object] = {}  # (start cell, j) -> GridPath
         self.cheapest: dict[tuple[int, int], object] = {}  # (start cell, j) -> GridPath
 
-    def d(self, j: int) -> np.ndarray:
+    def dist_to(self, j: int) -> np.ndarray:
         return self.est.dist_to[j]
 
-    def c(self, j: int) -> np.ndarray:
+    def cost_to(self, j: int) -> np.ndarray:
         return self.est.cost_to[j]
 
-    def g(self, j: int) -> frozenset[int]:
+    def goals_of(self, j: int) -> frozenset[int]:
         if j not in self.goals:
             self.goals[j] = frozenset(int(c) for c in np.asarray(self.est.goal_cells[j]).ravel())
         return self.goals[j]
@@ -144,9 +143,9 @@ class _VehicleRouter:
     def _egress(self, j: int, nxt: int) -> Egress | None:
         g = self.est.grid
         w, wn = self.inst.waypoints[j], self.inst.waypoints[nxt]
-        cost_n, dist_n = self.rows.c(nxt), self.rows.d(nxt)
+        cost_n, dist_n = self.rows.cost_to(nxt), self.rows.dist_to(nxt)
         c0 = g.cell_of(float(w.center[0]), float(w.center[1]))
-        path = self.search.descend(c0, self.rows.g(nxt), cost_n, by_cost=True)
+        path = self.search.descend(c0, self.rows.goals_of(nxt), cost_n, by_cost=True)
         if not path.found or len(path.cells) < 2:
             th = math.atan2(wn.center[1] - w.center[1], wn.center[0] - w.center[0])
             one = np.array
@@ -228,8 +227,8 @@ class _VehicleRouter:
         egress = self.egress(j, nxt, next_need)
         grid = self.est.grid
         start_cell = grid.cell_of(start.x, start.y)
-        goals = self.rows.g(j)
-        dist_j, cost_j = self.rows.d(j), self.rows.c(j)
+        goals = self.rows.goals_of(j)
+        dist_j, cost_j = self.rows.dist_to(j), self.rows.cost_to(j)
         pools: list[CandidateSet] = []
         seen: set[tuple[int, ...]] = set()
 

@@ -25,8 +25,8 @@ import numpy as np
 
 from ..geometry.dubins import dubins_path
 from ..geometry.segments import Pose, Seg
-from ..precompute import Grid
-from ._geom import ChainGeom, Clearance, RateField, fractions, pieces_of, rechain, wrap_pi
+from ..stages import Grid
+from .pieces import ChainGeom, Clearance, RateField, fractions, pieces_of, rechain, wrap_pi
 
 
 @dataclass

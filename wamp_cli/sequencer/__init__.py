@@ -15,20 +15,19 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from ..errors import ParamError
 from ..model import Instance
-from ..precompute import Estimates
-from ..stages import Assignment, Bounds
+from ..options import SequencerMethod, Surrogate, one_of
+from ..stages import Assignment, Bounds, Estimates
 from .moves import default_moves
 from .nn import nearest_neighbour
 from .problem import build_problem
 from .state import State
-from .surrogates import SURROGATES, Surrogate
-from .tabu import Stopping, TabuSearch, repair
+from .stop import Deadline, FirstOf, Interrupted, MaxIterations, NoImprovement, StallTime
+from .surrogates import SurrogateObjective
+from .tabu import TabuSearch, repair
 
 __all__ = ["SequencerParams", "SequencerResult", "sequence"]
-
-METHODS = ("tabu", "nn")
-
 
 WARM_START_WAYPOINTS = 100
 # Iterations an incumbent must stand before `on_steady` hears of it (about 20 ms here: the
@@ -40,8 +39,8 @@ STEADY_ITERATIONS = 10
 class SequencerParams:
     """Tunables of the sequencer; each value is checked on construction."""
 
-    surrogate: str = "greedy"  # "min" | "greedy" | "lp"
-    method: str = "tabu"  # "tabu" | "nn"
+    surrogate: Surrogate | str = Surrogate.GREEDY
+    method: SequencerMethod | str = SequencerMethod.TABU
     seed: int = 0
     time_limit: float = 5.0  # seconds for this stage
     max_iterations: int | None = None  # when set: deterministic, no clock-based stop
@@ -56,24 +55,27 @@ class SequencerParams:
     warm_start: bool | None = None
 
     def __post_init__(self) -> None:
-        if self.surrogate not in SURROGATES:
-            raise ValueError(f"surrogate must be one of {', '.join(SURROGATES)}.")
-        if self.method not in METHODS:
-            raise ValueError(f"method must be one of {', '.join(METHODS)}.")
+        def bad(name: str, rule: str) -> ParamError:
+            return ParamError(name, getattr(self, name), rule)
+
+        for name, kind in (("surrogate", Surrogate), ("method", SequencerMethod)):
+            if getattr(self, name) not in tuple(kind):
+                raise bad(name, f"is not one of {one_of(kind)}")
+            object.__setattr__(self, name, kind(getattr(self, name)))
         if isinstance(self.seed, bool) or not isinstance(self.seed, int):
-            raise ValueError("seed must be an integer.")
+            raise bad("seed", "must be a whole number")
         if not (self.time_limit > 0):
-            raise ValueError("time_limit must be a positive number of seconds.")
+            raise bad("time_limit", "must be a positive number of seconds")
         if self.max_iterations is not None and (isinstance(self.max_iterations, bool) or self.max_iterations < 0):
-            raise ValueError("max_iterations must be a non-negative integer.")
+            raise bad("max_iterations", "must be a whole number >= 0")
         if not (self.stall_seconds > 0):
-            raise ValueError("stall_seconds must be positive.")
+            raise bad("stall_seconds", "must be positive")
         if self.stall_iterations < 1:
-            raise ValueError("stall_iterations must be positive.")
+            raise bad("stall_iterations", "must be at least 1")
         if self.tabu_tenure < 1:
-            raise ValueError("tabu_tenure must be positive.")
+            raise bad("tabu_tenure", "must be at least 1")
         if not (self.free_rate >= 0 and math.isfinite(self.free_rate)):
-            raise ValueError("free_rate must be a finite number >= 0.")
+            raise bad("free_rate", "must be a finite number >= 0")
 
 
 @dataclass(frozen=True)
@@ -108,10 +110,10 @@ def sequence(
     """
     t0 = time.perf_counter()
     problem = build_problem(instance, estimates, bounds, free_rate=params.free_rate)
-    surrogate = Surrogate(params.surrogate, problem, instance=instance, estimates=estimates, bounds=bounds)
+    surrogate = SurrogateObjective(params.surrogate, problem, instance=instance, estimates=estimates, bounds=bounds)
     V, W = problem.n_vehicles, problem.n_waypoints
     start = State.empty(V, W) if initial is None else repair(problem, State.from_assignment(initial, W))
-    if params.method == "nn":
+    if params.method is SequencerMethod.NN:
         state, steps, evals = nearest_neighbour(problem, start if initial is not None else None)
         return SequencerResult(state.to_assignment(), surrogate.value(state), steps, evals, time.perf_counter() - t0)
     warm = params.warm_start if params.warm_start is not None else W >= WARM_START_WAYPOINTS
@@ -120,8 +122,11 @@ def sequence(
     end_time = t0 + params.time_limit
     if deadline is not None:
         end_time = min(end_time, deadline)
-    stopping = Stopping(end_time, params.stall_seconds, params.max_iterations, params.stall_iterations)
+    if params.max_iterations is not None:  # work done: the same run on any machine
+        stop = FirstOf(Interrupted(), MaxIterations(params.max_iterations), NoImprovement(params.stall_iterations))
+    else:
+        stop = FirstOf(Interrupted(), Deadline(end_time), StallTime(params.stall_seconds))
     search = TabuSearch(problem, surrogate, default_moves(params.strong_moves), tenure=params.tabu_tenure, seed=params.seed)
     steady = None if on_steady is None else (lambda st: on_steady(st.to_assignment()))
-    out = search.run(start, stopping, steady, STEADY_ITERATIONS)
+    out = search.run(start, stop, steady, STEADY_ITERATIONS)
     return SequencerResult(out.state.to_assignment(), out.value, out.iterations, out.evaluations, time.perf_counter() - t0)

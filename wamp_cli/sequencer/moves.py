@@ -31,10 +31,10 @@ from typing import Any
 import numpy as np
 
 from .problem import Problem
-from .segments import Flags, Legs, RouteTable, Seg, cat, chain, finish, single
+from .segments import Flags, Legs, RouteTable, Summary, cat, chain, finish, single
 from .state import State
 
-Grid = tuple[np.ndarray, np.ndarray, np.ndarray]  # (cost, end, ok) of one route, same shape
+RouteGrid = tuple[np.ndarray, np.ndarray, np.ndarray]  # (cost, end, ok) of one route, same shape
 
 
 @dataclass
@@ -102,7 +102,7 @@ class Neighbourhood:
             val = val + self.mw * np.maximum(np.maximum(ev, eu), self.others2[v, u])
         return val
 
-    def batch(self, move: Move, v: int, grid: Grid, decode: Callable[[int, int], tuple[int, ...]], rows: np.ndarray, cols: np.ndarray | None = None) -> Batch:
+    def batch(self, move: Move, v: int, grid: RouteGrid, decode: Callable[[int, int], tuple[int, ...]], rows: np.ndarray, cols: np.ndarray | None = None) -> Batch:
         cost, end, ok = grid
         return Batch(move, self.value_one(v, cost, end), ok, decode, rows, cols)
 
@@ -127,7 +127,7 @@ def _cached(name: str) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     return wrap
 
 
-def _grid(t: RouteTable, whole: Seg, shape: tuple[int, ...], valid: np.ndarray | None = None) -> Grid:
+def _grid(t: RouteTable, whole: Summary, shape: tuple[int, ...], valid: np.ndarray | None = None) -> RouteGrid:
     cost, end = finish(t.problem, t.flags, whole)
     cost = np.broadcast_to(cost, shape)
     end = np.broadcast_to(end, shape)
@@ -143,13 +143,13 @@ def outside_legs(t: RouteTable, xs: np.ndarray) -> tuple[Legs, Legs]:
     X = p.n_vehicles + xs
     into, back = np.ix_(t.nodes, X), np.ix_(X, t.nodes)
     return (
-        Legs(p.tmin[u][into], p.tcheap[u][into], p.ccheap[u][into]),
-        Legs(p.tmin[u][back], p.tcheap[u][back], p.ccheap[u][back]),
+        Legs(p.t_min[u][into], p.t_cheap[u][into], p.c_cheap[u][into]),
+        Legs(p.t_min[u][back], p.t_cheap[u][back], p.c_cheap[u][back]),
     )
 
 
 @_cached("insertion")
-def insertion(t: RouteTable) -> tuple[np.ndarray, Grid]:
+def insertion(t: RouteTable) -> tuple[np.ndarray, RouteGrid]:
     """Each allowed waypoint not on the route, inserted at each route index 0..m.
 
     Returns `xs` and the route's (cost, end, ok), shape (len(xs), m + 1).
@@ -165,7 +165,7 @@ def insertion(t: RouteTable) -> tuple[np.ndarray, Grid]:
         f,
         t.fwd(np.zeros_like(q), q - 1).row(),
         into.map(lambda a: a[: m + 1].T),
-        single(f, p.s[X], p.e[X]).col(),
+        single(f, p.window_start[X], p.window_end[X]).col(),
         back.map(lambda a: a[:, 1 : m + 2]),
         t.fwd(q, np.full_like(q, m + 1)).row(),
     )
@@ -177,7 +177,7 @@ def insertion(t: RouteTable) -> tuple[np.ndarray, Grid]:
 
 
 @_cached("removal")
-def removal(t: RouteTable) -> Grid:
+def removal(t: RouteTable) -> RouteGrid:
     """Remove the waypoint at each route index 0..m-1: (cost, end, ok), shape (m,)."""
     k = np.arange(1, t.m + 1)
     skip = t.legs.map(lambda a: np.diagonal(a, 2))
@@ -193,7 +193,7 @@ def _upper(n: int, k: int) -> np.ndarray:
 
 
 @_cached("exchange")
-def exchange_grids(t: RouteTable) -> tuple[Grid | None, Grid | None]:
+def exchange_grids(t: RouteTable) -> tuple[RouteGrid | None, RouteGrid | None]:
     """Adjacent pairs (a, a+1) as a column; pairs a < b - 1 on the grid a, b = 1..mov."""
     f, mov, end, L = t.flags, t.mov, t.m + 1, t.legs
     adj = grid = None
@@ -226,7 +226,7 @@ def exchange_grids(t: RouteTable) -> tuple[Grid | None, Grid | None]:
 
 
 @_cached("2-opt")
-def two_opt_grid(t: RouteTable) -> Grid | None:
+def two_opt_grid(t: RouteTable) -> RouteGrid | None:
     """Reverse positions a..b, b >= a + 2, on the grid a, b = 1..mov."""
     f, mov, L = t.flags, t.mov, t.legs
     if mov < 3:
@@ -258,7 +258,7 @@ def _or_masks(mov: int, n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 @_cached("or-opt")
-def or_opt_grids(t: RouteTable, n: int, flips: tuple[bool, ...]) -> list[Grid]:
+def or_opt_grids(t: RouteTable, n: int, flips: tuple[bool, ...]) -> list[RouteGrid]:
     """Move the piece at positions a..a+n-1 (reversed if flipped) to after gap position c.
 
     One grid per entry of `flips`, over piece starts a = 1..mov-n+1 and gaps c = 0..mov.
@@ -454,7 +454,7 @@ class SwapHolding(Move):
                 f,
                 t.fwd(np.zeros_like(k), k - 1).row(),
                 into.map(lambda a, m=m: a[0:m].T),
-                single(f, p.s[X], p.e[X]).col(),
+                single(f, p.window_start[X], p.window_end[X]).col(),
                 back.map(lambda a, m=m: a[:, 2 : m + 2]),
                 t.fwd(k + 1, np.full_like(k, m + 1)).row(),
             )

@@ -39,12 +39,12 @@ def nearest_neighbour(problem: Problem, start: State | None = None) -> tuple[Sta
         if held.size == 0:
             return state, steps, evaluations
         keys_p, keys_t, keys_j, keys_v = [], [], [], []
-        s_h, e_h = problem.s[V + held], problem.e[V + held]
+        s_h, e_h = problem.window_start[V + held], problem.window_end[V + held]
         for v, r in enumerate(state.routes):
             if r and pinned[r[-1]]:
                 continue
             here = v if not r else V + r[-1]
-            d = problem.tmin[v, here, V + held]
+            d = problem.t_min[v, here, V + held]
             with np.errstate(invalid="ignore"):
                 arrive = np.maximum(times[v] + d, s_h)
                 ok = problem.allowed[v, held] & np.isfinite(d) & (arrive <= e_h + TIME_TOL)

@@ -17,10 +17,11 @@ from functools import cached_property
 
 import numpy as np
 
-from ..diagnose import starts_in_keepouts
+from ..errors import ParamError
+from ..geometry.keepout import starts_in_keepouts
 from ..model import Instance
-from ..precompute import Estimates
-from ..stages import Bounds
+from ..numeric import InstanceArrays
+from ..stages import Bounds, Estimates
 
 # Absolute slack on time comparisons, so that sums computed in different orders agree.
 TIME_TOL = 1e-9
@@ -42,15 +43,15 @@ class Problem:
 
     n_vehicles: int
     n_waypoints: int
-    tmin: np.ndarray  # (V, N, N) minimum leg duration, router bounds applied; inf: unreachable
-    tcheap: np.ndarray  # (V, N, N) duration of the cheapest path (>= tmin)
-    ccheap: np.ndarray  # (V, N, N) cost of the cheapest path
-    cfast: np.ndarray  # (V, N, N) cost of the fastest path
-    tmin_est: np.ndarray  # (V, N, N) estimated fastest duration, without router bounds
-    tcheap_est: np.ndarray  # (V, N, N) estimated cheapest duration, without router bounds
+    t_min: np.ndarray  # (V, N, N) minimum leg duration, router bounds applied; inf: unreachable
+    t_cheap: np.ndarray  # (V, N, N) duration of the cheapest path (>= t_min)
+    c_cheap: np.ndarray  # (V, N, N) cost of the cheapest path
+    c_fast: np.ndarray  # (V, N, N) cost of the fastest path
+    t_min_est: np.ndarray  # (V, N, N) estimated fastest duration, without router bounds
+    t_cheap_est: np.ndarray  # (V, N, N) estimated cheapest duration, without router bounds
     slope: np.ndarray  # (V, N, N) improvement slope (cost saved per unit of extra time)
-    s: np.ndarray  # (N,) window start per node; 0 at vehicle starts, -inf at END
-    e: np.ndarray  # (N,) window end per node; 0 at vehicle starts, +inf at END
+    window_start: np.ndarray  # (N,) per node; 0 at vehicle starts, -inf at END
+    window_end: np.ndarray  # (N,) per node; 0 at vehicle starts, +inf at END
     allowed: np.ndarray  # (V, W) vehicle may take the waypoint and can reach it within its window
     possible: np.ndarray  # (W,) some vehicle is allowed
     pinned: np.ndarray  # (W,) every other waypoint must come before it in time (a final "return")
@@ -82,14 +83,14 @@ class Problem:
     def has_windows(self) -> bool:
         """Some waypoint has a window that can bind (a start after 0 or a finite end)."""
         V = self.n_vehicles
-        w_s, w_e = self.s[V : V + self.n_waypoints], self.e[V : V + self.n_waypoints]
+        w_s, w_e = self.window_start[V : V + self.n_waypoints], self.window_end[V : V + self.n_waypoints]
         return bool(np.any(w_s > 0.0) or np.any(np.isfinite(w_e)))
 
     @property
     def needs_end_time(self) -> bool:
         """Route end times matter to the `min` surrogate: a makespan weight, or paid waiting."""
         V = self.n_vehicles
-        waits = self.free_rate > 0.0 and bool(np.any(self.s[V : V + self.n_waypoints] > 0.0))
+        waits = self.free_rate > 0.0 and bool(np.any(self.window_start[V : V + self.n_waypoints] > 0.0))
         return self.makespan_weight > 0.0 or waits
 
 
@@ -103,11 +104,8 @@ def build_problem(
 ) -> Problem:
     """Gather the sequencer's arrays from an instance, its estimates and the router's bounds."""
     V, W = len(instance.vehicles), len(instance.waypoints)
-    if estimates.n_vehicles != V or estimates.n_waypoints != W:
-        raise ValueError(
-            f"estimates are for {estimates.n_vehicles} vehicles and {estimates.n_waypoints} "
-            f"waypoints, the instance has {V} and {W}"
-        )
+    estimates.check_sizes(V, W)
+    arrays = InstanceArrays.of(instance)
     N = V + W + 1
     end = V + W
     speeds = np.asarray(estimates.speeds, dtype=float)
@@ -120,47 +118,38 @@ def build_problem(
         out[:, end, :] = np.inf
         return out
 
-    tmin_est = table(estimates.fast_len, 0.0)
-    tcheap_est = np.maximum(table(estimates.cheap_len, 0.0), tmin_est)
-    cfast = table(estimates.fast_int, 0.0)
-    ccheap = table(estimates.cheap_int, 0.0)
-    tmin = tmin_est.copy()
+    t_min_est = table(estimates.fast_len, 0.0)
+    t_cheap_est = np.maximum(table(estimates.cheap_len, 0.0), t_min_est)
+    c_fast = table(estimates.fast_int, 0.0)
+    c_cheap = table(estimates.cheap_int, 0.0)
+    t_min = t_min_est.copy()
     for (v, n, j), d in bounds.min_duration.items():
         if 0 <= v < V and 0 <= n < V + W and 0 <= j < W:
-            tmin[v, n, V + j] = max(tmin[v, n, V + j], float(d))
-    tcheap = np.maximum(tcheap_est, tmin)
+            t_min[v, n, V + j] = max(t_min[v, n, V + j], float(d))
+    t_cheap = np.maximum(t_cheap_est, t_min)
     with np.errstate(invalid="ignore", divide="ignore"):
-        span = tcheap_est - tmin_est
+        span = t_cheap_est - t_min_est
         slope = np.where(
-            (span > 0.0) & np.isfinite(span), np.maximum(0.0, (cfast - ccheap) / span), 0.0
+            (span > 0.0) & np.isfinite(span), np.maximum(0.0, (c_fast - c_cheap) / span), 0.0
         )
     slope = np.where(np.isfinite(slope), slope, 0.0)
 
-    s = np.zeros(N)
-    e = np.zeros(N)
-    for j, w in enumerate(instance.waypoints):
-        s[V + j], e[V + j] = w.t_start, w.t_end
-    s[end], e[end] = -np.inf, np.inf
+    window_start = np.zeros(N)
+    window_end = np.zeros(N)
+    window_start[V:end], window_end[V:end] = arrays.window_start, arrays.window_end
+    window_start[end], window_end[end] = -np.inf, np.inf
 
-    vindex = instance.vehicle_index()
-    allowed = np.ones((V, W), dtype=bool)
-    for j, w in enumerate(instance.waypoints):
-        for vid in w.forbidden_vehicles:
-            allowed[vindex[vid], j] = False
+    allowed = arrays.allowed.copy()
     for v in range(V):
-        earliest = _earliest_from(tmin[v, : V + W, : V + W], v)
-        allowed[v] &= earliest[V:] <= e[V : V + W] + TIME_TOL
+        earliest = _earliest_from(t_min[v, : V + W, : V + W], v)
+        allowed[v] &= earliest[V:] <= window_end[V : V + W] + TIME_TOL
     # A vehicle that starts strictly inside a keep-out cannot fly at all (no point of a path may
     # lie inside one, its first included); diagnose says so for the waypoints this leaves out.
-    for v in starts_in_keepouts(instance):
+    for v in starts_in_keepouts([veh.start for veh in instance.vehicles], instance.keepouts, instance.pos_tol):
         allowed[v] = False
     possible = allowed.any(axis=0)
 
-    windex = instance.waypoint_index()
-    rels = tuple(
-        Rel(windex[r.from_], windex[r.to], r.lo, r.hi)
-        for r in instance.relative
-    )
+    rels = tuple(Rel(a, b, lo, hi) for a, b, lo, hi in arrays.relative())
     rel_of: list[list[int]] = [[] for _ in range(W)]
     for i, r in enumerate(rels):
         rel_of[r.a].append(i)
@@ -168,19 +157,19 @@ def build_problem(
     pinned = _pinned(W, rels, possible)
     mw = instance.objective.makespan_weight if makespan_weight is None else makespan_weight
     if not (free_rate >= 0.0 and math.isfinite(free_rate)):
-        raise ValueError("free_rate must be a finite number >= 0.")
+        raise ParamError("free_rate", free_rate, "must be a finite number >= 0")
     return Problem(
         n_vehicles=V,
         n_waypoints=W,
-        tmin=tmin,
-        tcheap=tcheap,
-        ccheap=ccheap,
-        cfast=cfast,
-        tmin_est=tmin_est,
-        tcheap_est=tcheap_est,
+        t_min=t_min,
+        t_cheap=t_cheap,
+        c_cheap=c_cheap,
+        c_fast=c_fast,
+        t_min_est=t_min_est,
+        t_cheap_est=t_cheap_est,
         slope=slope,
-        s=s,
-        e=e,
+        window_start=window_start,
+        window_end=window_end,
         allowed=allowed,
         possible=possible,
         pinned=pinned,

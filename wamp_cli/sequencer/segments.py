@@ -37,7 +37,7 @@ class Flags:
     @classmethod
     def of(cls, problem: Problem) -> Flags:
         V, W = problem.n_vehicles, problem.n_waypoints
-        finite = bool(np.isfinite(problem.tmin[:, : V + W, V : V + W]).all())
+        finite = bool(np.isfinite(problem.t_min[:, : V + W, V : V + W]).all())
         return cls(time=problem.has_windows, end=problem.needs_end_time, finite=finite)
 
 
@@ -45,7 +45,7 @@ _FIELDS = ("C", "ok", "D", "A", "L", "Dc", "Ac")
 Arr = Any  # an array, or a scalar that broadcasts like one
 
 
-class Seg:
+class Summary:
     """Summaries of route pieces, arrays of any broadcastable shape; untracked fields are None."""
 
     __slots__ = _FIELDS
@@ -53,18 +53,18 @@ class Seg:
     def __init__(self, C: Arr, ok: Arr, D: Arr = None, A: Arr = None, L: Arr = None, Dc: Arr = None, Ac: Arr = None):
         self.C, self.ok, self.D, self.A, self.L, self.Dc, self.Ac = C, ok, D, A, L, Dc, Ac
 
-    def map(self, f: Callable[[np.ndarray], np.ndarray]) -> Seg:
-        return Seg(*(None if (x := getattr(self, k)) is None else f(np.asarray(x)) for k in _FIELDS))
+    def map(self, f: Callable[[np.ndarray], np.ndarray]) -> Summary:
+        return Summary(*(None if (x := getattr(self, k)) is None else f(np.asarray(x)) for k in _FIELDS))
 
     @property
-    def T(self) -> Seg:
+    def T(self) -> Summary:
         return self.map(lambda x: x.T)
 
-    def col(self) -> Seg:
+    def col(self) -> Summary:
         """Vector pieces as a column (for grids whose rows index them)."""
         return self.map(lambda x: x[:, None] if x.ndim == 1 else x)
 
-    def row(self) -> Seg:
+    def row(self) -> Summary:
         return self.map(lambda x: x[None, :] if x.ndim == 1 else x)
 
 
@@ -111,7 +111,7 @@ class RouteTable:
         self.pin = m > 0 and bool(problem.pinned[route[-1]])
         self.mov = m - 1 if self.pin else m  # waypoints at positions 1..mov may move freely
         ix = np.ix_(nodes, nodes)
-        self.legs = Legs(problem.tmin[v][ix], problem.tcheap[v][ix], problem.ccheap[v][ix])
+        self.legs = Legs(problem.t_min[v][ix], problem.t_cheap[v][ix], problem.c_cheap[v][ix])
         Tm, Tc, Cc = self.legs.t, self.legs.tc, self.legs.c
         zero = np.zeros(1)
         fwd_t, fwd_c = np.diagonal(Tm, 1), np.diagonal(Cc, 1)
@@ -122,7 +122,7 @@ class RouteTable:
         self.rinf = np.concatenate([[0], np.cumsum(~rfin)])
         self.Q = np.concatenate([zero, np.cumsum(np.where(rfin, rev_t, 0.0))])
         self.Cq = np.concatenate([zero, np.cumsum(np.where(rfin, rev_c, 0.0))])
-        s, e = problem.s[nodes], problem.e[nodes]
+        s, e = problem.window_start[nodes], problem.window_end[nodes]
         self.s_pos, self.e_pos = s, e
         lower = np.arange(M)[None, :] < np.arange(M)[:, None]
         if flags.time:
@@ -143,14 +143,14 @@ class RouteTable:
         cost, end = finish(problem, flags, whole)
         self.cost, self.end = float(cost[0]), float(end[0])
 
-    def fwd(self, i: Arr, j: Arr) -> Seg:
+    def fwd(self, i: Arr, j: Arr) -> Summary:
         """Pieces i..j (positions, i <= j) flown forward; i, j index arrays or slices.
 
         With two slices the result is the block of rows i, columns j.
         """
         f = self.flags
         ii, jj = _orient(i, j)
-        seg = Seg(self.Cp[jj] - self.Cp[ii], True)
+        seg = Summary(self.Cp[jj] - self.Cp[ii], True)
         if f.time:
             seg.ok = self.ok[i, j]
             seg.D, seg.A, seg.L = self.P[jj] - self.P[ii], self.A[i, j], self.L[i, j]
@@ -158,12 +158,12 @@ class RouteTable:
             seg.Dc, seg.Ac = self.Pc[jj] - self.Pc[ii], self.Ac[i, j]
         return seg
 
-    def rev(self, i: Arr, j: Arr) -> Seg:
+    def rev(self, i: Arr, j: Arr) -> Summary:
         """Pieces i..j flown backwards (j first, i last)."""
         f = self.flags
         ii, jj = _orient(i, j)
         ok = (self.rinf[jj] - self.rinf[ii]) == 0
-        seg = Seg(self.Cq[jj] - self.Cq[ii], ok)
+        seg = Summary(self.Cq[jj] - self.Cq[ii], ok)
         if f.time:
             seg.ok = ok & self.okr[i, j]
             seg.D, seg.A, seg.L = self.Q[jj] - self.Q[ii], self.Ar[i, j], self.Lr[i, j]
@@ -171,7 +171,7 @@ class RouteTable:
             seg.Dc, seg.Ac = self.Qc[jj] - self.Qc[ii], self.Acr[i, j]
         return seg
 
-    def node(self, k: Arr) -> Seg:
+    def node(self, k: Arr) -> Summary:
         """The single waypoints at positions k."""
         return single(self.flags, self.s_pos[k], self.e_pos[k])
 
@@ -187,9 +187,9 @@ def _orient(i: Arr, j: Arr) -> tuple[Arr, Arr]:
     return i, j
 
 
-def single(flags: Flags, s: np.ndarray, e: np.ndarray) -> Seg:
+def single(flags: Flags, s: np.ndarray, e: np.ndarray) -> Summary:
     """Single waypoints with windows [s, e] as pieces."""
-    seg = Seg(0.0, True)
+    seg = Summary(0.0, True)
     if flags.time:
         seg.D, seg.A, seg.L = 0.0, s, e
     if flags.end:
@@ -197,14 +197,14 @@ def single(flags: Flags, s: np.ndarray, e: np.ndarray) -> Seg:
     return seg
 
 
-def cat(flags: Flags, a: Seg, leg: Legs, b: Seg) -> Seg:
+def cat(flags: Flags, a: Summary, leg: Legs, b: Summary) -> Summary:
     """Fly piece a, then the leg, then piece b (all broadcast together)."""
     if flags.finite:
         fin = True
-        out = Seg(a.C + leg.c + b.C, a.ok & b.ok if (a.ok is not True or b.ok is not True) else True)
+        out = Summary(a.C + leg.c + b.C, a.ok & b.ok if (a.ok is not True or b.ok is not True) else True)
     else:
         fin = np.isfinite(leg.t)
-        out = Seg(a.C + np.where(fin, leg.c, 0.0) + b.C, fin & a.ok & b.ok)
+        out = Summary(a.C + np.where(fin, leg.c, 0.0) + b.C, fin & a.ok & b.ok)
     if flags.time:
         l0 = leg.t if flags.finite else np.where(fin, leg.t, 0.0)
         out.ok = out.ok & (a.A + l0 <= b.L + TIME_TOL)
@@ -218,7 +218,7 @@ def cat(flags: Flags, a: Seg, leg: Legs, b: Seg) -> Seg:
     return out
 
 
-def chain(flags: Flags, first: Seg, *rest: Legs | Seg) -> Seg:
+def chain(flags: Flags, first: Summary, *rest: Legs | Summary) -> Summary:
     """first, leg, piece, leg, piece, ..."""
     out = first
     for k in range(0, len(rest), 2):
@@ -226,7 +226,7 @@ def chain(flags: Flags, first: Seg, *rest: Legs | Seg) -> Seg:
     return out
 
 
-def finish(problem: Problem, flags: Flags, whole: Seg) -> tuple[np.ndarray, np.ndarray]:
+def finish(problem: Problem, flags: Flags, whole: Summary) -> tuple[np.ndarray, np.ndarray]:
     """`min` surrogate (cost, end time) of whole routes (start ... END); cost inf if infeasible.
 
     Paper, "Sequencer": the min estimate flies every leg on its cheapest path; a vehicle that

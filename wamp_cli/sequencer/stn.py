@@ -56,8 +56,8 @@ def route_earliest(problem: Problem, v: int, route: tuple[int, ...]) -> tuple[li
     if not route:
         return [], [], -1
     t, p = np.empty(len(route)), np.empty(len(route))
-    failed = _forward(np.array(route, dtype=np.int64) + problem.n_vehicles, v, problem.tmin, problem.s,
-                      problem.e, TIME_TOL, t, p)
+    failed = _forward(np.array(route, dtype=np.int64) + problem.n_vehicles, v, problem.t_min, problem.window_start,
+                      problem.window_end, TIME_TOL, t, p)
     n = len(route) if failed < 0 else failed
     return t[:n].tolist(), p[:n].tolist(), failed
 
@@ -70,8 +70,8 @@ def check(problem: Problem, state: State) -> StnResult:
     starts[1:] = np.cumsum(lengths)
     ra, rb, lo, hi = problem.rel_arrays
     times = np.empty(flat.size)
-    ok, culprit = _check(flat, starts, problem.n_vehicles, problem.n_waypoints, problem.tmin, problem.s,
-                         problem.e, ra, rb, lo, hi, TIME_TOL, times)
+    ok, culprit = _check(flat, starts, problem.n_vehicles, problem.n_waypoints, problem.t_min, problem.window_start,
+                         problem.window_end, ra, rb, lo, hi, TIME_TOL, times)
     if not ok:
         return StnResult(False, int(culprit))
     out = times.tolist()
@@ -215,3 +215,18 @@ def _check(flat, starts, V, W, tmin, s, e, ra, rb, lo, hi, tol, times):
                     queue[(head + size) % W] = y
                     size += 1
     return True, -1
+
+
+KERNELS = (_forward, _check)
+
+
+def warm() -> None:
+    """Compile (or load) the check on tiny inputs of the types the sequencer passes: (V, N, N)
+    float64 legs, (N,) windows, waypoint and node indices."""
+    i8 = np.int64
+    legs = np.ones((1, 3, 3))
+    win = np.array([0.0, 0.0, 10.0])
+    _forward(np.array([1], i8), 0, legs, win * 0, win, 1e-9, np.empty(1), np.empty(1))
+    rel_i, rel_f = np.zeros(1, np.intp), np.zeros(1)
+    _check(np.zeros(1, i8), np.array([0, 1], i8), 1, 1, legs, win * 0, win, rel_i, rel_i, rel_f, rel_f, 1e-9,
+           np.empty(1))  # fmt: skip

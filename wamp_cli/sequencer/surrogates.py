@@ -31,15 +31,14 @@ from collections.abc import Callable
 import numpy as np
 from numba import njit
 
+from ..errors import ParamError
 from ..model import Instance
-from ..precompute import Estimates
-from ..stages import Assignment, Bounds
+from ..options import Surrogate, one_of
+from ..stages import Assignment, Bounds, Estimates
 from ..timetable import RouteLP
 from . import stn
 from .problem import TIME_TOL, Problem, build_problem
 from .state import State
-
-SURROGATES = ("min", "greedy", "lp")
 
 RouteValue = tuple[float, float]  # (cost, end time); cost inf when infeasible
 
@@ -49,7 +48,7 @@ def min_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue:
     if not stn.route_earliest(problem, v, route)[2] < 0:
         return math.inf, math.inf
     V = problem.n_vehicles
-    tc, cc, s = problem.tcheap[v], problem.ccheap[v], problem.s
+    tc, cc, s = problem.t_cheap[v], problem.c_cheap[v], problem.window_start
     t = cost = 0.0
     prev = v
     for j in route:
@@ -68,8 +67,8 @@ def greedy_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue
     if not route:
         return 0.0, 0.0
     p = problem
-    return _greedy(np.array(route, dtype=np.int64) + p.n_vehicles, v, p.s, p.e, p.tmin, p.tcheap, p.slope,
-                   p.tmin_est, p.tcheap_est, p.cfast, p.makespan_weight, p.free_rate, TIME_TOL)
+    return _greedy(np.array(route, dtype=np.int64) + p.n_vehicles, v, p.window_start, p.window_end, p.t_min, p.t_cheap, p.slope,
+                   p.t_min_est, p.t_cheap_est, p.c_fast, p.makespan_weight, p.free_rate, TIME_TOL)
 
 
 @njit(cache=True)
@@ -161,9 +160,9 @@ def _pull_latest(k, e, d, Lt):
         k -= 1
 
 
-ROUTE_SURROGATES: dict[str, Callable[[Problem, int, tuple[int, ...]], RouteValue]] = {
-    "min": min_route,
-    "greedy": greedy_route,
+ROUTE_SURROGATES: dict[Surrogate, Callable[[Problem, int, tuple[int, ...]], RouteValue]] = {
+    Surrogate.MIN: min_route,
+    Surrogate.GREEDY: greedy_route,
 }
 
 
@@ -177,7 +176,7 @@ def combine(problem: Problem, parts: list[RouteValue]) -> float:
     return cost
 
 
-class Surrogate:
+class SurrogateObjective:
     """A surrogate objective with per-route (min, greedy) or per-state (lp) caching.
 
     `value(state)` assumes the state is STN-consistent (the search checks first); calling the
@@ -186,7 +185,7 @@ class Surrogate:
 
     def __init__(
         self,
-        kind: str,
+        kind: Surrogate | str,
         problem: Problem,
         *,
         instance: Instance | None = None,
@@ -194,16 +193,18 @@ class Surrogate:
         bounds: Bounds = Bounds(),
         cache_size: int = 200_000,
     ):
-        if kind not in SURROGATES:
-            raise ValueError(f"surrogate must be one of {', '.join(SURROGATES)}.")
-        if kind == "lp" and (instance is None or estimates is None):
+        if kind not in tuple(Surrogate):
+            raise ParamError("surrogate", kind, f"is not one of {one_of(Surrogate)}")
+        kind = Surrogate(kind)
+        if kind is Surrogate.LP and (instance is None or estimates is None):
             raise ValueError("the lp surrogate needs the instance and its estimates.")
         self.kind, self.problem = kind, problem
         # Without binding windows or a makespan weight every leg can take its cheapest path, so
         # `greedy` is `min` (and as exact as the search's score).
         plain = not problem.has_windows and problem.makespan_weight == 0.0
-        self.route_kind = "min" if kind == "lp" or (kind == "greedy" and plain) else kind
-        self.exact_score = kind == "min" or (kind == "greedy" and plain)
+        greedy_is_min = kind is Surrogate.GREEDY and plain
+        self.route_kind = Surrogate.MIN if kind is Surrogate.LP or greedy_is_min else kind
+        self.exact_score = kind is Surrogate.MIN or greedy_is_min
         self.instance, self.estimates, self.bounds = instance, estimates, bounds
         self.cache_size = cache_size
         self._routes: dict[tuple[int, tuple[int, ...]], RouteValue] = {}
@@ -222,7 +223,7 @@ class Surrogate:
         return hit
 
     def value(self, state: State) -> float:
-        if self.kind == "lp":
+        if self.kind is Surrogate.LP:
             return self._lp(state)
         return combine(self.problem, [self.route(v, r) for v, r in enumerate(state.routes)])
 
@@ -259,4 +260,14 @@ def evaluate(
     """Surrogate value of an assignment (inf when its STN is inconsistent)."""
     problem = build_problem(instance, estimates, bounds, free_rate=free_rate, makespan_weight=makespan_weight)
     state = State.from_assignment(assignment, problem.n_waypoints)
-    return Surrogate(kind, problem, instance=instance, estimates=estimates, bounds=bounds)(state)
+    return SurrogateObjective(kind, problem, instance=instance, estimates=estimates, bounds=bounds)(state)
+
+
+KERNELS = (_greedy, _max, _min, _push_earliest, _pull_latest)
+
+
+def warm() -> None:
+    """Compile (or load) the `greedy` surrogate on tiny inputs of the sequencer's types."""
+    legs = np.ones((1, 3, 3))
+    win = np.array([0.0, 0.0, 10.0])
+    _greedy(np.array([1], np.int64), 0, win * 0, win, legs, legs, legs * 0, legs, legs, legs, 0.0, 0.0, 1e-9)

@@ -27,40 +27,23 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import interrupt
+from ..options import Surrogate
 from . import stn
 from .kick import kick
 from .moves import Batch, Move, Neighbourhood
 from .problem import Problem
 from .segments import Flags, RouteTable
 from .state import State
-from .surrogates import Surrogate
+from .stop import Progress, StoppingCriterion
+from .surrogates import SurrogateObjective
 
 # How many passing candidates the non-`min` surrogates compare, per iteration.
-LAZY_CANDIDATES = {"min": 1, "greedy": 4, "lp": 3}
+LAZY_CANDIDATES = {Surrogate.MIN: 1, Surrogate.GREEDY: 4, Surrogate.LP: 3}
 # At most this many lazy checks (STN, surrogate) in one class of the ordering per iteration.
 MAX_CHECKS = 400
 TABLE_CACHE = 64
 # Iterations without a new incumbent before a kick (kick.py); 0 disables kicks.
 KICK_AFTER = 20
-
-
-@dataclass(frozen=True)
-class Stopping:
-    """The stopping rule; with `max_iterations` set no clock is read (deterministic)."""
-
-    end_time: float
-    stall_seconds: float
-    max_iterations: int | None
-    stall_iterations: int
-
-    def done(self, it: int, full: bool, last_it: int, last_time: float) -> bool:
-        if interrupt.requested() is not None:
-            return True
-        if self.max_iterations is not None:
-            return it >= self.max_iterations or (full and it - last_it >= self.stall_iterations)
-        now = time.perf_counter()
-        return now >= self.end_time or (full and now - last_time >= self.stall_seconds)
 
 
 @dataclass
@@ -81,7 +64,7 @@ def better(n_a: int, val_a: float, n_b: int, val_b: float) -> bool:
 class TabuSearch:
     """One run of the search; `run` returns the incumbent."""
 
-    def __init__(self, problem: Problem, surrogate: Surrogate, moves: list[Move], *, tenure: int, seed: int, kick_after: int | None = None):
+    def __init__(self, problem: Problem, surrogate: SurrogateObjective, moves: list[Move], *, tenure: int, seed: int, kick_after: int | None = None):
         self.problem, self.surrogate, self.moves = problem, surrogate, moves
         self.flags = Flags.of(problem)
         self.tenure = tenure
@@ -119,9 +102,9 @@ class TabuSearch:
                 return True
         return False
 
-    def run(self, start: State, stopping: Stopping, on_steady: Callable[[State], None] | None = None,
+    def run(self, start: State, stop: StoppingCriterion, on_steady: Callable[[State], None] | None = None,
             steady_after: int = 10) -> Outcome:
-        """The search from `start` until `stopping` says so; the incumbent.
+        """The search from `start` until `stop` says so; the incumbent.
 
         `on_steady(best)` is called when a full-schedule incumbent has stood for
         `steady_after` iterations, and again every `steady_after` iterations while it stands:
@@ -136,8 +119,8 @@ class TabuSearch:
         n_full = self.problem.n_possible
         tabu: deque[int] = deque(maxlen=self.tenure)
         it = last_it = last_kick = 0
-        last_time = time.perf_counter() if stopping.max_iterations is None else 0.0
-        while not stopping.done(it, best.n_assigned >= n_full, last_it, last_time):
+        last_time = time.perf_counter()
+        while not stop(Progress(it, best.n_assigned >= n_full, last_it, last_time)):
             # A search still short of a full schedule is kicked twice as often: the ejection
             # kicks are what gets the last waypoints in.
             patience = self.kick_after if best.n_assigned >= n_full else max(1, self.kick_after // 2)
@@ -158,8 +141,7 @@ class TabuSearch:
             if better(state.n_assigned, value, best.n_assigned, best_value):
                 best, best_value = state, value
                 last_it = it
-                if stopping.max_iterations is None:
-                    last_time = time.perf_counter()
+                last_time = time.perf_counter()
             elif (on_steady is not None and best.n_assigned >= n_full and it > last_it
                   and (it - last_it) % steady_after == 0):
                 on_steady(best)

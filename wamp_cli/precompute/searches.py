@@ -21,7 +21,7 @@ more than `MAX_BUCKETS` (a field of tall Gaussians on a tiny base rate) a binary
 instead (about 4 ms).
 
 The kernels compile on their first call (a few seconds, once: Numba caches them on disk);
-`wamp_cli.compiled.load()` makes them ready before a solve.
+`warm()` makes them ready (`wamp_cli.compiled.load()` calls it before a solve).
 """
 
 from __future__ import annotations
@@ -319,3 +319,15 @@ def _dense(weights, sources):
                     d[v] = nd
                     pred[r, v] = u
     return dist, pred
+
+
+KERNELS = (_buckets, _heap, _unpad, _offsets, _dense)
+
+
+def warm() -> None:
+    """Compile (or load from Numba's cache) every search, on tiny inputs of the solver's types."""
+    i8 = np.int64
+    out = (np.empty((1, 2)), np.empty((1, 2), np.int32), np.empty((1, 2)))
+    for queue in ("auto", "heap"):  # the bucket queue, and the heap one for extreme cost fields
+        grid_search(np.ones((1, 2), bool), np.ones((1, 2)), 1.0, (np.zeros(1, i8),), np.zeros(1, i8), True, out, queue)
+    graph_search(np.full((1, 1), np.inf), np.zeros(1, i8))

@@ -1,0 +1,33 @@
+"""Turn allowances: the time each leg likely needs to turn."""
+
+from __future__ import annotations
+
+import pytest
+
+from wamp_cli.model import Instance
+from wamp_cli.stages import Assignment
+from wamp_cli.timetable import turn_allowances
+
+
+def test_turn_allowance_for_a_route_straight_through_circles():
+    """Three waypoints in a row, flown straight through: no turning, but the estimates (centre
+    to circle) credit the middle circle's radius on arriving and again on leaving, so the
+    second leg gets half that radius back as allowance; a U-turn gets a turn's worth."""
+    from wamp_cli.precompute import precompute
+
+    def inst(third: tuple[float, float]) -> Instance:
+        return Instance.model_validate({
+            "size": [100, 100],
+            "vehicles": [{"id": "a", "start": [10, 50], "heading": 0, "speed": 1.0, "turn_radius": 1}],
+            "waypoints": [{"id": "w0", "center": [30, 50], "radius": 2},
+                          {"id": "w1", "center": list(third), "radius": 2}],
+            "cost": {"base": 1.0},
+        })
+
+    straight = inst((60, 50))
+    allow = turn_allowances(straight, precompute(straight), Assignment(((0, 1),), ()))[0]
+    assert allow[0] == pytest.approx(0.0, abs=0.05)
+    assert allow[1] == pytest.approx(1.0, abs=0.1)  # half of w0's radius 2
+    back = inst((12, 50))  # behind the start: a U-turn after w0
+    allow = turn_allowances(back, precompute(back), Assignment(((0, 1),), ()))[0]
+    assert allow[1] > 2.0

@@ -1,0 +1,50 @@
+"""The choices a solve is made of, as enums shared by the command line, the parameters and bench.
+
+Each is a `StrEnum`, so a value compares equal to its name (`Surrogate.GREEDY == "greedy"`) and
+typer lists exactly these values in `--help` and in its usage errors.
+"""
+
+from __future__ import annotations
+
+from enum import StrEnum
+
+
+class Surrogate(StrEnum):
+    """The sequencer's estimate of a schedule's cost (paper, "Sequencer")."""
+
+    MIN = "min"
+    GREEDY = "greedy"
+    LP = "lp"
+
+
+class SequencerMethod(StrEnum):
+    """The tabu search of the paper, or the nearest-neighbour baseline."""
+
+    TABU = "tabu"
+    NN = "nn"
+
+
+class TimetableMethod(StrEnum):
+    """How the final timetable is made: the paper's LP (HiGHS), or its greedy technique."""
+
+    LP = "lp"
+    GREEDY = "greedy"
+
+
+class PlannerMethod(StrEnum):
+    """The staged planner, or the paper's unified A* baseline."""
+
+    WAMP = "wamp"
+    ASTAR = "astar"
+
+
+class FreeRate(StrEnum):
+    """What waiting costs: the cost field's base rate, or nothing (the paper's free time)."""
+
+    BASE = "base"
+    ZERO = "zero"
+
+
+def one_of(enum: type[StrEnum]) -> str:
+    """"min, greedy, lp": the values of `enum`, for messages."""
+    return ", ".join(e.value for e in enum)
