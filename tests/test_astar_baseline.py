@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from wamp_cli.astar_baseline import STATE_BYTES, BaselineStatus, _primitives, solve_astar
+from wamp_cli.astar_baseline import STATE_BYTES, BaselineStatus, motion_primitives, solve_astar
 from wamp_cli.generate import planted
 from wamp_cli.geometry import Seg
 from wamp_cli.geometry.keepout import segment_hits_triangle
@@ -39,7 +39,7 @@ def _valid_complete(res):
 
 
 def test_primitive_end_poses_match_the_contract_geometry():
-    prims = _primitives(0.3, 1.3, 1.1, 2.0)
+    prims = motion_primitives(0.3, 1.3, 1.1, 2.0)
     for k in range(8):
         theta = 0.3 + k * math.pi / 4
         for p in prims[k]:
@@ -178,6 +178,9 @@ def test_memory_limit_gives_up():
 def test_time_limit_gives_up():
     import time
 
+    from wamp_cli import compiled
+
+    compiled.load()  # the kernels' one-time set-up is not what this test times
     inst, _ = planted(1, 6, 4, relative=0, heading_ranges=False, forbidden=False)
     t0 = time.perf_counter()
     res = solve_astar(inst, node_limit=10_000_000, time_limit=0.2)

@@ -117,6 +117,41 @@ def test_no_private_name_from_another_module():
     assert not found, "\n".join(found)
 
 
+def _outside_uses(path: Path) -> list[str]:
+    """Private wamp_cli names a test or script takes: `from wamp_cli.x import _y`, `x._y` on a
+    module bound by an import, and imports of private wamp_cli modules."""
+    tree = ast.parse(path.read_text(), str(path))
+    found: list[str] = []
+    aliases: dict[str, str] = {}
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.level == 0 and (node.module or "").startswith("wamp_cli"):
+            if _private_module(node.module):
+                found.append(f"{path.name}: imports the private module {node.module}")
+            for a in node.names:
+                sub = f"{node.module}.{a.name}"
+                if sub in MODULES:
+                    aliases[a.asname or a.name] = sub
+                elif a.name.startswith("_") and not a.name.startswith("__"):
+                    found.append(f"{path.name}:{node.lineno}: from {node.module} import {a.name}")
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                if a.name.startswith("wamp_cli") and a.asname:
+                    aliases[a.asname] = a.name
+    for node in ast.walk(tree):
+        if (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) and node.value.id in aliases
+                and node.attr.startswith("_") and not node.attr.startswith("__")):
+            found.append(f"{path.name}:{node.lineno}: {aliases[node.value.id]}.{node.attr}")
+    return found
+
+
+def test_tests_and_scripts_use_no_private_name_of_wamp_cli():
+    root = PACKAGE.parent
+    here = Path(__file__).resolve()
+    paths = [p for p in sorted((root / "tests").rglob("*.py")) if p != here] + sorted((root / "scripts").rglob("*.py"))
+    found = [use for p in paths for use in _outside_uses(p)]
+    assert not found, "\n".join(found)
+
+
 def test_the_walker_sees_function_level_imports_and_private_names(tmp_path):
     """The checks above could pass by seeing nothing: they see a lazy import and a `x._y`."""
     assert "wamp_cli.planner" in GRAPH["wamp_cli.cli"][0]  # imported inside `solve`
@@ -135,6 +170,9 @@ def test_the_walker_sees_function_level_imports_and_private_names(tmp_path):
     finally:
         del MODULES["wamp_cli.fake"], MODULES["wamp_cli._hidden"]
     assert len(private) == 3 and "wamp_cli.router" in deps, private
+    outside = tmp_path / "test_fake.py"
+    outside.write_text("from wamp_cli.timetable.lp import _x\nfrom wamp_cli import planner as pl\npl._y\n")
+    assert len(_outside_uses(outside)) == 2
 
 
 def test_every_module_imports_first_in_a_fresh_interpreter():

@@ -282,7 +282,8 @@ def main() -> None:
     After `wamp solve` the process ends with `os._exit`, once standard output and error are
     flushed: its files were written and closed (atomically) before, its forked children are
     gone, and Python's own teardown of the loaded modules (Numba's compiler among them) took
-    another 0.3-0.4 s. Other commands (`wamp bench`'s worker pool, say) exit normally.
+    a noticeable part of a second (docs/design.md). Other commands (`wamp bench`'s worker
+    pool, say) exit normally.
     """
     code = _run_app()
     if not _FAST_EXIT:

@@ -72,7 +72,7 @@ Instances: for N = 1..{cfg.astar_max_n} waypoints, {cfg.astar_k} single-vehicle 
 each on the paper's 200 x 200 map, without temporal constraints (windows opened to [0, inf), no
 heading ranges, no forbidden vehicles, no relative constraints): `instance(N, seed)` of
 `scripts/astar_failure_rate.py`, seeds 1000 N + i, i = 0..{cfg.astar_k - 1}. The A* is
-`wamp_cli/astar_baseline.py` (state: pose, heading in 45° steps, time, waypoints achieved;
+`wamp_cli/astar_baseline/` (state: pose, heading in 45° steps, time, waypoints achieved;
 moves: left 45°, right 45°, straight; heuristic: MST of grid path costs plus the distance to the
 nearest waypoint) with a limit of {cfg.astar_node_limit:,} expansions (the paper's limit was a
 7 GB Java heap). Failure = no valid complete plan (node limit, or no solution). The planner runs

@@ -7,7 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from wamp_cli.geometry.costfield import Field, path_cost, path_integral, segment_integral
+from wamp_cli.geometry.costfield import Field
+from wamp_cli.geometry.path_cost import path_cost, path_integral, segment_integral
 from wamp_cli.geometry.segments import Pose, Seg, chain
 from wamp_cli.model import CostField, Gaussian
 

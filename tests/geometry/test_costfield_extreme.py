@@ -16,7 +16,8 @@ import warnings
 import numpy as np
 import pytest
 
-from wamp_cli.geometry.costfield import Field, path_integral, segment_integral
+from wamp_cli.geometry.costfield import Field
+from wamp_cli.geometry.path_cost import path_integral, segment_integral
 from wamp_cli.geometry.segments import Seg
 from wamp_cli.model import CostField, Gaussian
 
@@ -138,7 +139,7 @@ def test_smooth_arc_path_agrees_with_the_graded_quadrature() -> None:
     """Arcs against Gaussians wide enough for the equal-piece quadrature (the common case on
     real maps): it is used for every Gaussian and agrees with the per-Gaussian graded one and
     with a dense sum; narrower Gaussians are handed to the graded one."""
-    from wamp_cli.geometry import costfield as cf
+    from wamp_cli.geometry.arc_integral import arc_gaussian_integral, arc_smooth_integral
 
     rng = np.random.default_rng(11)
     used = 0
@@ -154,14 +155,14 @@ def test_smooth_arc_path_agrees_with_the_graded_quadrature() -> None:
         a0 = float(rng.uniform(0, 2 * math.pi))
         seg = Seg(float(rng.uniform(0, 20)), float(rng.uniform(0, 20)), a0,
                   float(rng.uniform(0.01, 1.3)) * 2 * math.pi * r, k, r)
-        _, careful = cf._arc_smooth(field, seg, min(seg.length / r, 2 * math.pi))
+        _, careful = arc_smooth_integral(field, seg, min(seg.length / r, 2 * math.pi))
         used += careful.size == 0
-        graded = field.base * seg.length + sum(cf._arc_gaussian(field, i, seg, seg.length) for i in range(field.h.size))
+        graded = field.base * seg.length + sum(arc_gaussian_integral(field, i, seg, seg.length) for i in range(field.h.size))
         assert segment_integral(field, seg) == pytest.approx(graded, rel=1e-9)
         assert segment_integral(field, seg) == pytest.approx(_dense(field, seg, 200_001), rel=1e-7)
     assert used == 60
     # A spike far narrower than the turn radius is left to the graded quadrature.
     field = _field(1.0, ((10.0, 10.0), 5.0, (1e-3, 1e-3), 0.0), ((12.0, 9.0), 5.0, (8.0, 8.0), 0.0))
     seg = Seg(10.0, 9.0, 0.0, math.pi, 1, 1.0)
-    _, careful = cf._arc_smooth(field, seg, math.pi)
+    _, careful = arc_smooth_integral(field, seg, math.pi)
     assert careful.tolist() == [0]

@@ -9,9 +9,9 @@ import pytest
 from wamp_cli.generate.planted import planted
 from wamp_cli.geometry.keepout import segment_hits_triangle, segment_in_map
 from wamp_cli.geometry.segments import Pose
+from wamp_cli.router.legs import FlownLeg, LegRouter
 from wamp_cli.router.params import RouterParams
 from wamp_cli.router.pieces import end_pose, rechain
-from wamp_cli.router.route import _LegOk, _VehicleRouter
 from wamp_cli.router.smoothing import SmoothContext, smooth
 
 from ._router_support import estimates_for, planted_schedule
@@ -41,7 +41,7 @@ def world():
 
 def test_smoothed_grid_paths_are_flyable(world):
     inst, _plan, est = world
-    router = _VehicleRouter(inst, est, 0, RouterParams())
+    router = LegRouter(inst, est, 0, RouterParams())
     ctx = SmoothContext(est.grid, router.blocked, router.field, router.clearance, router.r,
                         router.tw)
     n_paths = 0
@@ -69,13 +69,13 @@ def test_legs_are_flyable_and_land_in_the_waypoint(world):
     inst, plan, est = world
     for v in range(len(inst.vehicles)):
         route, times = planted_schedule(plan, inst, v)
-        router = _VehicleRouter(inst, est, v, RouterParams())
+        router = LegRouter(inst, est, v, RouterParams())
         start = router.start
         t_prev = 0.0
         for j, t in zip(route, times, strict=True):
             need = router.speed * (t - t_prev)
             res = router.leg(start, need * 1.5, j, None)
-            assert isinstance(res, _LegOk)
+            assert isinstance(res, FlownLeg)
             segs = rechain(start, res.pieces)
             assert sum(s.length for s in segs) == pytest.approx(need * 1.5, rel=1e-9)
             assert_flyable(segs, start, router.r, inst, tol_keepout=-0.5 * router.clearance.margin)

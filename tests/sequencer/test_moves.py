@@ -11,7 +11,6 @@ from wamp_cli.sequencer import stn
 from wamp_cli.sequencer.moves import (
     Assign,
     Exchange,
-    Neighbourhood,
     OrOpt,
     Relocate,
     SwapHolding,
@@ -19,6 +18,7 @@ from wamp_cli.sequencer.moves import (
     Unassign,
     default_moves,
 )
+from wamp_cli.sequencer.neighbourhood import Neighbourhood
 from wamp_cli.sequencer.problem import build_problem
 from wamp_cli.sequencer.segments import Flags, RouteTable
 from wamp_cli.sequencer.state import State

@@ -26,8 +26,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..geometry.angles import heading_in_range_deg, norm_deg, norm_rad
-from ..geometry.costfield import Field, path_cost
+from ..geometry.costfield import Field
 from ..geometry.keepout import point_in_triangle, segment_hits_triangle, segment_in_map
+from ..geometry.path_cost import path_cost
 from ..geometry.segments import Seg, to_model
 from ..model import (
     PLAN_FORMAT,

@@ -11,14 +11,12 @@ bit for bit; only the choice among equally short predecessors may differ):
   cheapest path's length), so nobody has to walk the predecessor trees afterwards.
 - `graph_search`: a small dense graph (the visibility graph around the keep-outs).
 
-Why not scipy's Dijkstra: on the application grids (35,000 cells, 41 waypoints, two searches
-each) it took 7 ms per search, 87 % of the pre-computation. Edge weights here are bounded
-below (a cell's cost is at least the field's base rate), so the grid search settles nodes
-bucket by bucket (Dinitz's algorithm, buckets as wide as the lightest edge: a bucket's nodes
-cannot improve each other) with no priority queue at all: 1.5 ms per length search and 2 ms
-per cost search (scripts/bench_dijkstra.py). When the heaviest edge outweighs the lightest by
-more than `MAX_BUCKETS` (a field of tall Gaussians on a tiny base rate) a binary heap is used
-instead (about 4 ms).
+Why not scipy's Dijkstra: it was most of the pre-computation's time (docs/design.md, measured
+by scripts/bench_dijkstra.py). Edge weights here are bounded below (a cell's cost is at least
+the field's base rate), so the grid search settles nodes bucket by bucket (Dinitz's algorithm,
+buckets as wide as the lightest edge: a bucket's nodes cannot improve each other) with no
+priority queue at all. When the heaviest edge outweighs the lightest by more than
+`MAX_BUCKETS` (a field of tall Gaussians on a tiny base rate) a binary heap is used instead.
 
 The kernels compile on their first call (a few seconds, once: Numba caches them on disk);
 `warm()` makes them ready (`wamp_cli.compiled.load()` calls it before a solve).

@@ -25,7 +25,7 @@ class RouterParams:
         grid path is used).
     label_gap: with a deadline, A* keeps a new label at a cell only when it is shorter than
         every label already expanded there by this many cells (0: exact Pareto labels; 1 is
-        several times faster on application grids for ~0.3% grid cost on average).
+        several times faster for a fraction of a percent of grid cost: docs/design.md).
     tighten: extra A* runs with a tighter budget when smoothing made the leg late.
     lookahead: after a failing leg, fly it at its minimum duration and go on with the rest of
         the route (later by that much), reporting up to this many further failing legs with

@@ -30,8 +30,9 @@ from .tabu import TabuSearch, repair
 __all__ = ["SequencerParams", "SequencerResult", "sequence"]
 
 WARM_START_WAYPOINTS = 100
-# Iterations an incumbent must stand before `on_steady` hears of it (about 20 ms here: the
-# stall rule then waits a quarter second more, most of it spent routing it on the other core).
+# Iterations an incumbent must stand before `on_steady` hears of it: long enough that it is
+# likely the answer, short against the stall rule's quarter second, which is then spent
+# routing it on the other core.
 STEADY_ITERATIONS = 10
 
 

@@ -16,8 +16,7 @@ active), then label-correcting propagation over the active relative constraints,
 at the first window overrun or when a time keeps rising (a positive cycle). A relative
 constraint between two waypoints of one route that the route order already implies (a final
 `return` after everything, min 0) is skipped. The check runs compiled with Numba (`_check`):
-the tabu search calls it for every candidate it takes, and as Python with NumPy it was a
-quarter of the search's time on instances with relative constraints.
+the tabu search calls it for every candidate it takes (docs/design.md).
 
 The search scores the window feasibility of every candidate with array operations
 (segments.py) and calls this only for the few candidates it takes, and only when a changed

@@ -30,7 +30,7 @@ import numpy as np
 from ..options import Surrogate
 from . import stn
 from .kick import kick
-from .moves import Batch, Move, Neighbourhood
+from .neighbourhood import Batch, Move, Neighbourhood
 from .problem import Problem
 from .segments import Flags, RouteTable
 from .state import State
