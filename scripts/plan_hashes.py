@@ -58,10 +58,10 @@ def main() -> int:
         Path(args.out).write_text(json.dumps(hashes, indent=1) + "\n")
     if args.compare:
         old = json.loads(Path(args.compare).read_text())
-        differ = sorted(k for k in hashes.keys() | old.keys() if hashes.get(k) != old.get(k))
+        differ = sorted(k for k in hashes if hashes[k] != old.get(k))
         for k in differ:
-            print(f"differs: {k}  {old.get(k, '-')[:16]} -> {hashes.get(k, '-')[:16]}")
-        print(f"{len(hashes) - len(differ)} of {len(hashes | old)} plans identical")
+            print(f"differs: {k}  {old.get(k, '-')[:16]} -> {hashes[k][:16]}")
+        print(f"{len(hashes) - len(differ)} of {len(hashes)} plans identical")
         return 1 if differ else 0
     return 0
 

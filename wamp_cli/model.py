@@ -16,6 +16,7 @@ from pydantic import (
     ConfigDict,
     Field,
     StringConstraints,
+    WithJsonSchema,
     field_validator,
     model_validator,
 )
@@ -104,10 +105,23 @@ class Relative(_Frozen):
         return math.inf if self.max is None else self.max
 
 
+# A sigma is one positive number (both axes) or a pair; the model keeps a pair. The schema says
+# both, as the contract does (the generated one would say only the pair).
+_POSITIVE = {"type": "number", "exclusiveMinimum": 0, "maximum": MAX_ABS}
+Sigma = Annotated[
+    tuple[PosNum, PosNum],
+    WithJsonSchema({
+        "anyOf": [_POSITIVE, {"type": "array", "prefixItems": [_POSITIVE, _POSITIVE], "minItems": 2, "maxItems": 2}],
+        "title": "Sigma",
+        "description": "standard deviation: one number for both axes, or [sigma_x, sigma_y]",
+    }),
+]
+
+
 class Gaussian(_Frozen):
     center: Point
     height: NonNegNum
-    sigma: tuple[PosNum, PosNum]
+    sigma: Sigma
     correlation: Annotated[float, Field(strict=True, allow_inf_nan=False, gt=-1, lt=1)] = 0.0
 
     @field_validator("sigma", mode="before")
