@@ -183,9 +183,10 @@ def test_time_limit_gives_up():
     compiled.load()  # the kernels' one-time set-up is not what this test times
     inst, _ = planted(1, 6, 4, relative=0, heading_ranges=False, forbidden=False)
     t0 = time.perf_counter()
-    res = solve_astar(inst, node_limit=10_000_000, time_limit=0.2)
+    # A second: the heuristic's pre-computation takes a tenth or two of it on a busy machine.
+    res = solve_astar(inst, node_limit=10_000_000, time_limit=1.0)
     assert res.status is BaselineStatus.TIME_LIMIT, res.message
-    assert "the time limit ran out (0.2 s for the search)" in res.message
+    assert "the time limit ran out (1 s for the search)" in res.message
     assert res.expanded < 10_000_000 and res.expanded % 1024 == 0
     assert time.perf_counter() - t0 < 30  # a hang guard only; it stops within an expansion batch
     assert validate_plan(res.plan) == []
