@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import os
 
+import pytest
 from hypothesis import HealthCheck, example, given, note, settings
 from hypothesis.control import currently_in_test_context
 
@@ -131,6 +132,7 @@ AGAINST_WINDOWS = {
 }
 
 
+@pytest.mark.slow
 @settings(max_examples=EXAMPLES, **SETTINGS)
 @given(instance_dicts())
 @example(START_IN_KEEPOUT)
@@ -187,6 +189,7 @@ def test_start_inside_keepout_waypoint_at_start() -> None:
     assert _reasons(START_IN_KEEPOUT)["w1"].startswith("w1: every allowed vehicle starts inside a keep-out")
 
 
+@pytest.mark.slow
 @settings(max_examples=max(10, 2 * EXAMPLES // 3), **SETTINGS)
 @given(instance_dicts(max_vehicles=2, max_waypoints=4))
 def test_small_instances(data: dict) -> None:
@@ -194,6 +197,7 @@ def test_small_instances(data: dict) -> None:
     assert_all_properties(data)
 
 
+@pytest.mark.slow
 @settings(max_examples=max(10, EXAMPLES // 3), **SETTINGS)
 @given(scaled_instance_dicts())
 def test_rescaled_instances(data: dict) -> None:
