@@ -14,7 +14,7 @@ import typer
 
 from . import __version__
 from .errors import ParamError, UsageError, WampError
-from .options import PlannerMethod, SequencerMethod, Surrogate, TimetableMethod
+from .options import PlannerMethod, SequencerMethod, StopRule, Surrogate, TimetableMethod
 
 app = typer.Typer(
     name="wamp",
@@ -41,7 +41,7 @@ def solve(
     out: str = typer.Option("-", "-o", "--out", help="Plan file to write (JSON); - for standard output."),
     time_limit: float = typer.Option(10.0, "--time-limit", help="Seconds for the whole run."),
     max_iterations: int | None = typer.Option(
-        None, "--max-iterations", help="Sequencer iteration budget; replaces every clock-based stop (deterministic)."
+        None, "--max-iterations", help="Sequencer iteration budget and no clock at all, not even the time limit (experiments)."
     ),
     surrogate: Surrogate = typer.Option(Surrogate.GREEDY, "--surrogate", help="Sequencer's estimate of a schedule's cost."),
     seed: int = typer.Option(0, "--seed", help="Random seed."),
@@ -49,7 +49,14 @@ def solve(
         None, "--makespan-weight", help="Override the instance's objective.makespan_weight (the plan embeds it)."
     ),
     report: str | None = typer.Option(None, "--report", help="Also write the timing report (JSON) here."),
-    sequencer: SequencerMethod = typer.Option(SequencerMethod.TABU, "--sequencer", help="tabu search, or the nearest-neighbour baseline."),
+    sequencer: SequencerMethod = typer.Option(
+        SequencerMethod.TABU, "--sequencer",
+        help="tabu: the paper's search; pyvrp: PyVRP's search on the VRPTW part, then the tabu search; nn: nearest neighbour.",
+    ),
+    effort: float = typer.Option(1.0, "--effort", help="Scales the sequencer's work budget (2: twice the search)."),
+    stop: StopRule = typer.Option(
+        StopRule.WORK, "--stop", help="work: stop on work done (repeatable); clock: the paper's quarter-second stall."
+    ),
     timetable: TimetableMethod = typer.Option(TimetableMethod.LP, "--timetable", help="Final timetable: HiGHS LP or greedy."),
     cell_size: float | None = typer.Option(None, "--cell-size", help="Grid cell size (default: the smallest turn radius)."),
     method: PlannerMethod = typer.Option(
@@ -80,6 +87,8 @@ def solve(
             max_iterations=max_iterations,
             makespan_weight=makespan_weight,
             cell_size=cell_size,
+            effort=effort,
+            stop=stop,
         )
     except ParamError as exc:
         raise exc.as_option() from None
@@ -116,8 +125,12 @@ def solve(
         except interrupt.Interrupted as exc:
             typer.echo(f"error: {exc}; nothing written", err=True)
             raise typer.Exit(128 + exc.signum) from None
-    for warning in (plan.stats or {}).get("stages", {}).get("precompute", {}).get("warnings", []):
+    stages = (plan.stats or {}).get("stages", {})
+    for warning in stages.get("precompute", {}).get("warnings", []):
         typer.echo(f"warning: {warning}", err=True)
+    if stages.get("sequencer", {}).get("stopped") == "time_limit":
+        typer.echo("warning: the time limit cut the sequencer's search short, so this plan depends on how fast "
+                   "the machine was; a longer --time-limit or a lower --effort makes it repeatable", err=True)
     write_text_atomic(out, plan_to_json(plan))
     if report:
         write_text_atomic(report, json.dumps({"solver": plan.solver, "stats": plan.stats}, indent=1) + "\n")

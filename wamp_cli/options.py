@@ -18,9 +18,11 @@ class Surrogate(StrEnum):
 
 
 class SequencerMethod(StrEnum):
-    """The tabu search of the paper, or the nearest-neighbour baseline."""
+    """The tabu search of the paper; PyVRP's search on the VRPTW part, refined by the tabu search;
+    or the nearest-neighbour baseline."""
 
     TABU = "tabu"
+    PYVRP = "pyvrp"
     NN = "nn"
 
 
@@ -36,6 +38,23 @@ class PlannerMethod(StrEnum):
 
     WAMP = "wamp"
     ASTAR = "astar"
+
+
+class StopRule(StrEnum):
+    """When the sequencer stops: on work done (repeatable), or on the paper's clock."""
+
+    WORK = "work"
+    CLOCK = "clock"
+
+
+class Stopped(StrEnum):
+    """What ended a search: its work budget, the paper's clock rule (a stall in seconds), the
+    time limit, or a signal."""
+
+    WORK = "work"
+    STALL = "stall"
+    TIME_LIMIT = "time_limit"
+    INTERRUPTED = "interrupted"
 
 
 class FreeRate(StrEnum):

@@ -26,11 +26,19 @@ from .errors import ParamError
 from .feedback import BoundRule, every_failure
 from .fly import Flight, Flyer, flown_vehicles
 from .model import MAX_ABS, Instance, Objective, Plan, Unassigned
-from .options import FreeRate, SequencerMethod, Surrogate, TimetableMethod, one_of
+from .options import (
+    FreeRate,
+    SequencerMethod,
+    Stopped,
+    StopRule,
+    Surrogate,
+    TimetableMethod,
+    one_of,
+)
 from .parallel.speculation import SecondCore
 from .precompute import PrecomputeParams, precompute
 from .router import RouterParams, VehicleRoute
-from .sequencer import SequencerParams, sequence
+from .sequencer import SequencerParams, sequence, work_budget
 from .stages import Assignment, Bounds, Estimates, RouteFailure, TimetableStatus
 from .stats import SolveStats
 from .validate import validate_plan
@@ -42,6 +50,8 @@ MIN_CELLS = 2_500
 # paper's quarter second (and 200 iterations with an iteration budget).
 RESTART_STALL_SECONDS = 0.1
 RESTART_STALL_ITERATIONS = 80
+PAPER_STALL_SECONDS = 0.25  # paper, "Sequencer": a quarter second without a new incumbent
+MAX_EFFORT = 1000.0
 
 
 @dataclass(frozen=True)
@@ -59,13 +69,15 @@ class SolveParams:
     max_replans: int = 30
     free_rate: FreeRate | str = FreeRate.BASE  # what waiting costs: the base rate, or nothing
     parallel: bool = True  # use a free second core (pre-computation, routing); never changes the plan
+    effort: float = 1.0  # scales the sequencer's work budget (sequencer.work_budget)
+    stop: StopRule | str = StopRule.WORK  # the sequencer stops on work done, or on the paper's clock
 
     def __post_init__(self) -> None:
         def bad(name: str, rule: str) -> ParamError:
             return ParamError(name, getattr(self, name), rule)
 
         for name, kind in (("surrogate", Surrogate), ("sequencer", SequencerMethod),
-                           ("timetable", TimetableMethod), ("free_rate", FreeRate)):  # fmt: skip
+                           ("timetable", TimetableMethod), ("free_rate", FreeRate), ("stop", StopRule)):  # fmt: skip
             if getattr(self, name) not in tuple(kind):
                 raise bad(name, f"is not one of {one_of(kind)}")
             object.__setattr__(self, name, kind(getattr(self, name)))
@@ -81,6 +93,8 @@ class SolveParams:
             raise bad("cell_size", "must be a positive, finite length")
         if self.max_replans < 0:
             raise bad("max_replans", "must be >= 0")
+        if isinstance(self.effort, bool) or not (0 < self.effort <= MAX_EFFORT and math.isfinite(self.effort)):
+            raise bad("effort", f"must be a number above 0 and at most {MAX_EFFORT:g}")
 
 
 def solve(instance: Instance, params: SolveParams | None = None, *, started: float | None = None, **kwargs: Any) -> Plan:
@@ -195,30 +209,39 @@ class Planner:
 
     def _sequence(self, est: Estimates, bounds: Bounds, initial: Assignment | None) -> Assignment:
         p = self.params
+        restart = initial is not None
+        if p.max_iterations is not None:  # an explicit budget and no clock: the same plan anywhere
+            stop = {"max_iterations": p.max_iterations, "time_limit": math.inf,
+                    **({"stall_iterations": RESTART_STALL_ITERATIONS} if restart else {})}
+        elif p.stop is StopRule.CLOCK:  # the paper's rule
+            stop = {"time_limit": min(self.budget.remaining(), p.time_limit),
+                    "stall_seconds": RESTART_STALL_SECONDS if restart else PAPER_STALL_SECONDS}
+        else:  # work done, with the time limit as a ceiling
+            max_iterations, stall = work_budget(len(self.instance.waypoints), p.effort, restart)
+            stop = {"time_limit": min(self.budget.remaining(), p.time_limit), "max_iterations": max_iterations,
+                    "stall_iterations": stall}
         sp = SequencerParams(
             surrogate=p.surrogate,
             method=p.sequencer,
             seed=p.seed + self.stats.sequencer_runs,
-            time_limit=min(self.budget.remaining(), p.time_limit),
-            max_iterations=p.max_iterations,
             free_rate=self.instance.cost.base if p.free_rate is FreeRate.BASE else 0.0,
-            **({} if initial is None else {"stall_seconds": RESTART_STALL_SECONDS,
-                                           "stall_iterations": RESTART_STALL_ITERATIONS}),
+            **stop,
         )
         t0 = time.perf_counter()
-        stop_by = self.budget.sequencer_stop_by()
         core = self.second_core
         steady = (lambda a: core.offer(a, bounds)) if core is not None else None
-        res = sequence(self.instance, est, bounds, sp, initial=initial, deadline=stop_by, on_steady=steady)
+        res = sequence(self.instance, est, bounds, sp, initial=initial, deadline=self.budget.sequencer_stop_by(),
+                       on_steady=steady)  # fmt: skip
         self.stats.sequencer_seconds += time.perf_counter() - t0
-        if stop_by is not None and time.perf_counter() >= stop_by:
-            # Stopped by the clock, not by the stall rule: what it left waiting may have fitted.
+        if res.stopped is Stopped.TIME_LIMIT:
+            # Stopped by the clock, not by its own rule: what it left waiting may have fitted.
             for j in res.assignment.unassigned:
                 self.waiting[j] = "time ran out before the sequencer could schedule it"
         self.stats.sequencer_runs += 1
         self.stats.iterations += res.iterations
         self.stats.evaluations += res.evaluations
         self.stats.surrogate_objective = res.objective if math.isfinite(res.objective) else None
+        self.stats.stopped.append(res.stopped)
         return self._without_dropped(res.assignment)
 
     def _feed_back(self, est: Estimates, bounds: Bounds, failures: tuple[RouteFailure, ...]) -> Bounds:
@@ -349,4 +372,6 @@ class Planner:
             "seed": p.seed,
             "time_limit": p.time_limit,
             "max_iterations": p.max_iterations,
+            **({} if p.effort == 1.0 else {"effort": p.effort}),
+            **({} if p.stop is StopRule.WORK else {"stop": p.stop.value}),
         }

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from .fly import FlightLog
+from .options import Stopped
 
 
 @dataclass
@@ -24,11 +25,20 @@ class SolveStats:
     evaluations: int = 0
     sequencer_runs: int = 0
     surrogate_objective: float | None = None
+    stopped: list[Stopped] = field(default_factory=list)  # what ended each run of the sequencer
     flights: FlightLog = field(default_factory=FlightLog)  # the timetable's and router's counts
     replans: int = 0
     restarts: int = 0
     dropped: int = 0
     bound_ratios: list[float] = field(default_factory=list)  # each bound over its estimate
+
+    def stopped_by(self) -> Stopped:
+        """What ended the sequencer: the time limit or a signal if either cut any run short,
+        else its own rule."""
+        for cut in (Stopped.TIME_LIMIT, Stopped.INTERRUPTED):
+            if cut in self.stopped:
+                return cut
+        return self.stopped[-1]
 
     def as_dict(self) -> dict[str, Any]:
         f = self.flights
@@ -43,6 +53,7 @@ class SolveStats:
                     "evaluations": self.evaluations,
                     "runs": self.sequencer_runs,
                     "surrogate_objective": self.surrogate_objective,
+                    "stopped": self.stopped_by().value if self.stopped else None,
                 },
                 "timetable": {
                     "seconds": round(f.timetable_seconds, 6),

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 from ..errors import ParamError
 from ..model import Instance
-from ..options import SequencerMethod, Surrogate, one_of
+from ..options import SequencerMethod, Stopped, Surrogate, one_of
 from ..stages import Assignment, Bounds, Estimates
 from .moves import default_moves
 from .nn import nearest_neighbour
@@ -27,9 +27,19 @@ from .stop import Deadline, FirstOf, Interrupted, MaxIterations, NoImprovement, 
 from .surrogates import SurrogateObjective
 from .tabu import TabuSearch, repair
 
-__all__ = ["SequencerParams", "SequencerResult", "sequence"]
+__all__ = ["SequencerParams", "SequencerResult", "sequence", "work_budget"]
 
 WARM_START_WAYPOINTS = 100
+VRP_ITERATIONS = 300
+# The default work budget at effort 1 (`work_budget`): a search stops once a full schedule has
+# stood STALL_ITERATIONS iterations (fewer beyond STALL_WAYPOINTS waypoints, where an iteration
+# costs more; a restart, which refines the last schedule, RESTART_STALL of that), or after
+# MAX_ITERATIONS.
+STALL_ITERATIONS = 60
+STALL_WAYPOINTS = 100
+MIN_STALL = 20
+RESTART_STALL = 0.4
+MAX_ITERATIONS = 5000
 # Iterations an incumbent must stand before `on_steady` hears of it: long enough that it is
 # likely the answer, short against the stall rule's quarter second, which is then spent
 # routing it on the other core.
@@ -43,10 +53,11 @@ class SequencerParams:
     surrogate: Surrogate | str = Surrogate.GREEDY
     method: SequencerMethod | str = SequencerMethod.TABU
     seed: int = 0
-    time_limit: float = 5.0  # seconds for this stage
-    max_iterations: int | None = None  # when set: deterministic, no clock-based stop
-    stall_seconds: float = 0.25  # paper: stop a quarter second after the last new incumbent
-    stall_iterations: int = 200  # the same, counted in iterations, with max_iterations
+    time_limit: float = 5.0  # seconds for this stage at the most (math.inf: no clock at all)
+    max_iterations: int | None = None  # at most this many iterations (work)
+    stall_iterations: int = 200  # stop once a full schedule has stood this many iterations (work)
+    # The paper's rule instead: stop a quarter second after the last new incumbent (the clock).
+    stall_seconds: float | None = None
     tabu_tenure: int = 7  # paper: "7 in our experiments"
     free_rate: float = 0.0  # cost per unit of time beyond a leg's cheapest path (waiting)
     strong_moves: bool = True  # 2-opt besides the paper's five moves (moves.default_moves)
@@ -54,6 +65,8 @@ class SequencerParams:
     # or None (auto: from WARM_START_WAYPOINTS waypoints on, where a cold start spends its
     # budget just filling the schedule, one waypoint per iteration).
     warm_start: bool | None = None
+    # PyVRP's iterations before the tabu search (method PYVRP); None: VRP_ITERATIONS.
+    vrp_iterations: int | None = None
 
     def __post_init__(self) -> None:
         def bad(name: str, rule: str) -> ParamError:
@@ -69,7 +82,7 @@ class SequencerParams:
             raise bad("time_limit", "must be a positive number of seconds")
         if self.max_iterations is not None and (isinstance(self.max_iterations, bool) or self.max_iterations < 0):
             raise bad("max_iterations", "must be a whole number >= 0")
-        if not (self.stall_seconds > 0):
+        if self.stall_seconds is not None and not (self.stall_seconds > 0):
             raise bad("stall_seconds", "must be positive")
         if self.stall_iterations < 1:
             raise bad("stall_iterations", "must be at least 1")
@@ -79,6 +92,13 @@ class SequencerParams:
             raise bad("free_rate", "must be a finite number >= 0")
 
 
+def work_budget(n_waypoints: int, effort: float = 1.0, restart: bool = False) -> tuple[int, int]:
+    """(max_iterations, stall_iterations) of the default, repeatable stop at `effort`."""
+    stall = max(MIN_STALL, STALL_ITERATIONS * min(1.0, STALL_WAYPOINTS / max(1, n_waypoints)))
+    stall *= RESTART_STALL if restart else 1.0
+    return max(1, round(effort * MAX_ITERATIONS)), max(1, round(effort * stall))
+
+
 @dataclass(frozen=True)
 class SequencerResult:
     assignment: Assignment
@@ -86,6 +106,7 @@ class SequencerResult:
     iterations: int
     evaluations: int  # neighbours evaluated (scored by the vectorised moves)
     seconds: float
+    stopped: Stopped = Stopped.WORK  # what ended the search
 
 
 def sequence(
@@ -102,8 +123,10 @@ def sequence(
 
     `initial` seeds the search (repaired to be STN-consistent under `bounds`); otherwise the
     search starts, as in the paper, with every waypoint in the holding list. `deadline` is an
-    absolute `time.perf_counter()` value; the stage stops by `min(start + time_limit, deadline)`,
-    unless `params.max_iterations` is set, when no clock is read at all. `on_steady` (tabu
+    absolute `time.perf_counter()` value; the stage stops by `min(start + time_limit, deadline)`
+    at the latest (a `time_limit` of `math.inf` and no deadline: no clock is read at all), and
+    otherwise on work done (`max_iterations`, `stall_iterations`), or, with `stall_seconds`, on
+    the paper's clock. `on_steady` (tabu
     only) hears of each full schedule that has stood as the incumbent for STEADY_ITERATIONS
     iterations, and again every STEADY_ITERATIONS iterations while it stands: the likely
     answer, which the planner starts routing on the other core (and retries, when the core
@@ -118,16 +141,26 @@ def sequence(
         state, steps, evals = nearest_neighbour(problem, start if initial is not None else None)
         return SequencerResult(state.to_assignment(), surrogate.value(state), steps, evals, time.perf_counter() - t0)
     warm = params.warm_start if params.warm_start is not None else W >= WARM_START_WAYPOINTS
-    if initial is None and warm:
+    if params.method is SequencerMethod.PYVRP:
+        from .vrp import solve_vrptw
+
+        iterations = params.vrp_iterations if params.vrp_iterations is not None else VRP_ITERATIONS
+        start = repair(problem, solve_vrptw(instance, problem, iterations, params.seed,
+                                            start if initial is not None else None))  # fmt: skip
+    elif initial is None and warm:
         start = nearest_neighbour(problem)[0]
     end_time = t0 + params.time_limit
     if deadline is not None:
         end_time = min(end_time, deadline)
-    if params.max_iterations is not None:  # work done: the same run on any machine
-        stop = FirstOf(Interrupted(), MaxIterations(params.max_iterations), NoImprovement(params.stall_iterations))
-    else:
-        stop = FirstOf(Interrupted(), Deadline(end_time), StallTime(params.stall_seconds))
+    clock = Deadline(end_time) if math.isfinite(end_time) else None
+    work = [MaxIterations(params.max_iterations)] if params.max_iterations is not None else []
+    stall = NoImprovement(params.stall_iterations) if params.stall_seconds is None else StallTime(params.stall_seconds)
+    stop = FirstOf(Interrupted(), *([clock] if clock is not None else []), *work, stall)
     search = TabuSearch(problem, surrogate, default_moves(params.strong_moves), tenure=params.tabu_tenure, seed=params.seed)
     steady = None if on_steady is None else (lambda st: on_steady(st.to_assignment()))
     out = search.run(start, stop, steady, STEADY_ITERATIONS)
-    return SequencerResult(out.state.to_assignment(), out.value, out.iterations, out.evaluations, time.perf_counter() - t0)
+    fired = stop.fired
+    stopped = (Stopped.INTERRUPTED if isinstance(fired, Interrupted) else Stopped.TIME_LIMIT if fired is clock
+               else Stopped.STALL if isinstance(fired, StallTime) else Stopped.WORK)  # fmt: skip
+    return SequencerResult(out.state.to_assignment(), out.value, out.iterations, out.evaluations,
+                           time.perf_counter() - t0, stopped)  # fmt: skip

@@ -22,10 +22,16 @@ class StoppingCriterion(Protocol):
 
 
 class FirstOf:
-    """Stops when any of its criteria does (asked in order, until one says so)."""
+    """Stops when any of its criteria does (asked in order, until one says so); `fired` is the
+    criterion that stopped it (None while none has)."""
 
     def __init__(self, *criteria: StoppingCriterion):
         self.criteria = criteria
+        self.fired: StoppingCriterion | None = None
 
     def __call__(self, progress: Progress) -> bool:
-        return any(criterion(progress) for criterion in self.criteria)
+        for criterion in self.criteria:
+            if criterion(progress):
+                self.fired = criterion
+                return True
+        return False

@@ -1,0 +1,85 @@
+"""The VRPTW handed to PyVRP, and the `pyvrp` sequencer built on it."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from wamp_cli.files import load_instance
+from wamp_cli.generate import planted
+from wamp_cli.planner import SolveParams, estimates_for, solve
+from wamp_cli.sequencer import SequencerParams, sequence, stn
+from wamp_cli.sequencer.problem import build_problem
+from wamp_cli.sequencer.vrp import UNREACHABLE, solve_vrptw, vrptw_model
+from wamp_cli.stages import Bounds
+from wamp_cli.validate import validate_plan
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_vehicles_pyvrp_cannot_tell_apart_share_a_type():
+    inst = load_instance(ROOT / "instances" / "vrptw" / "C101-m10.yaml")  # ten equal vehicles at one depot
+    model = vrptw_model(inst, build_problem(inst, estimates_for(inst), free_rate=inst.cost.base))
+    data = model.data
+    assert (data.num_vehicle_types, data.num_vehicles, data.num_profiles, data.num_depots) == (1, 10, 1, 2)
+    assert model.vehicles_of_type == [list(range(10))]
+    assert len(model.clients) == data.num_clients == len(inst.waypoints)
+
+
+def test_forbidden_waypoints_and_windows_reach_pyvrp():
+    inst, _ = planted(3, 12, 5)
+    problem = build_problem(inst, estimates_for(inst), free_rate=inst.cost.base)
+    model = vrptw_model(inst, problem)
+    data = model.data
+    V = len(inst.vehicles)
+    assert problem.allowed.sum() < problem.allowed.size  # the planted instance forbids some
+    for v in range(V):
+        t = model.vehicles_of_type.index(next(vs for vs in model.vehicles_of_type if v in vs))
+        vt = data.vehicle_type(t)
+        dur = np.asarray(data.duration_matrix(vt.profile))
+        for c, j in enumerate(model.clients):
+            reach = dur[vt.start_depot, data.num_depots + c]
+            assert (reach >= UNREACHABLE) == (not problem.allowed[v, j])
+            if problem.allowed[v, j]:  # rounded up: never shorter than the minimum duration
+                scale = dur[vt.start_depot, data.num_depots + c] / problem.t_min[v, v, V + j]
+                assert scale >= 1.0 or problem.t_min[v, v, V + j] == 0.0
+    for c, j in enumerate(model.clients):
+        client = data.location(data.num_depots + c)
+        assert (client.x, client.y) == tuple(inst.waypoints[j].center)
+
+
+def test_pyvrp_routes_are_a_consistent_seed_and_repeatable():
+    inst, _ = planted(3, 20, 2)
+    problem = build_problem(inst, estimates_for(inst), free_rate=inst.cost.base)
+    a = solve_vrptw(inst, problem, 200, seed=1)
+    b = solve_vrptw(inst, problem, 200, seed=1)
+    assert a == b
+    assert sorted(j for r in a.routes for j in r) + list(a.holding) != []
+    assert sorted([j for r in a.routes for j in r] + list(a.holding)) == list(range(20))
+    for v, route in enumerate(a.routes):
+        assert all(problem.allowed[v, j] for j in route)
+    # Warm-started from its own answer, PyVRP stays at least as good (by its own objective).
+    again = solve_vrptw(inst, problem, 50, seed=2, initial=a)
+    assert sorted([j for r in again.routes for j in r] + list(again.holding)) == list(range(20))
+
+
+def test_the_pyvrp_sequencer_gives_a_consistent_assignment():
+    inst, _ = planted(3, 20, 7)
+    est = estimates_for(inst)
+    res = sequence(inst, est, Bounds(), SequencerParams(method="pyvrp", max_iterations=100, vrp_iterations=100))
+    problem = build_problem(inst, est)
+    from wamp_cli.sequencer.state import State
+
+    assert stn.check(problem, State.from_assignment(res.assignment, 20)).consistent
+    assert not res.assignment.unassigned
+
+
+def test_solve_with_the_pyvrp_sequencer_is_complete_valid_and_repeatable():
+    inst, _ = planted(3, 15, 4)
+    params = SolveParams(sequencer="pyvrp", seed=3)
+    one, two = solve(inst, params), solve(inst, params)
+    assert validate_plan(one) == [] and one.status == "complete"
+    strip = lambda p: p.model_dump(mode="json", exclude={"stats"})  # noqa: E731
+    assert strip(one) == strip(two)
+    assert one.solver["sequencer"] == "pyvrp"
