@@ -45,7 +45,7 @@ from strategies import check_plan, instance_dicts, scaled_instance_dicts, to_yam
 from wamp_cli.files import instance_from_data  # noqa: E402
 from wamp_cli.planner import SolveParams, solve  # noqa: E402
 
-FIXED = {"surrogate": "greedy", "sequencer": "tabu", "timetable": "lp", "seed": 0}
+FIXED = {"surrogate": "greedy", "sequencer": "auto", "timetable": "lp", "seed": 0}
 
 
 class _Hang(Exception):
@@ -67,7 +67,7 @@ def draw_instances(args: argparse.Namespace) -> list[tuple[dict, dict]]:
         kw["starts_in_keepouts"] = False
     params = st.fixed_dictionaries({
         "surrogate": st.sampled_from(["min", "greedy", "lp"]),
-        "sequencer": st.sampled_from(["tabu", "nn"]),
+        "sequencer": st.sampled_from(["auto", "tabu", "pyvrp", "nn"]),
         "timetable": st.sampled_from(["lp", "greedy"]),
         "seed": st.integers(0, 1000),
     }) if args.vary_params else st.just(FIXED)

@@ -50,8 +50,9 @@ def solve(
     ),
     report: str | None = typer.Option(None, "--report", help="Also write the timing report (JSON) here."),
     sequencer: SequencerMethod = typer.Option(
-        SequencerMethod.TABU, "--sequencer",
-        help="tabu: the paper's search; pyvrp: PyVRP's search on the VRPTW part, then the tabu search; nn: nearest neighbour.",
+        SequencerMethod.AUTO, "--sequencer",
+        help="tabu: the paper's search; pyvrp: PyVRP's search on the VRPTW part, then the tabu search; "
+        "nn: nearest neighbour; auto: pyvrp without relative constraints or makespan weight, else tabu.",
     ),
     effort: float = typer.Option(1.0, "--effort", help="Scales the sequencer's work budget (2: twice the search)."),
     stop: StopRule = typer.Option(

@@ -19,8 +19,10 @@ class Surrogate(StrEnum):
 
 class SequencerMethod(StrEnum):
     """The tabu search of the paper; PyVRP's search on the VRPTW part, refined by the tabu search;
-    or the nearest-neighbour baseline."""
+    the nearest-neighbour baseline; or `auto`, whichever of the first two suits the instance
+    (`sequencer.choose_method`)."""
 
+    AUTO = "auto"
     TABU = "tabu"
     PYVRP = "pyvrp"
     NN = "nn"

@@ -38,7 +38,7 @@ from .options import (
 from .parallel.speculation import SecondCore
 from .precompute import PrecomputeParams, precompute
 from .router import RouterParams, VehicleRoute
-from .sequencer import SequencerParams, sequence, work_budget
+from .sequencer import SequencerParams, choose_method, sequence, work_budget
 from .stages import Assignment, Bounds, Estimates, RouteFailure, TimetableStatus
 from .stats import SolveStats
 from .validate import validate_plan
@@ -59,7 +59,7 @@ class SolveParams:
     """Options of `wamp solve`; each checks itself (a bad value is a `ParamError`)."""
 
     surrogate: Surrogate | str = Surrogate.GREEDY
-    sequencer: SequencerMethod | str = SequencerMethod.TABU
+    sequencer: SequencerMethod | str = SequencerMethod.AUTO
     timetable: TimetableMethod | str = TimetableMethod.LP
     seed: int = 0
     time_limit: float = 10.0
@@ -367,7 +367,7 @@ class Planner:
         return {
             "version": __version__,
             "surrogate": p.surrogate.value,
-            "sequencer": p.sequencer.value,
+            "sequencer": choose_method(self.instance, p.sequencer).value,
             "timetable": p.timetable.value,
             "seed": p.seed,
             "time_limit": p.time_limit,

@@ -206,7 +206,7 @@ class KeepPlans:
     """A `run_bench` solve function: `planner.solve`, writing each plan to `plans`."""
 
     plans: str
-    sequencer: str = "tabu"
+    sequencer: str = "auto"
 
     def __call__(self, instance: Any, *, surrogate: str, seed: int, time_limit: float, max_iterations: int | None) -> Any:
         from wamp_cli.files import plan_to_json, write_text_atomic
@@ -230,7 +230,7 @@ class Solved:
 
 
 def bench(cfg: Config, folder: Path, surrogates: Sequence[str], seed: int, plans: Path,
-          sequencer: str = "tabu") -> list[Solved]:
+          sequencer: str = "auto") -> list[Solved]:
     from wamp_cli.files import load_instance, load_plan
 
     plans.mkdir(parents=True, exist_ok=True)

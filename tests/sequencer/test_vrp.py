@@ -83,3 +83,18 @@ def test_solve_with_the_pyvrp_sequencer_is_complete_valid_and_repeatable():
     strip = lambda p: p.model_dump(mode="json", exclude={"stats"})  # noqa: E731
     assert strip(one) == strip(two)
     assert one.solver["sequencer"] == "pyvrp"
+
+
+def test_auto_is_pyvrp_for_a_vrptw_and_tabu_where_pyvrp_cannot_see_the_constraints():
+    from wamp_cli.options import SequencerMethod
+    from wamp_cli.sequencer import choose_method
+
+    vrptw = load_instance(ROOT / "instances" / "vrptw" / "R201-m4.yaml")
+    assert choose_method(vrptw, "auto") is SequencerMethod.PYVRP
+    weighted = vrptw.model_copy(update={"objective": vrptw.objective.model_copy(update={"makespan_weight": 1.0})})
+    assert choose_method(weighted, "auto") is SequencerMethod.TABU
+    with_relative, _ = planted(2, 8, 1)
+    assert with_relative.relative and choose_method(with_relative, "auto") is SequencerMethod.TABU
+    assert choose_method(vrptw, "nn") is SequencerMethod.NN
+    plan = solve(vrptw, SolveParams(max_iterations=20))
+    assert plan.solver["sequencer"] == "pyvrp"  # the plan names what ran

@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ..errors import ParamError
 from ..model import Instance
@@ -27,7 +27,7 @@ from .stop import Deadline, FirstOf, Interrupted, MaxIterations, NoImprovement, 
 from .surrogates import SurrogateObjective
 from .tabu import TabuSearch, repair
 
-__all__ = ["SequencerParams", "SequencerResult", "sequence", "work_budget"]
+__all__ = ["SequencerParams", "SequencerResult", "choose_method", "sequence", "work_budget"]
 
 WARM_START_WAYPOINTS = 100
 VRP_ITERATIONS = 300
@@ -92,6 +92,17 @@ class SequencerParams:
             raise bad("free_rate", "must be a finite number >= 0")
 
 
+def choose_method(instance: Instance, method: SequencerMethod | str) -> SequencerMethod:
+    """The method `auto` stands for: PyVRP's search, refined by the tabu search, when the instance
+    is a VRPTW as PyVRP sees it (no relative constraints, no makespan weight); else the tabu
+    search, which is better where those decide (docs/design.md). Other methods are themselves."""
+    method = SequencerMethod(method)
+    if method is not SequencerMethod.AUTO:
+        return method
+    vrptw = not instance.relative and instance.objective.makespan_weight == 0.0
+    return SequencerMethod.PYVRP if vrptw else SequencerMethod.TABU
+
+
 def work_budget(n_waypoints: int, effort: float = 1.0, restart: bool = False) -> tuple[int, int]:
     """(max_iterations, stall_iterations) of the default, repeatable stop at `effort`."""
     stall = max(MIN_STALL, STALL_ITERATIONS * min(1.0, STALL_WAYPOINTS / max(1, n_waypoints)))
@@ -133,6 +144,7 @@ def sequence(
     was busy the first time).
     """
     t0 = time.perf_counter()
+    params = replace(params, method=choose_method(instance, params.method))
     problem = build_problem(instance, estimates, bounds, free_rate=params.free_rate)
     surrogate = SurrogateObjective(params.surrogate, problem, instance=instance, estimates=estimates, bounds=bounds)
     V, W = problem.n_vehicles, problem.n_waypoints
