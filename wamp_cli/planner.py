@@ -217,9 +217,9 @@ class Planner:
             stop = {"time_limit": min(self.budget.remaining(), p.time_limit),
                     "stall_seconds": RESTART_STALL_SECONDS if restart else PAPER_STALL_SECONDS}
         else:  # work done, with the time limit as a ceiling
-            max_iterations, stall = work_budget(len(self.instance.waypoints), p.effort, restart)
+            max_iterations, stall, vrp = work_budget(len(self.instance.waypoints), p.effort, restart)
             stop = {"time_limit": min(self.budget.remaining(), p.time_limit), "max_iterations": max_iterations,
-                    "stall_iterations": stall}
+                    "stall_iterations": stall, "vrp_iterations": vrp}
         sp = SequencerParams(
             surrogate=p.surrogate,
             method=p.sequencer,

@@ -3,12 +3,10 @@
 from __future__ import annotations
 
 import math
-import shutil
 from typing import Any
 
-from wamp_cli.bench import (
-    collect_instances,
-)
+from wamp_cli.bench import collect_instances
+from wamp_cli.files import plan_to_json, write_text_atomic
 
 from .common import (
     ROOT,
@@ -20,7 +18,6 @@ from .common import (
     fig_link,
     fmt,
     md_table,
-    plan_file,
     write_csv,
 )
 
@@ -79,7 +76,7 @@ def sec_maze(cfg: Config) -> Section:
             table.append([stem, "-", "no plan: " + s.row.error, "", "", "", ""])
             continue
         plan_out = cfg.work / "maze" / f"{stem}.plan.json"
-        shutil.copyfile(plan_file(cfg.work / "maze" / "plans", s.plan.instance, "greedy", "tabu", 0), plan_out)
+        write_text_atomic(plan_out, plan_to_json(s.plan))
         pic = f"maze-{stem}.png"
         render(s.plan, cfg.fig_dir / pic)
         pics.append((stem, pic, s))

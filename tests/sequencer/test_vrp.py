@@ -52,15 +52,17 @@ def test_forbidden_waypoints_and_windows_reach_pyvrp():
 def test_pyvrp_routes_are_a_consistent_seed_and_repeatable():
     inst, _ = planted(3, 20, 2)
     problem = build_problem(inst, estimates_for(inst), free_rate=inst.cost.base)
-    a = solve_vrptw(inst, problem, 200, seed=1)
-    b = solve_vrptw(inst, problem, 200, seed=1)
-    assert a == b
+    a, cut = solve_vrptw(inst, problem, 200, seed=1)
+    b, _ = solve_vrptw(inst, problem, 200, seed=1)
+    assert a == b and not cut
     assert sorted(j for r in a.routes for j in r) + list(a.holding) != []
     assert sorted([j for r in a.routes for j in r] + list(a.holding)) == list(range(20))
     for v, route in enumerate(a.routes):
         assert all(problem.allowed[v, j] for j in route)
     # Warm-started from its own answer, PyVRP stays at least as good (by its own objective).
-    again = solve_vrptw(inst, problem, 50, seed=2, initial=a)
+    again, _ = solve_vrptw(inst, problem, 50, seed=2, initial=a)
+    _, cut = solve_vrptw(inst, problem, 10**7, seed=2, seconds=0.2)
+    assert cut  # a time allowance that runs out first says so
     assert sorted([j for r in again.routes for j in r] + list(again.holding)) == list(range(20))
 
 

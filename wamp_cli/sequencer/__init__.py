@@ -30,11 +30,11 @@ from .tabu import TabuSearch, repair
 __all__ = ["SequencerParams", "SequencerResult", "choose_method", "sequence", "work_budget"]
 
 WARM_START_WAYPOINTS = 100
-VRP_ITERATIONS = 300
+VRP_ITERATIONS = 1000
 # The default work budget at effort 1 (`work_budget`): a search stops once a full schedule has
 # stood STALL_ITERATIONS iterations (fewer beyond STALL_WAYPOINTS waypoints, where an iteration
 # costs more; a restart, which refines the last schedule, RESTART_STALL of that), or after
-# MAX_ITERATIONS.
+# MAX_ITERATIONS; PyVRP, before it (method PYVRP), runs VRP_ITERATIONS (a restart, a share).
 STALL_ITERATIONS = 60
 STALL_WAYPOINTS = 100
 MIN_STALL = 20
@@ -103,11 +103,13 @@ def choose_method(instance: Instance, method: SequencerMethod | str) -> Sequence
     return SequencerMethod.PYVRP if vrptw else SequencerMethod.TABU
 
 
-def work_budget(n_waypoints: int, effort: float = 1.0, restart: bool = False) -> tuple[int, int]:
-    """(max_iterations, stall_iterations) of the default, repeatable stop at `effort`."""
+def work_budget(n_waypoints: int, effort: float = 1.0, restart: bool = False) -> tuple[int, int, int]:
+    """(max_iterations, stall_iterations, vrp_iterations) of the default, repeatable stop at
+    `effort`: the tabu search's cap and stall, and PyVRP's iterations (method PYVRP)."""
     stall = max(MIN_STALL, STALL_ITERATIONS * min(1.0, STALL_WAYPOINTS / max(1, n_waypoints)))
-    stall *= RESTART_STALL if restart else 1.0
-    return max(1, round(effort * MAX_ITERATIONS)), max(1, round(effort * stall))
+    share = RESTART_STALL if restart else 1.0
+    return (max(1, round(effort * MAX_ITERATIONS)), max(1, round(effort * share * stall)),
+            max(1, round(effort * share * VRP_ITERATIONS)))  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -153,17 +155,21 @@ def sequence(
         state, steps, evals = nearest_neighbour(problem, start if initial is not None else None)
         return SequencerResult(state.to_assignment(), surrogate.value(state), steps, evals, time.perf_counter() - t0)
     warm = params.warm_start if params.warm_start is not None else W >= WARM_START_WAYPOINTS
+    end_time = t0 + params.time_limit
+    if deadline is not None:
+        end_time = min(end_time, deadline)
+    vrp_cut = False
     if params.method is SequencerMethod.PYVRP:
         from .vrp import solve_vrptw
 
         iterations = params.vrp_iterations if params.vrp_iterations is not None else VRP_ITERATIONS
-        start = repair(problem, solve_vrptw(instance, problem, iterations, params.seed,
-                                            start if initial is not None else None))  # fmt: skip
+        # PyVRP may use the stage's time but half of it, leaving the rest to the tabu search.
+        seconds = 0.5 * (end_time - time.perf_counter()) if math.isfinite(end_time) else math.inf
+        vrp_state, vrp_cut = solve_vrptw(instance, problem, iterations, params.seed,
+                                         start if initial is not None else None, seconds)  # fmt: skip
+        start = repair(problem, vrp_state)
     elif initial is None and warm:
         start = nearest_neighbour(problem)[0]
-    end_time = t0 + params.time_limit
-    if deadline is not None:
-        end_time = min(end_time, deadline)
     clock = Deadline(end_time) if math.isfinite(end_time) else None
     work = [MaxIterations(params.max_iterations)] if params.max_iterations is not None else []
     stall = NoImprovement(params.stall_iterations) if params.stall_seconds is None else StallTime(params.stall_seconds)
@@ -172,7 +178,7 @@ def sequence(
     steady = None if on_steady is None else (lambda st: on_steady(st.to_assignment()))
     out = search.run(start, stop, steady, STEADY_ITERATIONS)
     fired = stop.fired
-    stopped = (Stopped.INTERRUPTED if isinstance(fired, Interrupted) else Stopped.TIME_LIMIT if fired is clock
+    stopped = (Stopped.INTERRUPTED if isinstance(fired, Interrupted) else Stopped.TIME_LIMIT if fired is clock or vrp_cut
                else Stopped.STALL if isinstance(fired, StallTime) else Stopped.WORK)  # fmt: skip
     return SequencerResult(out.state.to_assignment(), out.value, out.iterations, out.evaluations,
                            time.perf_counter() - t0, stopped)  # fmt: skip

@@ -166,11 +166,12 @@ def _cost_span(problem: Problem) -> float:
 
 
 def solve_vrptw(instance: Instance, problem: Problem, iterations: int, seed: int,
-                initial: State | None = None) -> State:
+                initial: State | None = None, seconds: float = math.inf) -> tuple[State, bool]:
     """PyVRP's routes for `problem` after `iterations` iterations (from `initial` when given),
-    as a search state (waypoints it dropped in the holding list)."""
+    as a search state (waypoints it left out in the holding list), and whether `seconds` ran
+    out first (then the routes depend on the machine's speed)."""
     import pyvrp
-    from pyvrp.stop import MaxIterations
+    from pyvrp.stop import MaxIterations, MaxRuntime, MultipleCriteria
 
     model = vrptw_model(instance, problem)
     data, clients = model.data, model.clients
@@ -185,12 +186,15 @@ def solve_vrptw(instance: Instance, problem: Problem, iterations: int, seed: int
                 acts = [pyvrp.Activity(pyvrp.ActivityType.CLIENT, c) for c in visits]
                 routes.append(pyvrp.Route(data, acts, type_of[v]))
         warm = pyvrp.Solution(data, routes)
-    res = pyvrp.solve(data, stop=MaxIterations(iterations), seed=seed, collect_stats=False, display=False,
-                      initial_solution=warm)  # fmt: skip
+    stop = MaxIterations(iterations)
+    if math.isfinite(seconds):
+        stop = MultipleCriteria([stop, MaxRuntime(max(0.0, seconds))])
+    res = pyvrp.solve(data, stop=stop, seed=seed, collect_stats=False, display=False, initial_solution=warm)
     routes: list[tuple[int, ...]] = [() for _ in range(problem.n_vehicles)]
     free = [list(vs) for vs in model.vehicles_of_type]  # the vehicles of each type not yet given a route
     for route in res.best.routes():
         v = free[route.vehicle_type()].pop(0)
         routes[v] = tuple(clients[a.idx] for a in route if a.is_client())
     placed = {j for r in routes for j in r}
-    return State(tuple(routes), tuple(j for j in range(problem.n_waypoints) if j not in placed))
+    state = State(tuple(routes), tuple(j for j in range(problem.n_waypoints) if j not in placed))
+    return state, res.num_iterations < iterations
