@@ -279,7 +279,7 @@ def fly(instance: Any, routes: list[list[int]], time_limit: float) -> tuple[Any 
     true minimum leg durations, padded for a leg that fails again) until every leg flies, then
     the validator. Returns (plan, "") or (None, why). The order is never changed (no sequencer)."""
     from wamp_cli.assemble import assemble_plan
-    from wamp_cli.feedback import BoundRule
+    from wamp_cli.feedback import BoundRule, twins_of
     from wamp_cli.fly import fly as fly_round
     from wamp_cli.planner import SolveParams, estimates_for
     from wamp_cli.router import LegCache
@@ -291,7 +291,7 @@ def fly(instance: Any, routes: list[list[int]], time_limit: float) -> tuple[Any 
     params = SolveParams(time_limit=time_limit)
     est = estimates_for(instance, params)  # the same grid as `wamp solve`
     asg = Assignment(tuple(tuple(r) for r in routes), ())
-    cache, rule, bounds = LegCache(), BoundRule(), Bounds()
+    cache, rule, bounds = LegCache(), BoundRule(twins_of(instance)), Bounds()
     for _ in range(params.max_replans + 1):
         flight = fly_round(instance, est, asg, bounds, cache)  # no clock here: every leg is flown
         if flight.timetable.status is not TimetableStatus.OPTIMAL:

@@ -19,7 +19,8 @@ BUSY = "while True: pass"
 
 
 def _solve(out: Path) -> dict:
-    proc = subprocess.run([sys.executable, "-m", "wamp_cli", "solve", str(APPLICATION), "-o", str(out)],
+    # A ceiling far above the work: what is tested is that the work budget, not the clock, decides.
+    proc = subprocess.run([sys.executable, "-m", "wamp_cli", "solve", str(APPLICATION), "-o", str(out), "--time-limit", "60"],
                           capture_output=True, text=True, timeout=120, cwd=ROOT)  # fmt: skip
     assert proc.returncode == 0, proc.stderr
     plan = json.loads(out.read_text())

@@ -87,3 +87,27 @@ def test_a_limit_too_short_to_sequence_says_time_ran_out():
     assert validate_plan(plan) == []
     assert plan.unassigned
     assert all("time ran out" in u.reason for u in plan.unassigned), plan.unassigned[0].reason
+
+
+def test_a_late_route_keeps_the_visits_that_still_meet_their_windows():
+    """The look-ahead flew the whole route with a late leg: the answer at the deadline keeps
+    the visits inside their windows, drops the late one, and flies the same path."""
+    from wamp_cli.model import Instance
+    from wamp_cli.planner import late_route
+    from wamp_cli.stages import RouteFailure
+
+    inst = Instance.model_validate({
+        "size": [100, 100],
+        "vehicles": [{"id": "v", "start": [0, 0], "heading": 0, "speed": 1, "turn_radius": 1}],
+        "waypoints": [{"id": "a", "center": [10, 0], "radius": 0, "window": [0, 20]},
+                      {"id": "b", "center": [20, 0], "radius": 0, "window": [0, 21]},
+                      {"id": "c", "center": [30, 0], "radius": 0}],
+        "cost": {"base": 1.0},
+    })
+    failure = RouteFailure(vehicle=0, leg=1, node=1, waypoint=1, min_duration=12.0,
+                           late_segs=(), late_times=(10.0, 22.0, 32.0))
+    kept, flown = late_route(inst, (0, 1, 2), failure)
+    assert kept == (0, 2)
+    assert flown.visit_times == (10.0, 32.0)
+    short = RouteFailure(vehicle=0, leg=1, node=1, waypoint=1, min_duration=12.0)  # stopped early
+    assert late_route(inst, (0, 1, 2), short) is None

@@ -52,7 +52,8 @@ def solve(
     sequencer: SequencerMethod = typer.Option(
         SequencerMethod.AUTO, "--sequencer",
         help="tabu: the paper's search; pyvrp: PyVRP's search on the VRPTW part, then the tabu search; "
-        "nn: nearest neighbour; auto: pyvrp without relative constraints or makespan weight, else tabu.",
+        "tour: 2-opt and Or-opt on each route without windows, then the tabu search; nn: nearest neighbour; "
+        "auto: tour for a TSP, pyvrp without relative constraints or makespan weight, else tabu.",
     ),
     effort: float = typer.Option(1.0, "--effort", help="Scales the sequencer's work budget (2: twice the search)."),
     stop: StopRule = typer.Option(

@@ -2,7 +2,8 @@
 
 Hot loops run compiled where a measurement showed it pays (docs/design.md): the grid searches
 of the pre-computation (`precompute.searches`), the Dubins words (`geometry.dubins`), the STN
-check and the `greedy` surrogate of the sequencer (`sequencer.stn`, `sequencer.surrogates`),
+check, the `greedy` surrogate and the tours' local search of the sequencer (`sequencer.stn`,
+`sequencer.surrogates`, `sequencer.tour`),
 and the timetable's legs and LP (`timetable.legs`, `timetable.lp`). Each of those modules
 lists its kernels (`KERNELS`) and warms them (`warm()`: one call on tiny inputs of exactly the
 types the solver passes). They cost twice, once each, apart from any solve:
@@ -36,10 +37,10 @@ def modules() -> list[ModuleType]:
     `wamp_cli.compiled` stays cheap to import)."""
     from .geometry import dubins
     from .precompute import searches
-    from .sequencer import stn, surrogates
+    from .sequencer import stn, surrogates, tour
     from .timetable import legs, lp
 
-    return [searches, dubins, stn, surrogates, legs, lp]
+    return [searches, dubins, stn, surrogates, tour, legs, lp]
 
 
 def dispatchers() -> list:

@@ -19,12 +19,14 @@ class Surrogate(StrEnum):
 
 class SequencerMethod(StrEnum):
     """The tabu search of the paper; PyVRP's search on the VRPTW part, refined by the tabu search;
-    the nearest-neighbour baseline; or `auto`, whichever of the first two suits the instance
-    (`sequencer.choose_method`)."""
+    2-opt and Or-opt on each route of a problem without windows (`sequencer.tour`), refined by
+    the tabu search; the nearest-neighbour baseline; or `auto`, whichever of the first three
+    suits the instance (`sequencer.choose_method`)."""
 
     AUTO = "auto"
     TABU = "tabu"
     PYVRP = "pyvrp"
+    TOUR = "tour"
     NN = "nn"
 
 

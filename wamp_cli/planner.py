@@ -23,7 +23,7 @@ from .assemble import FlownVehicle, assemble_plan
 from .budget import TimeBudget
 from .diagnose import explain_unassigned
 from .errors import ParamError
-from .feedback import BoundRule, every_failure
+from .feedback import BoundRule, every_failure, twins_of
 from .fly import Flight, Flyer, flown_vehicles
 from .model import MAX_ABS, Instance, Objective, Plan, Unassigned
 from .options import (
@@ -146,7 +146,7 @@ class Planner:
         self.stats = SolveStats(started=began)
         self.dropped: dict[int, str] = {}  # waypoint -> why the router gave it up
         self.waiting: dict[int, str] = {}  # waypoint -> why the sequencer left it unassigned
-        self.bound_rule = BoundRule()
+        self.bound_rule = BoundRule(twins_of(instance))
         self.last: Flight | None = None  # the last routing round that reached every vehicle
         self.second_core: SecondCore | None = None
 
@@ -274,17 +274,17 @@ class Planner:
             raise interrupt.Interrupted(sig, stage)
 
     def _anytime(self, flyer: Flyer, flight: Flight) -> tuple[Assignment, list[VehicleRoute]]:
-        """The answer at the deadline: routed prefixes of this round, or of the last round that
-        reached every vehicle when this one was cut short before some (its legs are cached)."""
-        routed = flight.routes
-        cut_short = any(r is None for r in routed) and len(flight.failures) < sum(r is None for r in routed)
-        if cut_short and self.last is not None:
+        """The answer at the deadline: what this round or the last round that reached every
+        vehicle can keep (`_kept`), whichever keeps more waypoints (this one on a tie)."""
+        if self.last is not None and _kept(self.instance, self.last) > _kept(self.instance, flight):
             flight = self.last
         return self._prefixes(flyer, flight)
 
     def _prefixes(self, flyer: Flyer, flight: Flight) -> tuple[Assignment, list[VehicleRoute]]:
-        """Cut each failed vehicle's route before its failing leg; the legs before it are cached."""
-        asg, times = flight.assignment, flight.timetable.times
+        """Each failed vehicle keeps the look-ahead's whole route without the visits it made too
+        late (`late_route`), or else its route cut before the failing leg (those legs are
+        cached); a vehicle not reached keeps nothing."""
+        inst, asg, times = self.instance, flight.assignment, flight.timetable.times
         routes = list(asg.routes)
         out: list[VehicleRoute] = []
         for v, vr in enumerate(flight.routes):
@@ -292,6 +292,16 @@ class Planner:
                 out.append(vr)
                 continue
             f = next((x for x in flight.failures if x.vehicle == v), None)
+            late = late_route(inst, routes[v], f) if f is not None else None
+            if late is not None:
+                routes[v], res = late
+                why = (f"{inst.waypoints[f.waypoint].id}'s leg took longer than the schedule allowed "
+                       f"and time ran out before a new timetable: this visit came too late")
+                for j in asg.routes[v]:
+                    if j not in routes[v]:
+                        self.dropped.setdefault(j, why)
+                out.append(res)
+                continue
             k = f.leg if f is not None else 0  # None: interrupted before this vehicle
             for j in routes[v][k:]:
                 self.dropped.setdefault(j, self._stop_reason())
@@ -375,3 +385,31 @@ class Planner:
             **({} if p.effort == 1.0 else {"effort": p.effort}),
             **({} if p.stop is StopRule.WORK else {"stop": p.stop.value}),
         }
+
+
+def late_route(instance: Instance, route: tuple[int, ...], failure: RouteFailure) -> tuple[tuple[int, ...], VehicleRoute] | None:
+    """A failed vehicle's route flown whole by the router's look-ahead (`RouteFailure.late_times`),
+    without the visits it made outside their windows, or None when the look-ahead stopped early.
+    The path still flies through the circles of the visits left out."""
+    if len(failure.late_times) != len(route):
+        return None
+    tol = instance.time_tol
+    kept = [(j, t) for j, t in zip(route, failure.late_times, strict=True)
+            if instance.waypoints[j].t_start - tol <= t <= instance.waypoints[j].t_end + tol]  # fmt: skip
+    res = VehicleRoute(segs=failure.late_segs, visit_times=tuple(t for _j, t in kept), legs_routed=len(route),
+                       cache_hits=0)  # fmt: skip
+    return tuple(j for j, _t in kept), res
+
+
+def _kept(instance: Instance, flight: Flight) -> int:
+    """The waypoints a round's answer at the deadline keeps (`Planner._prefixes`): every routed
+    vehicle's, and each failed vehicle's late route's or those before its failing leg."""
+    failed = {f.vehicle: f for f in flight.failures}
+    kept = 0
+    for v, route in enumerate(flight.assignment.routes):
+        if flight.routes[v] is not None:
+            kept += len(route)
+        elif v in failed:
+            late = late_route(instance, route, failed[v])
+            kept += len(late[0]) if late is not None else failed[v].leg
+    return kept

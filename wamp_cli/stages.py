@@ -16,6 +16,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .geometry.segments import Seg
+
 SQRT2 = math.sqrt(2.0)
 # LegEstimates kept by `Estimates.leg` (about 350 bytes each).
 LEG_MEMO = 100_000
@@ -239,6 +241,11 @@ class RouteFailure:
     # Further legs of the same route that failed when the router went on past this one at its
     # minimum duration (RouterParams.lookahead); their start poses are that continuation's.
     later: tuple[RouteFailure, ...] = ()
+    # When the look-ahead reached the route's end: the whole route flown with every failing leg
+    # at its minimum and each visit after one that much later, as segments and visit times
+    # (empty otherwise). The planner's answer at the deadline keeps the visits it still meets.
+    late_segs: tuple[Seg, ...] = ()
+    late_times: tuple[float, ...] = ()
 
 
 # (vehicle, from-node, to-waypoint) -> minimum duration learned from the router.

@@ -162,7 +162,7 @@ def test_time_limit_and_deadline_are_respected() -> None:
     [
         ({"tabu_tenure": 0}, "tabu_tenure: 0 must be at least 1"),
         ({"surrogate": "max"}, "surrogate: 'max' is not one of min, greedy, lp"),
-        ({"method": "ga"}, "method: 'ga' is not one of auto, tabu, pyvrp, nn"),
+        ({"method": "ga"}, "method: 'ga' is not one of auto, tabu, pyvrp, tour, nn"),
         ({"time_limit": 0.0}, "time_limit: 0.0 must be a positive number of seconds"),
         ({"max_iterations": -1}, "max_iterations: -1 must be a whole number >= 0"),
         ({"stall_seconds": 0.0}, "stall_seconds: 0.0 must be positive"),

@@ -204,7 +204,9 @@ def route_vehicle(
                       CachedLeg(tuple(late.pieces)))
         keep(k, late)
         k += 1
+    segs_all = tuple(sg for leg in legs for sg in leg[3])
     if fails:
-        return replace(fails[0], later=tuple(fails[1:]))
-    segs_all = [sg for leg in legs for sg in leg[3]]
-    return VehicleRoute(tuple(segs_all), tuple(times_f), n, hits)
+        whole = len(legs) == n  # the look-ahead flew every leg
+        return replace(fails[0], later=tuple(fails[1:]), late_segs=segs_all if whole else (),
+                       late_times=tuple(times_f) if whole else ())  # fmt: skip
+    return VehicleRoute(segs_all, tuple(times_f), n, hits)

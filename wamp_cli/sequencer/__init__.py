@@ -26,6 +26,8 @@ from .state import State
 from .stop import Deadline, FirstOf, Interrupted, MaxIterations, NoImprovement, StallTime
 from .surrogates import SurrogateObjective
 from .tabu import TabuSearch, repair
+from .tour import KICKS_PER_WAYPOINT as TOUR_KICKS_PER_WAYPOINT
+from .tour import improve_tours
 
 __all__ = ["SequencerParams", "SequencerResult", "choose_method", "sequence", "work_budget"]
 
@@ -67,6 +69,9 @@ class SequencerParams:
     warm_start: bool | None = None
     # PyVRP's iterations before the tabu search (method PYVRP); None: VRP_ITERATIONS.
     vrp_iterations: int | None = None
+    # Kicks of the tours' local search per waypoint (methods TOUR, and PYVRP without windows);
+    # None: TOUR_KICKS_PER_WAYPOINT.
+    tour_kicks: float | None = None
 
     def __post_init__(self) -> None:
         def bad(name: str, rule: str) -> ParamError:
@@ -93,14 +98,40 @@ class SequencerParams:
 
 
 def choose_method(instance: Instance, method: SequencerMethod | str) -> SequencerMethod:
-    """The method `auto` stands for: PyVRP's search, refined by the tabu search, when the instance
-    is a VRPTW as PyVRP sees it (no relative constraints, no makespan weight); else the tabu
-    search, which is better where those decide (docs/design.md). Other methods are themselves."""
+    """The method `auto` stands for: the tours' local search, refined by the tabu search, for
+    one vehicle on a tour (`is_tour`); PyVRP's search, refined by the tabu search, when the
+    instance is a VRPTW as PyVRP sees it (no relative constraints, no makespan weight); else
+    the tabu search, which is better where those decide (docs/design.md). Other methods are
+    themselves."""
     method = SequencerMethod(method)
     if method is not SequencerMethod.AUTO:
         return method
+    if len(instance.vehicles) == 1 and is_tour(instance):
+        return SequencerMethod.TOUR
     vrptw = not instance.relative and instance.objective.makespan_weight == 0.0
     return SequencerMethod.PYVRP if vrptw else SequencerMethod.TABU
+
+
+def is_tour(instance: Instance) -> bool:
+    """Each route's cost is the sum of its legs' cheapest costs, whatever their order: no
+    window binds, the makespan has no weight, and any relative constraints only make one
+    waypoint (a final `return`) come after every other, on a single vehicle."""
+    if instance.objective.makespan_weight != 0.0:
+        return False
+    if any(w.t_start > 0.0 or math.isfinite(w.t_end) for w in instance.waypoints):
+        return False
+    if not instance.relative:
+        return True
+    last = {r.to for r in instance.relative}
+    if len(instance.vehicles) != 1 or len(last) != 1:
+        return False
+    (end,) = last
+    before = {r.from_ for r in instance.relative if (r.min or 0.0) >= 0.0 and r.max is None}
+    return len(before) == len(instance.relative) and before == {w.id for w in instance.waypoints} - {end}
+
+
+def _kicks(params: SequencerParams) -> float:
+    return TOUR_KICKS_PER_WAYPOINT if params.tour_kicks is None else params.tour_kicks
 
 
 def work_budget(n_waypoints: int, effort: float = 1.0, restart: bool = False) -> tuple[int, int, int]:
@@ -168,6 +199,15 @@ def sequence(
         vrp_state, vrp_cut = solve_vrptw(instance, problem, iterations, params.seed,
                                          start if initial is not None else None, seconds)  # fmt: skip
         start = repair(problem, vrp_state)
+        if is_tour(instance):
+            start, tour_cut = improve_tours(problem, start, _kicks(params), params.seed, end_time)
+            vrp_cut = vrp_cut or tour_cut
+    elif params.method is SequencerMethod.TOUR:
+        if not is_tour(instance):
+            raise ParamError("sequencer", params.method.value, "needs an instance without windows, makespan weight "
+                             "or relative constraints but a final return (sequencer.is_tour)")
+        begin = start if initial is not None else nearest_neighbour(problem)[0]
+        start, vrp_cut = improve_tours(problem, begin, _kicks(params), params.seed, end_time)
     elif initial is None and warm:
         start = nearest_neighbour(problem)[0]
     clock = Deadline(end_time) if math.isfinite(end_time) else None

@@ -190,6 +190,8 @@ def solve_vrptw(instance: Instance, problem: Problem, iterations: int, seed: int
     if math.isfinite(seconds):
         stop = MultipleCriteria([stop, MaxRuntime(max(0.0, seconds))])
     res = pyvrp.solve(data, stop=stop, seed=seed, collect_stats=False, display=False, initial_solution=warm)
+    if initial is not None and not res.best.is_feasible():
+        return initial, res.num_iterations < iterations  # cut before it found a feasible one
     routes: list[tuple[int, ...]] = [() for _ in range(problem.n_vehicles)]
     free = [list(vs) for vs in model.vehicles_of_type]  # the vehicles of each type not yet given a route
     for route in res.best.routes():
