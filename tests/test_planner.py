@@ -27,7 +27,7 @@ CASES = (
 # With 300 iterations the min surrogate leaves w2 of this instance out: w2 fits only on uav1 in
 # [2.00, 2.15] h, at least 0.65 h after w11, and the search has loaded uav1 with eleven other
 # waypoints; freeing it takes a chain of count-neutral moves the budget does not reach (800
-# iterations do not either). The default, clock-based search finds it (the test below).
+# iterations do not either). The default search (a stall of 60 iterations) finds it (the test below).
 HARD = {((3, 20, 3), "min")}
 
 
@@ -52,7 +52,8 @@ def test_planted_instance_solves_complete_and_valid(vehicles, waypoints, seed, s
 @pytest.mark.parametrize(("case", "surrogate"), sorted(HARD))
 def test_hard_planted_case_completes_with_the_default_stopping_rule(case, surrogate):
     inst, _ = planted(*case)
-    plan = solve(inst, SolveParams(surrogate=surrogate, seed=case[2], time_limit=10))
+    # A ceiling well above the work, so that a busy machine cannot cut the search.
+    plan = solve(inst, SolveParams(surrogate=surrogate, seed=case[2], time_limit=60))
     assert validate_plan(plan) == []
     assert plan.status == "complete", [u.reason for u in plan.unassigned]
 

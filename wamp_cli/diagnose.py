@@ -18,6 +18,8 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 
+import numpy as np
+
 from .geometry.keepout import point_in_triangle, starts_in_keepouts
 from .model import Instance
 from .numeric import InstanceArrays
@@ -103,11 +105,11 @@ def relative_conflicts(instance: Instance, possible: set[int]) -> dict[int, str]
     pos = {j: i + 1 for i, j in enumerate(nodes)}  # node 0 is time zero
     n = len(nodes) + 1
     tol = instance.time_tol
-    stn = STN(n, hops=True)
+    edges: list[tuple[int, int, float]] = []
 
     def edge(a: int, b: int, w: float) -> None:
         if w < math.inf:
-            stn.add(a, b, w + tol)
+            edges.append((a, b, w + tol))
 
     for j in nodes:
         wp = instance.waypoints[j]
@@ -116,6 +118,11 @@ def relative_conflicts(instance: Instance, possible: set[int]) -> dict[int, str]
     for a, b, lo, hi in rels:
         edge(pos[a], pos[b], hi)
         edge(pos[b], pos[a], -lo)
+    if not _has_negative_cycle(n, edges):
+        return {}
+    stn = STN(n, hops=True)
+    for a, b, w in edges:
+        stn.add(a, b, w)
     stn.close()
     out: dict[int, str] = {}
     order = {p: j for j, p in pos.items()}
@@ -128,6 +135,23 @@ def relative_conflicts(instance: Instance, possible: set[int]) -> dict[int, str]
         windows = 0 in seen
         out[order[p]] = _conflict_reason(ids, windows)
     return out
+
+
+def _has_negative_cycle(n: int, edges: list[tuple[int, int, float]]) -> bool:
+    """Bellman-Ford from a virtual source joined to every point: O(n x edges) at worst, and a
+    few sweeps on the networks of real instances, where the STN's closure (`STN.close`) is
+    O(n^3): it is only built when there is a contradiction to name."""
+    src = np.array([a for a, _, _ in edges], dtype=np.intp)
+    dst = np.array([b for _, b, _ in edges], dtype=np.intp)
+    w = np.array([x for _, _, x in edges], dtype=float)
+    dist = np.zeros(n)
+    for _ in range(n):
+        new = dist.copy()
+        np.minimum.at(new, dst, dist[src] + w)
+        if np.array_equal(new, dist):
+            return False
+        dist = new
+    return True
 
 
 def _conflict_reason(ids: list[str], windows: bool) -> str:

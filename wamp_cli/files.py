@@ -86,8 +86,9 @@ def _no_constant(token: str) -> Any:
     raise ValueError(f"{token} is not a finite number; JSON numbers must be finite")
 
 
-class _SafeLoader(yaml.SafeLoader):
-    """The safe loader, refusing duplicate mapping keys."""
+class _SafeLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
+    """The safe loader, refusing duplicate mapping keys: libyaml's parser where PyYAML was built
+    with it (ten times faster on a thousand waypoints), else PyYAML's own."""
 
 
 def _construct_key(loader: _SafeLoader, key_node: yaml.Node, deep: bool) -> Any:

@@ -105,7 +105,7 @@ class Flyer:
 
     `free_rate` prices waiting in the timetable (`FreeRate.BASE`: the cost field's base rate);
     `should_stop()` is asked before each vehicle is routed (a vehicle not routed is None in the
-    flight); `timetable` is the timetable method.
+    flight) and before each leg (a route stopped there fails that leg, `router.STOPPED`); `timetable` is the timetable method.
     """
 
     def __init__(
@@ -169,9 +169,12 @@ class Flyer:
 
     # -- the router -----------------------------------------------------------------------
 
-    def route_vehicle(self, v: int, route: Sequence[int], times: Sequence[float]) -> RouteResult:
-        """One vehicle through the router, with this flyer's leg cache."""
-        return route_vehicle(self.instance, self.estimates, v, route, times, params=self.router, cache=self.cache)
+    def route_vehicle(self, v: int, route: Sequence[int], times: Sequence[float], *,
+                      stoppable: bool = True) -> RouteResult:
+        """One vehicle through the router, with this flyer's leg cache; when `stoppable`,
+        `should_stop()` is also asked before each leg (`router.route_vehicle`)."""
+        return route_vehicle(self.instance, self.estimates, v, route, times, params=self.router, cache=self.cache,
+                             should_stop=self.should_stop if stoppable else None)  # fmt: skip
 
     def route_journalled(self, v: int, route: Sequence[int], times: Sequence[float]) -> tuple[RouteResult, Journal]:
         """`route_vehicle`, and the cache entries it added (a forked child sends both home)."""

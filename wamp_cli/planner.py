@@ -306,7 +306,7 @@ class Planner:
             for j in routes[v][k:]:
                 self.dropped.setdefault(j, self._stop_reason())
             routes[v] = routes[v][:k]
-            res = flyer.route_vehicle(v, routes[v], times[v][:k]) if k else None
+            res = flyer.route_vehicle(v, routes[v], times[v][:k], stoppable=False) if k else None
             if res is None or isinstance(res, RouteFailure):
                 for j in routes[v]:
                     self.dropped.setdefault(j, self._stop_reason())

@@ -9,7 +9,7 @@ Routing Fails"); see `route_vehicle` for the order in which alternatives are tri
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 from ..geometry.segments import Pose, Seg
@@ -20,6 +20,10 @@ from .extension import TWO_PI
 from .legs import FailedLeg, FlownLeg, LegRouter
 from .params import RouterParams
 from .pieces import Piece, end_pose, rechain
+
+
+# The reason of a route ended by `should_stop` (out of time, or interrupted) before a leg.
+STOPPED = "routing stopped before this leg"
 
 
 @dataclass(frozen=True)
@@ -62,6 +66,7 @@ def route_vehicle(
     params: RouterParams = RouterParams(),
     cache: LegCache | None = None,
     next_hint: bool = True,
+    should_stop: Callable[[], bool] | None = None,
 ) -> VehicleRoute | RouteFailure:
     """Fly vehicle v through waypoints `route`, reaching route[k] exactly at times[k].
 
@@ -74,6 +79,8 @@ def route_vehicle(
        one at which a found candidate flies (its own length, or its length plus a loop when it
        arrived early and could not be stretched), re-routed once to make sure it is honest.
     next_hint: score the heading at each waypoint with the next leg's egress too.
+    should_stop: asked before each leg; when it says so, the route ends there as a failure of
+    that leg with reason `STOPPED` and no minimum duration (nan): the legs before it are cached.
     """
     if len(route) != len(times):
         raise ValueError(f"route has {len(route)} waypoints but times has {len(times)}")
@@ -127,6 +134,10 @@ def route_vehicle(
     fails: list[RouteFailure] = []
     k = 0
     while k < n:
+        if should_stop is not None and not fails and should_stop():
+            node = v if k == 0 else V + int(route[k - 1])
+            return RouteFailure(vehicle=v, leg=k, node=node, waypoint=int(route[k]), min_duration=math.nan,
+                                reason=STOPPED)  # fmt: skip
         # After a failure the rest is look-ahead, flown on shifted times that the next
         # timetable will change anyway: its failures are reported unverified.
         res = fly(k, verify=not fails)
