@@ -11,6 +11,7 @@ Sections (paper section in brackets):
 - `scaling`     waypoint and vehicle scaling for the min, greedy and lp surrogates [Scaling
                 Behavior, Figure 3 left and centre]
 - `tsp`         the sequencer against optimal TSPLIB tours, min / greedy / nearest neighbour
+- `tsp-large`   the default planner on TSPLIB's 200-1,002-city instances
                 [Evaluating the Scheduler, Figure 3 right]
 - `vrptw`       the m-VRPTW reduction of Solomon instances beside OR-Tools and PyVRP (the
                 optional `bench` extra; see scripts/peers.py) [Relations to Other Problems]
@@ -55,11 +56,13 @@ from experiments.document import cpu_seconds, load, machine, write_document  # n
 from experiments.feedback import sec_feedback  # noqa: E402
 from experiments.maze import sec_maze  # noqa: E402
 from experiments.scaling import sec_scaling  # noqa: E402
-from experiments.tsp import sec_tsp  # noqa: E402
+from experiments.tsp import sec_tsp, sec_tsp_large  # noqa: E402
 from experiments.vrptw import sec_vrptw  # noqa: E402
 
 
 def make_config(args: argparse.Namespace) -> Config:
+    from wamp_cli.generate import read_best_known
+
     sections = tuple(s for s in SECTIONS if s in set(args.sections.split(","))) if args.sections else SECTIONS
     unknown = set(args.sections.split(",")) - set(SECTIONS) if args.sections else set()
     if unknown:
@@ -73,7 +76,7 @@ def make_config(args: argparse.Namespace) -> Config:
             **common, time_limit=0.5,
             scaling_per_point=1, scaling_names=("wp10-v4-s0", "wp20-v4-s0"),
             scaling_surrogates=("greedy",),
-            tsp_names=("eil51",), tsp_seeds=(0,), tsp_methods=("greedy", "nn"),
+            tsp_names=("eil51",), tsp_seeds=(0,), tsp_methods=("greedy", "nn"), tsp_large_names=("kroA200",),
             vrptw_names=("R101",),
             app_count=1, app_seeds=(0,),
             maze_count=1,
@@ -82,8 +85,8 @@ def make_config(args: argparse.Namespace) -> Config:
     return Config(
         **common, time_limit=10.0,
         scaling_per_point=5, scaling_names=None, scaling_surrogates=("min", "greedy", "lp"),
-        tsp_names=None, tsp_seeds=(0, 1), tsp_methods=("min", "greedy", "nn"),
-        vrptw_names=("C101", "C201", "R101", "R201", "RC101", "RC201"),
+        tsp_names=None, tsp_seeds=(0, 1), tsp_methods=("min", "greedy", "nn"), tsp_large_names=None,
+        vrptw_names=tuple(read_best_known(ROOT / "instances" / "solomon" / "best_known.csv")),  # all 56
         app_count=10, app_seeds=(0, 1, 2),
         maze_count=3,
         astar_k=10, astar_max_n=6, astar_node_limit=200_000,
@@ -117,6 +120,7 @@ def main(argv: list[str] | None = None) -> int:
     fns: dict[str, Callable[[], Section]] = {
         "scaling": lambda: sec_scaling(cfg),
         "tsp": lambda: sec_tsp(cfg),
+        "tsp-large": lambda: sec_tsp_large(cfg),
         "vrptw": lambda: sec_vrptw(cfg),
         "application": lambda: sec_application(cfg),
         "maze": lambda: sec_maze(cfg),

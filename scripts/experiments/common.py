@@ -26,9 +26,10 @@ for _path in (SCRIPTS, ROOT):  # `peers` beside this package, `wamp_cli` from th
     if str(_path) not in sys.path:
         sys.path.insert(0, str(_path))
 
-SECTIONS = ("scaling", "tsp", "vrptw", "application", "maze", "feedback", "astar")
+SECTIONS = ("scaling", "tsp", "tsp-large", "vrptw", "application", "maze", "feedback", "astar")
 STAGES = ("precompute", "sequencer", "timetable", "router")
 TSPLIB = ROOT / "instances" / "tsplib"
+TSPLIB_LARGE = ROOT / "instances" / "tsplib-large"
 SOLOMON = ROOT / "instances" / "solomon"
 PAPER_CMD = "make paper"  # = .venv/bin/python scripts/paper.py --jobs 1
 
@@ -61,6 +62,7 @@ class Config:
     tsp_names: tuple[str, ...] | None  # None: every TSPLIB instance of 40..105 cities
     tsp_seeds: tuple[int, ...]
     tsp_methods: tuple[str, ...]
+    tsp_large_names: tuple[str, ...] | None  # None: every instance of instances/tsplib-large
     # vrptw
     vrptw_names: tuple[str, ...]
     # application

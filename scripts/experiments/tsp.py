@@ -8,6 +8,7 @@ from typing import Any
 from .common import (
     ROOT,
     TSPLIB,
+    TSPLIB_LARGE,
     Config,
     Section,
     Solved,
@@ -181,3 +182,51 @@ def tsp_box(cfg: Config, records: list[tuple], names: list[str], cities: dict[st
     ax.grid(True, axis="y", alpha=0.3)
     ax.set_title("Sequencer on TSPLIB (min, greedy: tabu search; nn: nearest neighbour)", fontsize=10)
     save_figure(fig, cfg.fig_dir / "tsp.png")
+
+
+def sec_tsp_large(cfg: Config) -> Section:
+    """The default planner on TSPLIB's 200-1,002-city instances (issue 15's scale target)."""
+    from wamp_cli.generate import read_optima, read_tour, read_tsplib, tour_length
+
+    sec = Section("tsp-large", "The sequencer at scale: TSPLIB instances of 200 to 1,002 cities")
+    optima = read_optima(TSPLIB_LARGE / "optima.csv")
+    names = list(cfg.tsp_large_names) if cfg.tsp_large_names is not None else list(optima)
+    folder = fresh_dir(cfg.work / "tsp-large" / "instances")
+    files = [f"instances/tsplib-large/{n}.tsp" for n in names]
+    run_wamp(["generate", "tsp", *files, "-o", str(folder)])
+    solved = bench(cfg, folder, ("greedy",), 0, cfg.work / "tsp-large" / "plans")
+    sec.solved = [("tsp-large", s) for s in solved]
+    records, table = [], []
+    for s in solved:
+        n = s.path.stem
+        tour_file = TSPLIB_LARGE / "opt_tours" / f"{n}.opt.tour"
+        _, coords, _ = read_tsplib(TSPLIB_LARGE / f"{n}.tsp")
+        exact = tour_file.exists()
+        o = tour_length(coords, read_tour(tour_file)) if exact else optima[n]
+        ok = s.row.valid and s.row.status == "complete"
+        flown = s.row.cost / o if ok else math.nan
+        tour = closed_tour_length(s.plan) / o if ok and s.plan is not None else math.nan
+        stopped = (s.plan.stats or {}).get("stages", {}).get("sequencer", {}).get("stopped", "-") if s.plan else "-"
+        records.append((n, len(coords), s.row.status if s.row.valid else "invalid", flown, tour, s.row.seconds, stopped))
+        table.append([n, len(coords), f"{o:.1f}" + ("" if exact else " *"), s.row.status if s.row.valid else "invalid",
+                      fmt(flown, ".4f"), fmt(tour, ".4f"), f"{s.row.seconds:.1f}", stopped])
+    write_csv(cfg.fig_dir / "tsp-large.csv", ["instance", "cities", "status", "flown_over_optimal", "tour_over_optimal",
+                                              "seconds", "sequencer_stopped"], records)
+    flown = [r[3] for r in records]
+    worst = max((x for x in flown if math.isfinite(x)), default=math.nan)
+    sec.headline = {"median": median(flown), "max": worst, "complete": sum(math.isfinite(x) for x in flown),
+                    "n": len(records)}
+    sec.body = f"""
+Instances: the {len(names)} TSPLIB instances of `instances/tsplib-large/` ({", ".join(names)}),
+converted by `wamp generate tsp` as in the section before. One run each of the default planner
+(`wamp solve NAME.yaml --time-limit {cfg.time_limit:g}`: the sequencer `auto`, which is `tour` for
+these, seed 0). Columns as before; *stopped* is what ended the sequencer (`work`, or
+`time_limit` when the clock cut it). Rows: {data_link(cfg, "tsp-large.csv")}.
+
+{md_table(["instance", "cities", "optimal", "status", "flown / optimal", "tour / optimal", "seconds", "stopped"], table)}
+
+Median flown / optimal {fmt(median(flown), ".4f")}, worst {fmt(worst, ".4f")}, complete
+{sec.headline["complete"]} of {len(records)} (targets: median <= 1.03, pr1002 <= 1.08, every plan
+complete and valid within the time limit).
+"""
+    return sec
