@@ -37,7 +37,8 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
        straight lines where the line is clear of keep-outs, and by the Euclidean shortest path
        around the keep-outs (a visibility graph) elsewhere, so that `fast_len` is close to what
        can be flown; the cheapest path is deflated by the same pair's grid overestimate; finally
-       `cheap_len >= fast_len` and `cheap_int <= fast_int` are enforced.
+       `cheap_len >= fast_len` and `cheap_int <= fast_int` are enforced. Without Gaussians
+       (a uniform cost rate) the cheapest path is the fastest one.
     """
     grid, notes = build_grid(instance, params)
     n_v, n_w = len(instance.vehicles), len(instance.waypoints)
@@ -80,6 +81,13 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
     grid_vals = tuple(np.ascontiguousarray(x.T) for x in parts[4:])  # (K, W) each
 
     fast_len, fast_int, cheap_len, cheap_int = correct(grid, *geo, *grid_vals)
+    if not instance.cost.gaussians:
+        # A uniform cost rate: the cheapest path is the fastest, and its cost is the rate times
+        # its length. The grid's cheapest path (deflated by its overestimate) only adds noise,
+        # which `correct` passes on to the fast path where it looks no slower: on a coarsened
+        # grid that put a thousand-city tour's estimates 20 % below its length.
+        fast_int = float(instance.cost.base) * fast_len
+        cheap_len, cheap_int = fast_len.copy(), fast_int.copy()
     for j in range(n_w):  # a waypoint to itself costs nothing
         for a in (fast_len, fast_int, cheap_len, cheap_int):
             a[n_v + j, j] = 0.0

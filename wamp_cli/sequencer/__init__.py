@@ -33,6 +33,10 @@ __all__ = ["SequencerParams", "SequencerResult", "choose_method", "sequence", "w
 
 WARM_START_WAYPOINTS = 100
 VRP_ITERATIONS = 1000
+# Beyond this many waypoints the tours' local search (method TOUR) is not refined by the tabu
+# search: one of its iterations scores every move with the whole surrogate (seconds at a
+# thousand waypoints) and finds little the local search left.
+TOUR_REFINE_WAYPOINTS = 150
 # The default work budget at effort 1 (`work_budget`): a search stops once a full schedule has
 # stood STALL_ITERATIONS iterations (fewer beyond STALL_WAYPOINTS waypoints, where an iteration
 # costs more; a restart, which refines the last schedule, RESTART_STALL of that), or after
@@ -208,6 +212,9 @@ def sequence(
                              "or relative constraints but a final return (sequencer.is_tour)")
         begin = start if initial is not None else nearest_neighbour(problem)[0]
         start, vrp_cut = improve_tours(problem, begin, _kicks(params), params.seed, end_time)
+        if W > TOUR_REFINE_WAYPOINTS:  # the tabu search's iterations cost seconds here, for little
+            stopped = Stopped.TIME_LIMIT if vrp_cut else Stopped.WORK
+            return SequencerResult(start.to_assignment(), surrogate(start), 0, 0, time.perf_counter() - t0, stopped)
     elif initial is None and warm:
         start = nearest_neighbour(problem)[0]
     clock = Deadline(end_time) if math.isfinite(end_time) else None
