@@ -7,6 +7,10 @@ closes before the earliest allowed vehicle can arrive (the pre-computed fastest 
 than the straight line); its relative constraints contradict each other or the windows; the router gave it
 up; otherwise it did not fit into any schedule beside the others.
 
+The pre-flight check (`check.py`) asks the same questions before any grid exists: whether a
+waypoint is impossible on its own (`impossible_alone`, with the straight line for the earliest
+arrival) and which waypoints sit on a contradictory cycle (`conflict_cycles`).
+
 Each reason starts with the waypoint's own id. Relative constraints bind achieved waypoints
 only, so contradictions are looked for among the waypoints that could each be achieved on
 their own: a cycle of constraints t(b) - t(a) <= w (windows tie each waypoint to time zero)
@@ -16,7 +20,8 @@ whose weights sum below zero, with the validator's time tolerance granted on eve
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -33,35 +38,52 @@ def _fmt_time(t: float, unit: str | None) -> str:
     return f"{t:.3g} {unit}" if unit else f"{t:.3g}"
 
 
-def _straight_line_time(instance: Instance, v: int, j: int) -> float:
+def straight_line_time(instance: Instance, v: int, j: int) -> float:
     """A lower bound on vehicle v's arrival at waypoint j's circle: the straight line."""
     veh, w = instance.vehicles[v], instance.waypoints[j]
     gap = math.hypot(w.center[0] - veh.start[0], w.center[1] - veh.start[1]) - w.radius
     return max(gap, 0.0) / veh.speed
 
 
-def _alone(instance: Instance, est: Estimates, j: int, trapped: Mapping[int, int], unit: str | None) -> str | None:
-    """Why waypoint j cannot be achieved even on its own, or None when it might be."""
+@dataclass(frozen=True)
+class Impossible:
+    """Why a waypoint cannot be achieved even on its own: the waypoint's field to blame
+    (`forbidden_vehicles`, `center`, `window`; empty when it is the vehicles' starts) and the
+    reason, without the waypoint's id."""
+
+    field: str
+    reason: str
+
+
+def impossible_alone(
+    instance: Instance, j: int, trapped: Mapping[int, int], earliest: Callable[[int], float], unit: str | None
+) -> Impossible | None:
+    """Why waypoint j cannot be achieved even on its own, or None when it might be.
+
+    `trapped` maps the vehicles that start inside a keep-out to that keep-out
+    (`starts_in_keepouts`); `earliest(v)` is a lower bound on vehicle v's arrival at the
+    circle, infinite when it cannot get there at all.
+    """
     w = instance.waypoints[j]
     vids = [v.id for v in instance.vehicles]
     allowed = [v for v, vid in enumerate(vids) if vid not in w.forbidden_vehicles]
     if not allowed:
-        return f"{w.id}: every vehicle is forbidden ({', '.join(vids)})"
+        return Impossible("forbidden_vehicles", f"every vehicle is forbidden ({', '.join(vids)})")
     free = [v for v in allowed if v not in trapped]
     if not free:
         inside = ", ".join(f"{vids[v]} in keepouts[{trapped[v]}]" for v in allowed)
-        return f"{w.id}: every allowed vehicle starts inside a keep-out ({inside}), so none can fly"
+        return Impossible("", f"every allowed vehicle starts inside a keep-out ({inside}), so none can fly")
     for t, tri in enumerate(instance.keepouts):
         if point_in_triangle(w.center[0], w.center[1], tri, w.radius + instance.pos_tol):
-            return f"{w.id}: its circle lies inside a keep-out (keepouts[{t}]), where no vehicle may fly"
-    # The estimate, but never below the straight line (it may reach a grid cell short of the circle).
-    earliest = min(max(est.leg(v, v, j).t_min, _straight_line_time(instance, v, j)) for v in free)
-    if not math.isfinite(earliest):
-        return f"{w.id}: no allowed vehicle can reach it (keep-outs enclose it or its approach)"
-    if earliest > w.t_end + instance.time_tol:
-        return (
-            f"{w.id}: window closes at {_fmt_time(w.t_end, unit)}; "
-            f"the earliest allowed vehicle arrives at {_fmt_time(earliest, unit)}"
+            return Impossible("center", f"its circle lies inside a keep-out (keepouts[{t}]), where no vehicle may fly")
+    first = min(earliest(v) for v in free)
+    if not math.isfinite(first):
+        return Impossible("", "no allowed vehicle can reach it (keep-outs enclose it or its approach)")
+    if first > w.t_end and first > w.t_end + instance.time_tol:  # (time_tol reads every window)
+        return Impossible(
+            "window",
+            f"window closes at {_fmt_time(w.t_end, unit)}; "
+            f"the earliest allowed vehicle arrives at {_fmt_time(first, unit)}",
         )
     return None
 
@@ -73,13 +95,18 @@ def explain_unassigned(
         return {}
     unit = instance.units.time if instance.units else None
     trapped = starts_in_keepouts([v.start for v in instance.vehicles], instance.keepouts, instance.pos_tol)
-    alone = {j: _alone(instance, est, j, trapped, unit) for j in range(len(instance.waypoints))}
+
+    def earliest(j: int) -> Callable[[int], float]:
+        # The estimate, but never below the straight line (it may reach a grid cell short of the circle).
+        return lambda v: max(est.leg(v, v, j).t_min, straight_line_time(instance, v, j))
+
+    alone = {j: impossible_alone(instance, j, trapped, earliest(j), unit) for j in range(len(instance.waypoints))}
     conflicts = relative_conflicts(instance, {j for j, why in alone.items() if why is None})
     out: dict[int, str] = {}
     for j in unassigned:
         w = instance.waypoints[j]
-        if alone[j] is not None:
-            out[j] = alone[j]
+        if (why := alone[j]) is not None:
+            out[j] = f"{w.id}: {why.reason}"
         elif j in conflicts:
             out[j] = conflicts[j]
         elif j in dropped:
@@ -90,13 +117,31 @@ def explain_unassigned(
 
 
 def relative_conflicts(instance: Instance, possible: set[int]) -> dict[int, str]:
-    """Reasons for the waypoints (of `possible`) on a contradictory cycle of constraints.
+    """Reasons for the waypoints (of `possible`) on a contradictory cycle of constraints
+    (`conflict_cycles`); each names the waypoints of its cycle, this waypoint first."""
+    out: dict[int, str] = {}
+    for j, cycle in conflict_cycles(instance, possible).items():
+        out[j] = _conflict_reason([instance.waypoints[q].id for q in cycle.waypoints], cycle.windows)
+    return out
+
+
+@dataclass(frozen=True)
+class ConflictCycle:
+    """A contradictory cycle of constraints: its waypoints (by index, the one it was traced
+    through first) and whether it passes through time zero, so that windows take part."""
+
+    waypoints: tuple[int, ...]
+    windows: bool
+
+
+def conflict_cycles(instance: Instance, possible: set[int]) -> dict[int, ConflictCycle]:
+    """The waypoints (of `possible`) on a contradictory cycle of constraints, with a cycle each.
 
     Nodes: time zero and every possible waypoint on a relative constraint between possible
     waypoints. Edges a -> b of weight w mean t(b) - t(a) <= w + tol: windows (time zero to the
     waypoint, t <= end; back, t >= max(start, 0)) and relative constraints (t(to) - t(from) <=
     max; t(from) - t(to) <= -min). A node on a negative closed walk cannot be achieved together
-    with the other waypoints of that walk; the reason names them, this waypoint first.
+    with the other waypoints of that walk.
     """
     rels = [(a, b, lo, hi) for a, b, lo, hi in InstanceArrays.of(instance).relative() if a in possible and b in possible]
     if not rels:
@@ -124,16 +169,14 @@ def relative_conflicts(instance: Instance, possible: set[int]) -> dict[int, str]
     for a, b, w in edges:
         stn.add(a, b, w)
     stn.close()
-    out: dict[int, str] = {}
+    out: dict[int, ConflictCycle] = {}
     order = {p: j for j, p in pos.items()}
     for p in range(1, n):
         if not stn.on_negative_cycle(p):
             continue
         walk, seen = stn.cycle_through(p)
         others = [order[q] for q in walk if q not in (0, p)]
-        ids = [instance.waypoints[order[p]].id] + list(dict.fromkeys(instance.waypoints[q].id for q in others))
-        windows = 0 in seen
-        out[order[p]] = _conflict_reason(ids, windows)
+        out[order[p]] = ConflictCycle((order[p], *dict.fromkeys(others)), 0 in seen)
     return out
 
 
