@@ -9,12 +9,16 @@ import sys
 import time
 from enum import StrEnum
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
 from . import __version__
 from .errors import ParamError, UsageError, WampError
 from .options import PlannerMethod, SequencerMethod, StopRule, Surrogate, TimetableMethod
+
+if TYPE_CHECKING:
+    from .model import Instance
 
 app = typer.Typer(
     name="wamp",
@@ -103,6 +107,7 @@ def solve(
         if node_limit < 1:
             raise UsageError(f"--node-limit: {node_limit} must be positive")
         inst = load_instance(instance)
+        _warn_findings(inst)
         # Seconds left of the run (start-up counts), less a little for writing the plan.
         left = max(0.05, time_limit - (time.perf_counter() - started) - 0.2)
         result = solve_astar(inst, node_limit=node_limit, time_limit=left)
@@ -116,6 +121,7 @@ def solve(
                     check_cell_size(inst, cell_size)
                 except ParamError as exc:
                     raise exc.as_option() from None
+                _warn_findings(inst)
                 if interrupt.requested() is not None:
                     raise interrupt.Interrupted(interrupt.requested(), "loading")
                 loaded = compiled.load()
@@ -150,6 +156,39 @@ def solve(
             typer.echo(f"interrupted by {signal.Signals(sig).name}: wrote the best plan found so far", err=True)
             raise typer.Exit(128 + sig)
     raise typer.Exit(0 if plan.status == "complete" else 1)
+
+
+def _warn_findings(inst: Instance) -> None:
+    """The pre-flight check's findings, as warnings: the solve goes on and plans what it can."""
+    from .check import check_instance
+
+    for finding in check_instance(inst):
+        typer.echo(f"warning: {finding}", err=True)
+
+
+@app.command()
+def check(
+    instance: str = typer.Argument(..., help="Instance file (YAML or JSON), or - for standard input."),
+) -> None:
+    """Report what in an instance cannot work, or is probably a mistake, without solving.
+
+    One line per finding, naming the field. Exit 0 none, 1 findings, 2 unreadable or invalid.
+    """
+    from .check import check_instance
+    from .files import load_instance
+
+    inst = load_instance(instance)
+    findings = check_instance(inst)
+    for finding in findings:
+        typer.echo(str(finding))
+    name = "standard input" if instance == "-" else instance
+    if findings:
+        typer.echo(f"{name}: {len(findings)} finding{'s' if len(findings) != 1 else ''}", err=True)
+        raise typer.Exit(1)
+    vehicles, waypoints = len(inst.vehicles), len(inst.waypoints)
+    typer.echo(f"ok: {name}: {vehicles} vehicle{'s' if vehicles != 1 else ''}, "
+               f"{waypoints} waypoint{'s' if waypoints != 1 else ''}, nothing found", err=True)
+    raise typer.Exit(0)
 
 
 @app.command()

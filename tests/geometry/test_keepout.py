@@ -9,6 +9,7 @@ import pytest
 
 from wamp_cli.geometry.keepout import (
     arc_hits_triangle,
+    circle_meets_triangle,
     line_hits_triangle,
     point_in_triangle,
     segment_bbox,
@@ -246,6 +247,37 @@ def test_point_in_triangle(tri) -> None:
     # A negative tolerance grows the triangle.
     assert point_in_triangle(5, -0.05, tri, -0.1)
     assert not point_in_triangle(5, -0.2, tri, -0.1)
+
+
+@pytest.mark.parametrize("tri", [TRI, TRI_CW], ids=["ccw", "cw"])
+def test_circle_meets_triangle(tri) -> None:
+    assert circle_meets_triangle(5, 3, 0, tri)  # a point inside
+    assert circle_meets_triangle(5, 3, 20, tri)  # around it all
+    assert circle_meets_triangle(5, -1, 1.5, tri)  # over the bottom edge
+    assert not circle_meets_triangle(5, -1, 1, tri)  # touching it from outside
+    assert circle_meets_triangle(5, -1, 1 + 2 * TOL, tri, TOL)
+    assert not circle_meets_triangle(5, -1, 1 + 0.5 * TOL, tri, TOL)
+    assert circle_meets_triangle(-1, -1, 1.5, tri)  # the corner is sqrt(2) away
+    assert not circle_meets_triangle(-1, -1, 1.4, tri)
+    assert not circle_meets_triangle(20, 3, 5, tri)
+
+
+def test_circle_meets_triangle_against_dense_sampling() -> None:
+    """Random circles: a hit has a sampled disc point inside the shrunk triangle, a miss none."""
+    rng = np.random.default_rng(17)
+    counts = {True: 0, False: 0}
+    for _ in range(300):
+        tri = _random_triangle(rng)
+        x, y, r = (float(v) for v in (rng.uniform(-5, 15), rng.uniform(-5, 15), rng.uniform(0, 4)))
+        rho, phi = np.sqrt(rng.uniform(0, 1, 3000)) * r, rng.uniform(0, 2 * math.pi, 3000)
+        depth = _depth(tri, x + rho * np.cos(phi), y + rho * np.sin(phi)).max()
+        hit = circle_meets_triangle(x, y, r, tri, TOL)
+        counts[hit] += 1
+        if depth > TOL + 0.05:
+            assert hit, (x, y, r, tri)
+        if not hit:
+            assert depth <= TOL + 1e-9, (x, y, r, tri)
+    assert min(counts.values()) > 30, counts
 
 
 # ----------------------------------------------------------------------------- oracle

@@ -171,3 +171,24 @@ def starts_in_keepouts(starts: Sequence[Sequence[float]], keepouts: Sequence[Tri
                 out[v] = t
                 break
     return out
+
+
+def circle_meets_triangle(x: float, y: float, r: float, tri: Tri, tol: float = 0.0) -> bool:
+    """Does some point of the disc of radius `r` around (x, y) lie strictly inside the
+    triangle, deeper than `tol`? (Its distance to the shrunk triangle is below `r`.)"""
+    xs, ys = [float(p[0]) for p in tri], [float(p[1]) for p in tri]
+    if x + r <= min(xs) or x - r >= max(xs) or y + r <= min(ys) or y - r >= max(ys):
+        return False  # apart from the triangle's bounding box, which holds the shrunk one
+    hps = _halfplanes(tri, tol)
+    if hps is None:
+        return False
+    if _inside(hps, x, y):
+        return True
+    verts = _shrunk_vertices(hps)
+    for i in range(3):
+        (ax, ay), (bx, by) = verts[i].tolist(), verts[(i + 1) % 3].tolist()
+        dx, dy = bx - ax, by - ay
+        t = min(1.0, max(0.0, ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy)))
+        if math.hypot(x - (ax + t * dx), y - (ay + t * dy)) < r:
+            return True
+    return False
