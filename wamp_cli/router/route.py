@@ -21,7 +21,6 @@ from .legs import FailedLeg, FlownLeg, LegRouter
 from .params import RouterParams
 from .pieces import Piece, end_pose, rechain
 
-
 # The reason of a route ended by `should_stop` (out of time, or interrupted) before a leg.
 STOPPED = "routing stopped before this leg"
 
