@@ -112,3 +112,22 @@ def test_a_late_route_keeps_the_visits_that_still_meet_their_windows():
     assert flown.visit_times == (10.0, 32.0)
     short = RouteFailure(vehicle=0, leg=1, node=1, waypoint=1, min_duration=12.0)  # stopped early
     assert late_route(inst, (0, 1, 2), short) is None
+
+
+def test_pinned_waypoints_are_flown_by_their_vehicle_and_pins_stay_out_of_old_plans():
+    """Pins move waypoints to the vehicle named; an instance without pins embeds none."""
+    inst, _ = planted(3, 12, 0)
+    free = solve(inst, SolveParams(max_iterations=100))
+    assert '"vehicle":' not in plan_to_json(free)
+    on = {v.waypoint: vp.id for vp in free.vehicles for v in vp.visits}
+    ids = [v.id for v in inst.vehicles]
+    pins = {w.id: ids[(ids.index(on[w.id]) + 1) % len(ids)] for w in inst.waypoints[:4]
+            if w.id in on and ids[(ids.index(on[w.id]) + 1) % len(ids)] not in w.forbidden_vehicles}
+    assert pins
+    pinned = inst.model_copy(update={"waypoints": tuple(
+        w.model_copy(update={"vehicle": pins[w.id]}) if w.id in pins else w for w in inst.waypoints)})
+    plan = solve(pinned, SolveParams(max_iterations=100))
+    assert validate_plan(plan) == []
+    got = {v.waypoint: vp.id for vp in plan.vehicles for v in vp.visits}
+    assert all(got.get(w, pins[w]) == pins[w] for w in pins)
+    assert sum(w in got for w in pins) >= len(pins) - 1

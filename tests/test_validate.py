@@ -123,6 +123,12 @@ def test_forbidden_vehicle():
     assert rules(d) == {"forbidden"}
 
 
+def test_pinned_waypoint_visited_by_another_vehicle():
+    d = mutate_instance(lambda i: i["waypoints"][0].update(vehicle="b"))
+    assert rules(d) == {"pinned"}
+    assert rules(mutate_instance(lambda i: i["waypoints"][0].update(vehicle="a"))) == set()  # its own pin
+
+
 def test_waypoint_visited_twice():
     d = data(build_plan())
     d["unassigned"] = [{"waypoint": "w1", "reason": "x"}]

@@ -66,7 +66,7 @@ def impossible_alone(
     """
     w = instance.waypoints[j]
     vids = [v.id for v in instance.vehicles]
-    allowed = [v for v, vid in enumerate(vids) if vid not in w.forbidden_vehicles]
+    allowed = [v for v, vid in enumerate(vids) if w.allows(vid)]
     if not allowed:
         return Impossible("forbidden_vehicles", f"every vehicle is forbidden ({', '.join(vids)})")
     free = [v for v in allowed if v not in trapped]

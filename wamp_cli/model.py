@@ -18,6 +18,7 @@ from pydantic import (
     StringConstraints,
     WithJsonSchema,
     field_validator,
+    model_serializer,
     model_validator,
 )
 
@@ -62,6 +63,20 @@ class Waypoint(_Frozen):
     window: tuple[Num, Num | None] = (0.0, None)
     heading: tuple[Num, Num] = (0.0, 360.0)
     forbidden_vehicles: tuple[Id, ...] = ()
+    # A pin: only this vehicle may visit the waypoint (None: any not forbidden). Written into a
+    # plan's embedded instance only when set, so that plans of older instances do not change.
+    vehicle: Id | None = None
+
+    @model_serializer(mode="wrap")
+    def _without_unset_pin(self, handler: Any) -> dict[str, Any]:
+        data = handler(self)
+        if data.get("vehicle") is None:
+            data.pop("vehicle", None)
+        return data
+
+    def allows(self, vehicle_id: str) -> bool:
+        """Whether the vehicle may visit this waypoint: not forbidden, and the pinned one if pinned."""
+        return vehicle_id not in self.forbidden_vehicles and (self.vehicle is None or self.vehicle == vehicle_id)
 
     @field_validator("window")
     @classmethod
@@ -179,6 +194,13 @@ class Instance(_Frozen):
                     raise ValueError(
                         f"waypoints[{i}].forbidden_vehicles[{j}]: {f!r} is not a vehicle id"
                     )
+            if w.vehicle is not None and w.vehicle not in vids:
+                raise ValueError(f"waypoints[{i}].vehicle: {w.vehicle!r} is not a vehicle id")
+            if w.vehicle is not None and w.vehicle in w.forbidden_vehicles:
+                raise ValueError(
+                    f"waypoints[{i}].vehicle: {w.vehicle!r} is also in its forbidden_vehicles; a waypoint "
+                    "cannot be pinned to a vehicle it forbids"
+                )
         for i, r in enumerate(self.relative):
             for key, ref in (("from", r.from_), ("to", r.to)):
                 if ref not in wids:

@@ -53,6 +53,9 @@ class InstanceArrays:
         for j, w in enumerate(wps):
             for vid in w.forbidden_vehicles:
                 allowed[vindex[vid], j] = False
+            if w.vehicle is not None:  # pinned: no other vehicle
+                allowed[:, j] = False
+                allowed[vindex[w.vehicle], j] = True
         scale = 1.0
         for w in wps:
             for t in (w.t_start, w.t_end):

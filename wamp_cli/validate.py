@@ -225,6 +225,8 @@ def _check_vehicle(inst: Instance, field: Field, vi: int, vp: Any, vehicle: Any,
         visit_times[w.id] = t
         if vehicle.id in w.forbidden_vehicles:
             out.append(Violation("forbidden", where, f"{vehicle.id!r} is forbidden from {w.id!r}"))
+        elif w.vehicle is not None and w.vehicle != vehicle.id:
+            out.append(Violation("pinned", where, f"{w.id!r} is pinned to {w.vehicle!r}, not {vehicle.id!r}"))
         if t < w.t_start - ttol or t > w.t_end + ttol:
             out.append(Violation("window", where, f"time {t:.9g} is outside {w.id}'s window [{w.t_start:g}, {w.t_end:g}]"))
         s = vehicle.speed * t

@@ -98,10 +98,10 @@ def solve_astar(
     h_start = math.nan
     failure: SearchOutcome | None = None
     forbidden_all = [
-        j for j, w in enumerate(instance.waypoints) if all(v.id in w.forbidden_vehicles for v in instance.vehicles)
+        j for j, w in enumerate(instance.waypoints) if not any(w.allows(v.id) for v in instance.vehicles)
     ]
     for vi, vehicle in enumerate(instance.vehicles):
-        targets = [j for j in remaining if vehicle.id not in instance.waypoints[j].forbidden_vehicles]
+        targets = [j for j in remaining if instance.waypoints[j].allows(vehicle.id)]
         stop = failure is not None and failure.status in (BaselineStatus.NODE_LIMIT, BaselineStatus.MEMORY_LIMIT,
                                                           BaselineStatus.TIME_LIMIT)  # fmt: skip
         if not targets or stop:

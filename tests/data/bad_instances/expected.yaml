@@ -79,3 +79,5 @@ window_start_after_end.yaml: 'waypoints\[0\]\.window: start 50 is after end 10'
 window_start_null.yaml: 'waypoints\[0\]\.window\[0\]: Input should be a valid number \(got None\)'
 yaml_bomb.yaml: 'aliases expand to more than 2000000 nodes \(a YAML bomb\?\); refused'
 yaml_syntax_error.yaml: "line 3 column 9: invalid YAML \\((did not find )?expected ',' or '\\]'"
+pin_unknown_vehicle.yaml: "waypoints\\[1\\]\\.vehicle: 'uav3' is not a vehicle id"
+pin_forbidden_vehicle.yaml: "waypoints\\[1\\]\\.vehicle: 'uav2' is also in its forbidden_vehicles"
