@@ -37,8 +37,8 @@ from .options import (
 )
 from .parallel.speculation import SecondCore
 from .precompute import PrecomputeParams, precompute
-from .router import RouterParams, VehicleRoute
-from .sequencer import SequencerParams, choose_method, sequence, work_budget
+from .router import STOPPED, RouterParams, VehicleRoute
+from .sequencer import SequencerParams, choose_method, is_tour, sequence, work_budget
 from .stages import Assignment, Bounds, Estimates, RouteFailure, TimetableStatus
 from .stats import SolveStats
 from .validate import validate_plan
@@ -147,6 +147,7 @@ class Planner:
         self.dropped: dict[int, str] = {}  # waypoint -> why the router gave it up
         self.waiting: dict[int, str] = {}  # waypoint -> why the sequencer left it unassigned
         self.bound_rule = BoundRule(twins_of(instance))
+        self.tour = is_tour(instance)
         self.last: Flight | None = None  # the last routing round that reached every vehicle
         self.second_core: SecondCore | None = None
 
@@ -179,6 +180,9 @@ class Planner:
                 continue
             if flight.flown:
                 return self._assemble(est, asg, list(flight.routes))
+            late = self._flown_late(flight)
+            if late is not None:
+                return self._assemble(est, asg, late)
             if self._out_of_time():
                 # Anytime answer: keep each failed vehicle's routed prefix, on the same timetable.
                 return self._assemble(est, *self._anytime(flyer, flight))
@@ -244,6 +248,23 @@ class Planner:
         self.stats.stopped.append(res.stopped)
         return self._without_dropped(res.assignment)
 
+    def _flown_late(self, flight: Flight) -> list[VehicleRoute] | None:
+        """Where a route's cost does not depend on when it flies (`sequencer.is_tour`), a round
+        whose every failed vehicle the look-ahead flew whole, later but meeting every window,
+        is flown: a new timetable would only move the same paths in time."""
+        if not self.tour or not flight.failures:
+            return None
+        out = []
+        for v, vr in enumerate(flight.routes):
+            if vr is None:
+                f = next((x for x in flight.failures if x.vehicle == v), None)
+                late = late_route(self.instance, flight.assignment.routes[v], f) if f is not None else None
+                if late is None or late[0] != flight.assignment.routes[v]:
+                    return None
+                vr = late[1]
+            out.append(vr)
+        return out
+
     def _feed_back(self, est: Estimates, bounds: Bounds, failures: tuple[RouteFailure, ...]) -> Bounds:
         for f in every_failure(failures):
             self.stats.bound_ratios.append(f.min_duration / max(est.leg(f.vehicle, f.node, f.waypoint).t_min, 1e-12))
@@ -306,7 +327,10 @@ class Planner:
             for j in routes[v][k:]:
                 self.dropped.setdefault(j, self._stop_reason())
             routes[v] = routes[v][:k]
-            res = flyer.route_vehicle(v, routes[v], times[v][:k], stoppable=False) if k else None
+            if f is not None and f.reason == STOPPED and len(f.late_times) == k:  # flown up to the stop
+                res = VehicleRoute(segs=f.late_segs, visit_times=f.late_times, legs_routed=k, cache_hits=0)
+            else:
+                res = flyer.route_vehicle(v, routes[v], times[v][:k], stoppable=False) if k else None
             if res is None or isinstance(res, RouteFailure):
                 for j in routes[v]:
                     self.dropped.setdefault(j, self._stop_reason())

@@ -243,7 +243,8 @@ class RouteFailure:
     later: tuple[RouteFailure, ...] = ()
     # When the look-ahead reached the route's end: the whole route flown with every failing leg
     # at its minimum and each visit after one that much later, as segments and visit times
-    # (empty otherwise). The planner's answer at the deadline keeps the visits it still meets.
+    # (empty otherwise); the planner's answer at the deadline keeps the visits it still meets.
+    # A route stopped before leg `leg` (router.STOPPED): the legs flown before it.
     late_segs: tuple[Seg, ...] = ()
     late_times: tuple[float, ...] = ()
 

@@ -7,9 +7,10 @@ smoothing (`smoothing`) with Dubins connections (`connect`), extension to the sc
 
 from .cache import LegCache
 from .params import RouterParams
-from .route import VehicleRoute, cached_legs, route_vehicle
+from .route import STOPPED, VehicleRoute, cached_legs, route_vehicle
 
 __all__ = [
+    "STOPPED",
     "LegCache",
     "RouterParams",
     "VehicleRoute",

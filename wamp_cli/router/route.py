@@ -79,7 +79,8 @@ def route_vehicle(
        arrived early and could not be stretched), re-routed once to make sure it is honest.
     next_hint: score the heading at each waypoint with the next leg's egress too.
     should_stop: asked before each leg; when it says so, the route ends there as a failure of
-    that leg with reason `STOPPED` and no minimum duration (nan): the legs before it are cached.
+    that leg with reason `STOPPED`, no minimum duration (nan), and the legs flown before it as
+    its `late_segs` and `late_times`.
     """
     if len(route) != len(times):
         raise ValueError(f"route has {len(route)} waypoints but times has {len(times)}")
@@ -133,10 +134,13 @@ def route_vehicle(
     fails: list[RouteFailure] = []
     k = 0
     while k < n:
-        if should_stop is not None and not fails and should_stop():
+        if should_stop is not None and should_stop():
+            if fails:
+                break  # the look-ahead stops too: the failures found so far go back
             node = v if k == 0 else V + int(route[k - 1])
             return RouteFailure(vehicle=v, leg=k, node=node, waypoint=int(route[k]), min_duration=math.nan,
-                                reason=STOPPED)  # fmt: skip
+                                reason=STOPPED, late_segs=tuple(sg for leg in legs for sg in leg[3]),
+                                late_times=tuple(times_f[:k]))  # fmt: skip
         # After a failure the rest is look-ahead, flown on shifted times that the next
         # timetable will change anyway: its failures are reported unverified.
         res = fly(k, verify=not fails)
