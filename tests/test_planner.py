@@ -131,3 +131,22 @@ def test_pinned_waypoints_are_flown_by_their_vehicle_and_pins_stay_out_of_old_pl
     got = {v.waypoint: vp.id for vp in plan.vehicles for v in vp.visits}
     assert all(got.get(w, pins[w]) == pins[w] for w in pins)
     assert sum(w in got for w in pins) >= len(pins) - 1
+
+
+def test_a_finished_solve_leaves_no_garbage_cycle_holding_its_planner():
+    """A long-lived process must get a solve's grids and caches back when it returns, without
+    waiting for the cyclic garbage collector (which runs rarely when few objects are made)."""
+    import gc
+
+    from wamp_cli.fly import Flyer
+    from wamp_cli.planner import Planner
+
+    inst, _ = planted(2, 8, 1)
+    gc.collect()
+    gc.disable()
+    try:
+        solve(inst, SolveParams(max_iterations=20))
+        alive = [o for o in gc.get_objects() if isinstance(o, (Planner, Flyer))]
+    finally:
+        gc.enable()
+    assert alive == []

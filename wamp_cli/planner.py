@@ -150,6 +150,7 @@ class Planner:
         self.tour = is_tour(instance)
         self.last: Flight | None = None  # the last routing round that reached every vehicle
         self.second_core: SecondCore | None = None
+        self.flyer: Flyer | None = None
 
     def run(self) -> Plan:
         try:
@@ -157,6 +158,12 @@ class Planner:
         finally:
             if self.second_core is not None:
                 self.second_core.close()
+            # The flyer, its helper and this planner refer to each other (should_stop, helper):
+            # cut the ring, so that a long-lived process frees a solve's grids and caches as
+            # soon as it returns, not at the next cyclic garbage collection.
+            if self.flyer is not None:
+                self.flyer.helper = None
+            self.flyer = self.second_core = self.last = None
 
     def _run(self) -> Plan:
         if self.budget.used_up():
@@ -207,6 +214,7 @@ class Planner:
         flyer = Flyer(self.instance, est, router=RouterParams(), timetable=self.params.timetable,
                       free_rate=self.params.free_rate, should_stop=self._out_of_time)  # fmt: skip
         self.stats.flights = flyer.log
+        self.flyer = flyer
         if self.params.parallel:
             self.second_core = flyer.helper = SecondCore(flyer, self.budget.routing_deadline)
         return flyer
