@@ -154,8 +154,9 @@ def test_tests_and_scripts_use_no_private_name_of_wamp_cli():
 
 def test_the_walker_sees_function_level_imports_and_private_names(tmp_path):
     """The checks above could pass by seeing nothing: they see a lazy import and a `x._y`."""
-    assert "wamp_cli.planner" in GRAPH["wamp_cli.cli"][0]  # imported inside `solve`
-    assert "wamp_cli.files" in GRAPH["wamp_cli.cli"][0]
+    assert "wamp_cli.planner" in GRAPH["wamp_cli.commands"][0]  # imported inside `solve`
+    assert "wamp_cli.files" in GRAPH["wamp_cli.commands"][0]
+    assert "wamp_cli.commands" in GRAPH["wamp_cli.cli"][0]  # imported inside `main`
     GRAPH["wamp_cli.fake_a"] = ({"wamp_cli.fake_b"}, [])
     GRAPH["wamp_cli.fake_b"] = ({"wamp_cli.fake_a"}, [])
     try:

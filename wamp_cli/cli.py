@@ -1,337 +1,20 @@
-"""The `wamp` command line (typer). Every `WampError` becomes one line on stderr and exit 2."""
+"""The `wamp` entry point: runs the command line of `wamp_cli.commands`.
+
+Cheap to import, so that `wamp --version` answers at once: it is told here, without typer,
+which with the app it builds takes a few tenths of a second (docs/design.md). Every other
+command line goes to `commands.run`; `wamp_cli.cli.app` is the typer app, imported on first use.
+"""
 
 from __future__ import annotations
 
-import json
 import os
-import signal
 import sys
-import time
-from enum import StrEnum
-from pathlib import Path
-from typing import TYPE_CHECKING
-
-import typer
 
 from . import __version__
-from .errors import ParamError, UsageError, WampError
-from .options import PlannerMethod, SequencerMethod, StopRule, Surrogate, TimetableMethod
-
-if TYPE_CHECKING:
-    from .model import Instance
-
-app = typer.Typer(
-    name="wamp",
-    help="Waypoint Allocation and Motion Planning for fixed-wing fleets.",
-    no_args_is_help=True,
-    add_completion=False,
-    pretty_exceptions_enable=False,
-)
-
-
-class OutFormat(StrEnum):
-    text = "text"
-    json = "json"
-
-
-class SchemaKind(StrEnum):
-    instance = "instance"
-    plan = "plan"
-
-
-@app.command()
-def solve(
-    instance: str = typer.Argument(..., help="Instance file (YAML or JSON), or - for standard input."),
-    out: str = typer.Option("-", "-o", "--out", help="Plan file to write (JSON); - for standard output."),
-    time_limit: float = typer.Option(10.0, "--time-limit", help="Seconds for the whole run."),
-    max_iterations: int | None = typer.Option(
-        None, "--max-iterations", help="Sequencer iteration budget and no clock at all, not even the time limit (experiments)."
-    ),
-    surrogate: Surrogate = typer.Option(Surrogate.GREEDY, "--surrogate", help="Sequencer's estimate of a schedule's cost."),
-    seed: int = typer.Option(0, "--seed", help="Random seed."),
-    makespan_weight: float | None = typer.Option(
-        None, "--makespan-weight", help="Override the instance's objective.makespan_weight (the plan embeds it)."
-    ),
-    report: str | None = typer.Option(None, "--report", help="Also write the timing report (JSON) here."),
-    sequencer: SequencerMethod = typer.Option(
-        SequencerMethod.AUTO, "--sequencer",
-        help="tabu: the paper's search; pyvrp: PyVRP's search on the VRPTW part, then the tabu search; "
-        "tour: 2-opt and Or-opt on each route without windows, then the tabu search; nn: nearest neighbour; "
-        "auto: tour for a TSP, pyvrp without relative constraints or makespan weight, else tabu.",
-    ),
-    effort: float = typer.Option(1.0, "--effort", help="Scales the sequencer's work budget (2: twice the search)."),
-    stop: StopRule = typer.Option(
-        StopRule.WORK, "--stop", help="work: stop on work done (repeatable); clock: the paper's quarter-second stall."
-    ),
-    timetable: TimetableMethod = typer.Option(TimetableMethod.LP, "--timetable", help="Final timetable: HiGHS LP or greedy."),
-    cell_size: float | None = typer.Option(None, "--cell-size", help="Grid cell size (default: the smallest turn radius)."),
-    method: PlannerMethod = typer.Option(
-        PlannerMethod.WAMP, "--method", help="wamp: the staged planner; astar: the paper's unified A* baseline."
-    ),
-    node_limit: int = typer.Option(200_000, "--node-limit", help="Expansion limit of --method astar."),
-) -> None:
-    """Plan who visits what, when, and the route each vehicle flies.
-
-    Exit 0 complete, 1 partial or infeasible (the plan is still written), 2 bad input.
-    """
-    from . import STARTED, compiled, interrupt
-    from .files import check_output_path, load_instance, plan_to_json, write_text_atomic
-    from .planner import SolveParams
-    from .planner import solve as run_solver
-    from .precompute import check_cell_size
-
-    global _FAST_EXIT
-    _FAST_EXIT = True
-    started = STARTED  # --time-limit counts from the first import: start-up and loading are part of the run
-    try:
-        params = SolveParams(
-            surrogate=surrogate,
-            sequencer=sequencer,
-            timetable=timetable,
-            seed=seed,
-            time_limit=time_limit,
-            max_iterations=max_iterations,
-            makespan_weight=makespan_weight,
-            cell_size=cell_size,
-            effort=effort,
-            stop=stop,
-        )
-    except ParamError as exc:
-        raise exc.as_option() from None
-    check_output_path(out)  # before the solve, not after it
-    if report:
-        check_output_path(report)
-    if method is PlannerMethod.ASTAR:
-        from .astar_baseline import solve_astar
-
-        if node_limit < 1:
-            raise UsageError(f"--node-limit: {node_limit} must be positive")
-        inst = load_instance(instance)
-        _warn_findings(inst)
-        # Seconds left of the run (start-up counts), less a little for writing the plan.
-        left = max(0.05, time_limit - (time.perf_counter() - started) - 0.2)
-        result = solve_astar(inst, node_limit=node_limit, time_limit=left)
-        typer.echo(f"astar: {result.status.value}: {result.message}", err=True)
-        plan = result.plan
-    else:
-        try:
-            with interrupt.handle_signals():
-                inst = load_instance(instance)
-                try:
-                    check_cell_size(inst, cell_size)
-                except ParamError as exc:
-                    raise exc.as_option() from None
-                _warn_findings(inst)
-                if interrupt.requested() is not None:
-                    raise interrupt.Interrupted(interrupt.requested(), "loading")
-                loaded = compiled.load()
-                if loaded.compiled:  # the first run on this machine; the time limit starts after it
-                    typer.echo(f"wamp: compiled its Numba kernels in {loaded.seconds:.1f} s "
-                               "(once: they are cached on disk)", err=True)
-                    started = time.perf_counter()
-                plan = run_solver(inst, params, started=started)
-        except interrupt.Interrupted as exc:
-            typer.echo(f"error: {exc}; nothing written", err=True)
-            raise typer.Exit(128 + exc.signum) from None
-    stages = (plan.stats or {}).get("stages", {})
-    for warning in stages.get("precompute", {}).get("warnings", []):
-        typer.echo(f"warning: {warning}", err=True)
-    if stages.get("sequencer", {}).get("stopped") == "time_limit":
-        typer.echo("warning: the time limit cut the sequencer's search short, so this plan depends on how fast "
-                   "the machine was; a longer --time-limit or a lower --effort makes it repeatable", err=True)
-    write_text_atomic(out, plan_to_json(plan))
-    if report:
-        write_text_atomic(report, json.dumps({"solver": plan.solver, "stats": plan.stats}, indent=1) + "\n")
-    n_un = len(plan.unassigned)
-    typer.echo(
-        f"{plan.status}: cost {plan.cost:.6g}, makespan {plan.makespan:.6g}, objective {plan.objective:.6g}, "
-        f"{n_un} unassigned, {plan.stats['seconds']:.2f} s",
-        err=True,
-    )
-    for u in plan.unassigned:
-        typer.echo(_unassigned_line(u), err=True)
-    if method is not PlannerMethod.ASTAR:
-        sig = interrupt.requested()
-        if sig is not None:
-            typer.echo(f"interrupted by {signal.Signals(sig).name}: wrote the best plan found so far", err=True)
-            raise typer.Exit(128 + sig)
-    raise typer.Exit(0 if plan.status == "complete" else 1)
-
-
-def _warn_findings(inst: Instance) -> None:
-    """The pre-flight check's findings, as warnings: the solve goes on and plans what it can."""
-    from .check import check_instance
-
-    for finding in check_instance(inst):
-        typer.echo(f"warning: {finding}", err=True)
-
-
-@app.command()
-def check(
-    instance: str = typer.Argument(..., help="Instance file (YAML or JSON), or - for standard input."),
-) -> None:
-    """Report what in an instance cannot work, or is probably a mistake, without solving.
-
-    One line per finding, naming the field. Exit 0 none, 1 findings, 2 unreadable or invalid.
-    """
-    from .check import check_instance
-    from .files import load_instance
-
-    inst = load_instance(instance)
-    findings = check_instance(inst)
-    for finding in findings:
-        typer.echo(str(finding))
-    name = "standard input" if instance == "-" else instance
-    if findings:
-        typer.echo(f"{name}: {len(findings)} finding{'s' if len(findings) != 1 else ''}", err=True)
-        raise typer.Exit(1)
-    vehicles, waypoints = len(inst.vehicles), len(inst.waypoints)
-    typer.echo(f"ok: {name}: {vehicles} vehicle{'s' if vehicles != 1 else ''}, "
-               f"{waypoints} waypoint{'s' if waypoints != 1 else ''}, nothing found", err=True)
-    raise typer.Exit(0)
-
-
-@app.command()
-def validate(
-    plan: str = typer.Argument(..., help="Plan file (JSON), or - for standard input."),
-    instance: Path | None = typer.Option(None, "--instance", help="Also check the embedded instance equals this file."),
-    fmt: OutFormat = typer.Option(OutFormat.text, "--format", help="Report as text or JSON."),
-) -> None:
-    """Check a plan against every rule of the contract, trusting none of its numbers.
-
-    Exit 0 valid and complete, 1 violations or incomplete, 2 unreadable.
-    """
-    from .files import load_instance, load_plan
-    from .validate import instance_difference, validate_plan
-
-    p = load_plan(plan)
-    if instance is not None:
-        other = load_instance(instance)
-        diff = instance_difference(p.instance, other)
-        if diff:
-            raise WampError(f"{plan}: embedded instance differs from {instance}: {diff}")
-    violations = validate_plan(p)
-    valid = not violations
-    complete = p.status == "complete" and valid
-    if fmt is OutFormat.json:
-        doc = {
-            "valid": valid,
-            "complete": complete,
-            "status": p.status,
-            "violations": [v.to_dict() for v in violations],
-            "unassigned": [u.model_dump() for u in p.unassigned],
-        }
-        typer.echo(json.dumps(doc, indent=1))
-    else:
-        for v in violations:
-            typer.echo(str(v))
-        for u in p.unassigned:
-            typer.echo(_unassigned_line(u))
-        if valid:
-            typer.echo(f"valid: {p.status}, cost {p.cost:.6g}, makespan {p.makespan:.6g}, objective {p.objective:.6g}")
-        else:
-            typer.echo(f"invalid: {len(violations)} violation{'s' if len(violations) != 1 else ''}")
-    raise typer.Exit(0 if complete else 1)
-
-
-@app.command()
-def bench(
-    folder: Path = typer.Argument(..., help="Folder of instances (*.yaml, *.yml, *.json; subfolders are groups)."),
-    jobs: int = typer.Option(1, "--jobs", help="Worker processes."),
-    time_limit: float = typer.Option(10.0, "--time-limit", help="Seconds per solve."),
-    surrogate: list[Surrogate] = typer.Option(
-        [Surrogate.GREEDY], "--surrogate", help="Surrogate(s) to run; repeat the option for several."
-    ),
-    seed: int = typer.Option(0, "--seed", help="Random seed for every solve."),
-    max_iterations: int | None = typer.Option(None, "--max-iterations", help="Deterministic iteration budget."),
-    out: str | None = typer.Option(None, "--out", help="Results file: .csv or .json."),
-    plot: str | None = typer.Option(None, "--plot", help="Time against cost picture: .png or .svg."),
-) -> None:
-    """Solve and validate every instance in FOLDER, with progress, a summary table and results.
-
-    Exit 0 only when every plan is valid.
-    """
-    from .bench import (
-        BenchParams,
-        bench_exit_code,
-        check_outputs,
-        plot_results,
-        print_table,
-        run_bench,
-        summarize,
-        write_results,
-    )
-
-    try:
-        params = BenchParams(jobs=jobs, time_limit=time_limit, surrogates=tuple(surrogate), seed=seed,
-                             max_iterations=max_iterations)  # fmt: skip
-    except ParamError as exc:
-        raise exc.as_option() from None
-    check_outputs(out, plot)  # before any solve, not after minutes of them
-    rows = run_bench(folder, params)
-    summaries = summarize(rows)
-    print_table(rows, summaries)
-    if out is not None:
-        write_results(rows, summaries, out)
-        typer.echo(f"wrote {out}", err=True)
-    if plot is not None:
-        plot_results(summaries, plot)
-        typer.echo(f"wrote {plot}", err=True)
-    raise typer.Exit(bench_exit_code(rows))
-
-
-def _unassigned_line(u) -> str:
-    """`unassigned w7: reason`; wamp's own reasons already begin with the waypoint's id."""
-    reason = u.reason or "no reason given"
-    return f"unassigned {reason}" if reason.startswith(f"{u.waypoint}:") else f"unassigned {u.waypoint}: {reason}"
-
-
-@app.command()
-def render(
-    file: str = typer.Argument(..., help="An instance (YAML/JSON) or a plan (JSON), or -."),
-    out: str = typer.Option(..., "-o", "--out", help="Picture to write: .png or .svg."),
-) -> None:
-    """Draw an instance or a plan: cost heat map, keep-outs, waypoints, starts and paths."""
-    from .files import check_output_path, load_any
-    from .render import render as draw
-
-    if Path(out).suffix.lower() not in {".png", ".svg"}:
-        raise UsageError(f"--out: {out!r} must end in .png or .svg")
-    check_output_path(out)
-    draw(load_any(file), out)
-    typer.echo(f"wrote {out}", err=True)
-
-
-@app.command()
-def schema(kind: SchemaKind = typer.Argument(..., help="instance or plan")) -> None:
-    """Print the JSON Schema of the instance or the plan format."""
-    from .schema import json_schema
-
-    typer.echo(json.dumps(json_schema(kind.value), indent=2))
-
-
-def _mount_generate() -> None:
-    try:
-        from .generate.commands import app as generate_app
-    except ImportError:  # pragma: no cover - only while the package is being assembled
-        return
-    app.add_typer(generate_app, name="generate", help="Write instance sets (deterministic by seed).")
-
-
-_mount_generate()
-
-
-@app.callback(invoke_without_command=True)
-def _root(
-    version: bool = typer.Option(False, "--version", help="Print the version and exit."),
-) -> None:
-    if version:
-        typer.echo(__version__)
-        raise typer.Exit(0)
 
 
 def main() -> None:
-    """Entry point: run the app, turning our errors into one line and an exit code.
+    """Entry point: run the command line, turning our errors into one line and an exit code.
 
     After `wamp solve` the process ends with `os._exit`, once standard output and error are
     flushed: its files were written and closed (atomically) before, its forked children are
@@ -339,8 +22,14 @@ def main() -> None:
     a noticeable part of a second (docs/design.md). Other commands (`wamp bench`'s worker
     pool, say) exit normally.
     """
-    code = _run_app()
-    if not _FAST_EXIT:
+    argv = sys.argv[1:]
+    if argv == ["--version"]:  # what the app's own --version prints
+        print(__version__)
+        sys.exit(0)
+    from . import commands
+
+    code = commands.run(argv)
+    if not commands.fast_exit:
         sys.exit(code)
     for stream in (sys.stdout, sys.stderr):
         try:
@@ -351,45 +40,12 @@ def main() -> None:
     os._exit(code)
 
 
-_FAST_EXIT = False  # set by `solve` once it has started (see `main`)
+def __getattr__(name: str) -> object:
+    # `wamp_cli.cli.app`, the whole typer app (`generate` mounted), for CliRunner and other
+    # callers of the app itself; imported on first use, so that importing this module stays cheap.
+    if name == "app":
+        from . import commands
 
-
-def _run_app() -> int:
-    from typer._click import (
-        exceptions as click_errors,  # typer's own click (typer has no public name for it)
-    )
-
-    try:
-        # Not standalone: --help and Exit return their code; a usage error (a bad option value,
-        # a missing argument) comes here as an exception, to be told in one line.
-        code = app(standalone_mode=False)
-        return code if isinstance(code, int) else 0
-    except click_errors.NoArgsIsHelpError as exc:  # plain `wamp` or `wamp generate`: the help
-        if exc.format_message().strip():  # (typer's rich help has printed itself already)
-            typer.echo(exc.format_message(), err=True)
-        return exc.exit_code
-    except click_errors.ClickException as exc:
-        where = f" (see: {exc.ctx.command_path} --help)" if getattr(exc, "ctx", None) is not None else ""
-        message = " ".join(exc.format_message().replace("Value error, ", "").split())
-        typer.echo(f"error: {message}{where}", err=True)
-        return exc.exit_code
-    except typer.Abort:
-        typer.echo("interrupted", err=True)
-        return 130
-    except SystemExit as exc:
-        if exc.code is None or isinstance(exc.code, int):
-            return exc.code or 0
-        typer.echo(str(exc.code), err=True)
-        return 1
-    except WampError as exc:
-        typer.echo(f"error: {exc}", err=True)
-        return exc.exit_code
-    except KeyboardInterrupt:
-        typer.echo("interrupted", err=True)
-        return 130
-    except Exception as exc:  # noqa: BLE001 - the last line of defence against tracebacks
-        if os.environ.get("WAMP_DEBUG"):
-            raise
-        typer.echo(f"internal error: {type(exc).__name__}: {exc} (a bug; WAMP_DEBUG=1 shows the traceback)", err=True)
-        return 3
-    return 0
+        commands.mount_generate()
+        return commands.app
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -1,0 +1,87 @@
+"""The command line's start-up: each command imports only what it needs.
+
+Every check runs the command in a fresh interpreter, through the console script's entry point
+(`wamp_cli.cli.main`), and looks at what that process imported: a test process has long
+imported everything.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from wamp_cli import __version__, commands
+
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLE = ROOT / "instances" / "example.yaml"
+EXAMPLE_PLAN = ROOT / "instances" / "example.plan.json"
+
+# Runs `wamp ARGS...`, then prints, as the last line of standard output, its exit code, the
+# modules it imported and those of wamp_cli's modules that hold compiled kernels (`KERNELS`).
+PROBE = """
+import json, sys
+sys.argv = ["wamp", *sys.argv[1:]]
+from wamp_cli.cli import main
+try:
+    main()
+    code = 0
+except SystemExit as exc:
+    code = exc.code
+kernels = [name for name, m in list(sys.modules.items()) if name.startswith("wamp_cli") and hasattr(m, "KERNELS")]
+print(json.dumps({"code": code, "modules": sorted(sys.modules), "kernels": sorted(kernels)}))
+"""
+
+# What the solver needs and the other commands do not: Numba (and so the compiled kernels),
+# the optional PyVRP, and matplotlib (only `render` and `bench --plot` draw).
+SOLVER_ONLY = ("numba", "llvmlite", "pyvrp", "matplotlib")
+
+
+def run_wamp(*args: str) -> tuple[int, str, set[str], list[str]]:
+    """Exit code, standard output (less the probe's line), imported modules, kernel modules."""
+    proc = subprocess.run([sys.executable, "-c", PROBE, *args], capture_output=True, text=True,
+                          timeout=120, cwd=ROOT)  # fmt: skip
+    *out, last = proc.stdout.splitlines() or [""]
+    assert last.startswith("{"), f"exit {proc.returncode}: {proc.stderr[-2000:]}"
+    probe = json.loads(last)
+    return probe["code"], "\n".join(out), set(probe["modules"]), probe["kernels"]
+
+
+def test_version_imports_no_library():
+    """`wamp --version` answers before typer, NumPy or pydantic are imported (well under 0.15 s
+    from spawn to exit; each of those alone takes about 0.1 s)."""
+    code, out, modules, kernels = run_wamp("--version")
+    assert (code, out) == (0, __version__)
+    loaded = modules & {*SOLVER_ONLY, "typer", "numpy", "pydantic", "scipy", "yaml", "rich"}
+    assert not loaded and not kernels, sorted(loaded) + kernels
+
+
+def test_version_is_what_the_app_prints(capsys):
+    """The quick answer of `cli.main` and the app's own --version option agree."""
+    assert commands.run(["--version"]) == 0
+    assert capsys.readouterr().out == f"{__version__}\n"
+
+
+@pytest.mark.parametrize("args", [
+    ("validate", str(EXAMPLE_PLAN)),
+    ("validate", str(EXAMPLE_PLAN), "--instance", str(EXAMPLE), "--format", "json"),
+    ("check", str(EXAMPLE)),
+])  # fmt: skip
+def test_validate_and_check_import_no_numba(args):
+    code, out, modules, kernels = run_wamp(*args)
+    assert code == 0, out
+    loaded = modules & set(SOLVER_ONLY)
+    assert not loaded and not kernels, sorted(loaded) + kernels
+
+
+def test_generate_is_mounted_only_when_the_command_line_can_reach_it():
+    code, out, modules, _ = run_wamp("schema", "plan")
+    assert code == 0 and "vehicles" in json.loads(out)["properties"]
+    assert "wamp_cli.generate" not in modules and "numba" not in modules
+    code, out, modules, _ = run_wamp("--help")
+    assert code == 0 and "generate" in out and "wamp_cli.generate.commands" in modules
+    code, out, _, _ = run_wamp("generate", "--help")
+    assert code == 0 and "planted" in out
