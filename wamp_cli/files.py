@@ -88,7 +88,7 @@ def _no_constant(token: str) -> Any:
 
 class _SafeLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
     """The safe loader, refusing duplicate mapping keys: libyaml's parser where PyYAML was built
-    with it (ten times faster on a thousand waypoints), else PyYAML's own."""
+    with it (much faster on large instances), else PyYAML's own."""
 
 
 def _construct_key(loader: _SafeLoader, key_node: yaml.Node, deep: bool) -> Any:

@@ -84,8 +84,8 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
     if not instance.cost.gaussians:
         # A uniform cost rate: the cheapest path is the fastest, and its cost is the rate times
         # its length. The grid's cheapest path (deflated by its overestimate) only adds noise,
-        # which `correct` passes on to the fast path where it looks no slower: on a coarsened
-        # grid that put a thousand-city tour's estimates 20 % below its length.
+        # which `correct` passes on to the fast path where it looks no slower (docs/design.md,
+        # "Uniform cost fields estimated exactly").
         fast_int = float(instance.cost.base) * fast_len
         cheap_len, cheap_int = fast_len.copy(), fast_int.copy()
     for j in range(n_w):  # a waypoint to itself costs nothing

@@ -259,6 +259,22 @@ def neighbours(d: np.ndarray, nodes: np.ndarray, count: int = NEIGHBOURS) -> np.
     return out[:, :k].copy()
 
 
+def _prepared(d: np.ndarray, start: int, route: list[int] | tuple[int, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The kernel's inputs: the path, the legs made symmetric between the route's nodes, and
+    the neighbour lists (the start's own for the first leg)."""
+    path = np.array([start, *route], dtype=np.int64)
+    sym = d.astype(np.float64, copy=True)
+    inner = path[1:]
+    block = sym[np.ix_(inner, inner)]
+    sym[np.ix_(inner, inner)] = 0.5 * (block + block.T)
+    nbr = neighbours(sym, inner)
+    if nbr.shape[1]:
+        row = sym[start, inner]
+        nbr[start] = inner[np.argsort(row, kind="stable")[: nbr.shape[1]]]  # candidates for the first leg
+        nbr[nbr < 0] = start  # (rows of nodes off the route, never read)
+    return path, sym, nbr
+
+
 def improve_path(d: np.ndarray, start: int, route: list[int] | tuple[int, ...], fixed_end: bool,
                  kicks: int, seed: int) -> tuple[int, ...]:
     """The route (nodes after `start`) reordered to a shorter path under leg costs `d` (finite
@@ -266,17 +282,9 @@ def improve_path(d: np.ndarray, start: int, route: list[int] | tuple[int, ...], 
     route's last node last."""
     if len(route) < 3:
         return tuple(route)
-    path = np.array([start, *route], dtype=np.int64)
-    sym = d.astype(np.float64, copy=True)
-    inner = path[1:]
-    block = sym[np.ix_(inner, inner)]
-    sym[np.ix_(inner, inner)] = 0.5 * (block + block.T)
-    nbr = neighbours(sym, inner)
+    path, sym, nbr = _prepared(d, start, route)
     if nbr.shape[1] == 0:
         return tuple(route)
-    row = sym[start, inner]
-    nbr[start] = inner[np.argsort(row, kind="stable")[: nbr.shape[1]]]  # candidates for the first leg
-    nbr[nbr < 0] = start  # (rows of nodes off the route, never read)
     out = _improve(path, sym, nbr, fixed_end, int(kicks), int(seed))
     return tuple(int(x) for x in out[1:])
 
@@ -302,19 +310,18 @@ def improve_tours(problem: Problem, state: State, kicks_per_waypoint: float, see
     for v, route in enumerate(routes):
         if len(route) < 3:
             continue
-        d = problem.c_cheap[v]
         fixed_end = bool(problem.pinned[route[-1]])
-        nodes = [V + j for j in route]
+        path, sym, nbr = _prepared(problem.c_cheap[v], v, [V + j for j in route])  # once per route
         kicks = max(0, round(kicks_per_waypoint * len(route)))
         chunk_seed = seed * 7919 + v
-        nodes = list(improve_path(d, v, nodes, fixed_end, 0, chunk_seed))
+        path = _improve(path, sym, nbr, fixed_end, 0, chunk_seed)
         while kicks > 0:
             if time.perf_counter() >= end_time:
                 cut = True
                 break
             n_kicks = min(CHUNK, kicks)
             chunk_seed += 1
-            nodes = list(improve_path(d, v, nodes, fixed_end, n_kicks, chunk_seed))
+            path = _improve(path, sym, nbr, fixed_end, n_kicks, chunk_seed)
             kicks -= n_kicks
-        routes[v] = tuple(n - V for n in nodes)
+        routes[v] = tuple(int(n) - V for n in path[1:])
     return State(tuple(routes), state.holding), cut
