@@ -156,6 +156,8 @@ def solve(
     )
     for u in plan.unassigned:
         typer.echo(_unassigned_line(u), err=True)
+    if any(w.priority for w in plan.instance.waypoints):
+        typer.echo(_priority_line(plan), err=True)
     if method is not PlannerMethod.ASTAR:
         sig = interrupt.requested()
         if sig is not None:
@@ -226,6 +228,7 @@ def validate(
             "status": p.status,
             "violations": [v.to_dict() for v in violations],
             "unassigned": [u.model_dump() for u in p.unassigned],
+            "unassigned_by_priority": {str(k): n for k, n in _unassigned_by_priority(p).items()},
         }
         typer.echo(json.dumps(doc, indent=1))
     else:
@@ -233,6 +236,8 @@ def validate(
             typer.echo(str(v))
         for u in p.unassigned:
             typer.echo(_unassigned_line(u))
+        if any(w.priority for w in p.instance.waypoints):
+            typer.echo(_priority_line(p))
         if valid:
             typer.echo(f"valid: {p.status}, cost {p.cost:.6g}, makespan {p.makespan:.6g}, objective {p.objective:.6g}")
         else:
@@ -284,6 +289,21 @@ def bench(
         plot_results(summaries, plot)
         typer.echo(f"wrote {plot}", err=True)
     raise typer.Exit(bench_exit_code(rows))
+
+
+def _unassigned_by_priority(plan) -> dict[int, int]:
+    """Unassigned waypoints per priority of the plan's instance, highest priority first."""
+    from .priority import Priorities
+
+    index = plan.instance.waypoint_index()
+    left_out = [index[u.waypoint] for u in plan.unassigned if u.waypoint in index]
+    return Priorities.of(plan.instance).counts(left_out)
+
+
+def _priority_line(plan) -> str:
+    """`unassigned by priority: 2: 0, 1: 1, 0: 3`, highest priority first."""
+    counts = _unassigned_by_priority(plan)
+    return "unassigned by priority: " + ", ".join(f"{k}: {n}" for k, n in counts.items())
 
 
 def _unassigned_line(u) -> str:

@@ -26,6 +26,8 @@ PLAN_FORMAT = "wamp-plan/1"
 
 # Numbers larger than this are rejected: they are typos, and they would break tolerances.
 MAX_ABS = 1e9
+# Priorities are small whole numbers (levels of importance, not weights).
+MAX_PRIORITY = 1_000_000
 
 Num = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=-MAX_ABS, le=MAX_ABS)]
 PosNum = Annotated[float, Field(strict=True, allow_inf_nan=False, gt=0, le=MAX_ABS)]
@@ -66,12 +68,17 @@ class Waypoint(_Frozen):
     # A pin: only this vehicle may visit the waypoint (None: any not forbidden). Written into a
     # plan's embedded instance only when set, so that plans of older instances do not change.
     vehicle: Id | None = None
+    # Higher is kept first: plans are ranked by their unassigned counts per priority, highest
+    # priority first (docs/formats.md, "Objective"). Written only when above the default 0.
+    priority: Annotated[int, Field(strict=True, ge=0, le=MAX_PRIORITY)] = 0
 
     @model_serializer(mode="wrap")
-    def _without_unset_pin(self, handler: Any) -> dict[str, Any]:
+    def _without_unset_options(self, handler: Any) -> dict[str, Any]:
         data = handler(self)
         if data.get("vehicle") is None:
             data.pop("vehicle", None)
+        if data.get("priority") == 0:
+            data.pop("priority", None)
         return data
 
     def allows(self, vehicle_id: str) -> bool:

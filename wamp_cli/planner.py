@@ -22,6 +22,7 @@ from . import __version__, compiled, interrupt
 from .assemble import FlownVehicle, assemble_plan
 from .budget import TimeBudget
 from .diagnose import explain_unassigned
+from .priority import Priorities
 from .errors import ParamError
 from .feedback import BoundRule, every_failure, twins_of
 from .fly import Flight, Flyer, flown_vehicles
@@ -353,9 +354,11 @@ class Planner:
         while True:
             flight = flyer.fly(asg, bounds)
             if flight.timetable.status is not TimetableStatus.OPTIMAL:
-                # Drop the last waypoint of the longest route until the timetable is feasible.
+                # Drop from the longest route until the timetable is feasible: its last
+                # waypoint of the lowest priority.
                 v = max(range(len(asg.routes)), key=lambda i: len(asg.routes[i]))
-                self.dropped[asg.routes[v][-1]] = "no timetable meets every constraint with the router's leg durations"
+                j = Priorities.of(self.instance).first_to_drop(asg.routes[v])
+                self.dropped[j] = "no timetable meets every constraint with the router's leg durations"
             else:
                 if flight.flown:
                     return list(flight.routes), asg
@@ -434,14 +437,15 @@ def late_route(instance: Instance, route: tuple[int, ...], failure: RouteFailure
 
 
 def _kept(instance: Instance, flight: Flight) -> int:
-    """The waypoints a round's answer at the deadline keeps (`Planner._prefixes`): every routed
-    vehicle's, and each failed vehicle's late route's or those before its failing leg."""
+    """The plan-order score (`priority.Priorities`) of the waypoints a round's answer at the
+    deadline keeps (`Planner._prefixes`): every routed vehicle's, and each failed vehicle's
+    late route's or those before its failing leg."""
     failed = {f.vehicle: f for f in flight.failures}
-    kept = 0
+    kept: list[int] = []
     for v, route in enumerate(flight.assignment.routes):
         if flight.routes[v] is not None:
-            kept += len(route)
+            kept += route
         elif v in failed:
             late = late_route(instance, route, failed[v])
-            kept += len(late[0]) if late is not None else failed[v].leg
-    return kept
+            kept += late[0] if late is not None else route[: failed[v].leg]
+    return Priorities.of(instance).score(kept)

@@ -14,6 +14,7 @@ from wamp_cli.sequencer.stop import (
     FirstOf,
     Interrupted,
     MaxIterations,
+    PARTIAL_FACTOR,
     NoImprovement,
     Progress,
     StallTime,
@@ -27,7 +28,9 @@ def progress(iteration=0, full=False, improved_at=0, improved_time=None):
 def test_work_budgets_count_iterations_only():
     assert not MaxIterations(10)(progress(9)) and MaxIterations(10)(progress(10))
     stall = NoImprovement(5)
-    assert not stall(progress(20, full=False, improved_at=0))  # never while waypoints wait
+    # While waypoints wait, PARTIAL_FACTOR times as long: the kicks get the last ones in.
+    assert not stall(progress(5 * PARTIAL_FACTOR - 1, full=False, improved_at=0))
+    assert stall(progress(5 * PARTIAL_FACTOR, full=False, improved_at=0))
     assert not stall(progress(14, full=True, improved_at=10))
     assert stall(progress(15, full=True, improved_at=10))
     with pytest.raises(ParamError):

@@ -31,6 +31,10 @@ def kick(problem: Problem, state: State, rng: np.random.Generator) -> tuple[Stat
     The search makes the moved waypoints tabu, so that its next step does not simply undo it.
     """
     waiting = [h for h in state.holding if problem.possible[h]]
+    if waiting and not problem.priorities.uniform:  # the highest priority waiting goes in first
+        levels = problem.priorities.levels
+        top = max(levels[h] for h in waiting)
+        waiting = [h for h in waiting if levels[h] == top]
     for _ in range(ATTEMPTS):
         if waiting and rng.random() < 0.7:
             out = _eject(problem, state, waiting[int(rng.integers(len(waiting)))], rng)

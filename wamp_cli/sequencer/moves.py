@@ -175,6 +175,10 @@ class SwapHolding(Move):
             out.append(nb.batch(self, v, grid, lambda r, c, v=v, hs=hs: (int(hs[r]), v, c), hs[:, None], route_array(t)[:, None]))
         return out
 
+    def score_change(self, batch: Batch, weights: np.ndarray) -> np.ndarray:
+        """The row's waypoint comes in, the column's goes out."""
+        return weights[batch.moved_rows[:, 0]][:, None] - weights[batch.moved_cols[:, 0]][None, :]
+
     def apply(self, state: State, args: tuple[int, ...]) -> State:
         h, v, k = args
         r = state.routes[v]

@@ -308,3 +308,12 @@ class Move:
 
     def apply(self, state: State, args: tuple[int, ...]) -> State:
         raise NotImplementedError
+
+    def score_change(self, batch: Batch, weights: np.ndarray) -> np.ndarray | float:
+        """How each cell of `batch` changes the plan-order score (`priority.Priorities`), given
+        the waypoints' weights: a move that only reorders or relocates leaves it alone; one
+        that assigns (`gain` 1) or unassigns (`gain` -1) the row's waypoint adds or takes its
+        weight."""
+        if self.gain == 0:
+            return 0.0
+        return self.gain * weights[batch.moved_rows[:, 0]][:, None]

@@ -21,6 +21,7 @@ from ..errors import ParamError
 from ..geometry.keepout import starts_in_keepouts
 from ..model import Instance
 from ..numeric import InstanceArrays
+from ..priority import Priorities
 from ..stages import Bounds, Estimates
 
 # Absolute slack on time comparisons, so that sums computed in different orders agree.
@@ -59,6 +60,7 @@ class Problem:
     rel_of: tuple[tuple[int, ...], ...]  # per waypoint, indices into `relative`
     makespan_weight: float
     free_rate: float
+    priorities: Priorities  # the plan order's weights (uniform without priorities)
 
     @cached_property
     def rel_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -78,6 +80,11 @@ class Problem:
     @property
     def n_possible(self) -> int:
         return int(self.possible.sum())
+
+    @property
+    def full_score(self) -> int:
+        """The plan-order score of scheduling every waypoint some vehicle may take."""
+        return self.priorities.score(np.flatnonzero(self.possible).tolist())
 
     @property
     def has_windows(self) -> bool:
@@ -177,6 +184,7 @@ def build_problem(
         rel_of=tuple(tuple(x) for x in rel_of),
         makespan_weight=float(mw),
         free_rate=float(free_rate),
+        priorities=Priorities.of(instance),
     )
 
 

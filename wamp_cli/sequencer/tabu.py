@@ -23,7 +23,7 @@ import math
 import time
 from collections import OrderedDict, deque
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -55,7 +55,8 @@ class Outcome:
 
 
 def better(n_a: int, val_a: float, n_b: int, val_b: float) -> bool:
-    """The paper's hierarchical ordering: more waypoints scheduled, then the lower surrogate."""
+    """The paper's hierarchical ordering: more waypoints scheduled (with priorities: the higher
+    plan-order score, `priority.Priorities`), then the lower surrogate."""
     if n_a != n_b:
         return n_a > n_b
     return val_a < val_b - 1e-9 * max(1.0, abs(val_b))
@@ -75,6 +76,13 @@ class TabuSearch:
         self.related = np.array([bool(r) for r in problem.rel_of] + [False])  # in some relative constraint
         self._tables: OrderedDict[tuple[int, tuple[int, ...]], RouteTable] = OrderedDict()
         self.evaluations = 0
+        self.priorities = problem.priorities
+
+    def score(self, state: State) -> int:
+        """The plan-order score of a state: the number assigned, without priorities."""
+        if self.priorities.uniform:
+            return state.n_assigned
+        return self.priorities.score(j for r in state.routes for j in r)
 
     def table(self, v: int, route: tuple[int, ...]) -> RouteTable:
         key = (v, route)
@@ -116,14 +124,15 @@ class TabuSearch:
             raise ValueError("steady_after must be at least 1 iteration.")
         state, value = start, self.surrogate.value(start)
         best, best_value = state, value
-        n_full = self.problem.n_possible
+        best_score = self.score(best)
+        full = self.problem.full_score
         tabu: deque[int] = deque(maxlen=self.tenure)
         it = last_it = last_kick = 0
         last_time = time.perf_counter()
-        while not stop(Progress(it, best.n_assigned >= n_full, last_it, last_time)):
+        while not stop(Progress(it, best_score >= full, last_it, last_time)):
             # A search still short of a full schedule is kicked twice as often: the ejection
             # kicks are what gets the last waypoints in.
-            patience = self.kick_after if best.n_assigned >= n_full else max(1, self.kick_after // 2)
+            patience = self.kick_after if best_score >= full else max(1, self.kick_after // 2)
             if self.kick_after and it - max(last_it, last_kick) >= patience:
                 last_kick = it
                 jump = kick(self.problem, best, self.rng)
@@ -131,18 +140,19 @@ class TabuSearch:
                     state, value = jump[0], self.surrogate.value(jump[0])
                     tabu.clear()
                     tabu.extend(jump[1])
-            step = self.step(state, tabu, best.n_assigned, best_value)
+            step = self.step(state, tabu, best_score, best_value)
             if step is None:
                 break  # no feasible neighbour at all
             it += 1
             state, value, moved = step
             # Paper: the moved waypoints enter the tabu list, first in, first out.
             tabu.extend(moved)
-            if better(state.n_assigned, value, best.n_assigned, best_value):
-                best, best_value = state, value
+            score = self.score(state)
+            if better(score, value, best_score, best_value):
+                best, best_value, best_score = state, value, score
                 last_it = it
                 last_time = time.perf_counter()
-            elif (on_steady is not None and best.n_assigned >= n_full and it > last_it
+            elif (on_steady is not None and best_score >= full and it > last_it
                   and (it - last_it) % steady_after == 0):
                 on_steady(best)
         return Outcome(best, best_value, it, self.evaluations)
@@ -157,6 +167,8 @@ class TabuSearch:
         # Lookup of tabu waypoints; index -1 (the padding of `Batch.moved_*`) is never tabu.
         is_tabu_wp = np.zeros(self.problem.n_waypoints + 1, dtype=bool)
         is_tabu_wp[list(tabu)] = True
+        if not self.priorities.uniform:
+            return self._step_by_score(state, nb, is_tabu_wp, best_n, best_value)
         groups: dict[int, list[tuple[Batch, np.ndarray]]] = {}
         # Paper: a neighbour that moves a tabu waypoint is a candidate only when no other
         # feasible neighbour exists; among the rest, more waypoints scheduled first.
@@ -177,6 +189,37 @@ class TabuSearch:
                                         hit = hit & ~(b.value < best_value - 1e-9 * max(1.0, abs(best_value)))
                                     groups[gain].append((b, hit))
                 pick = self._best_of_class(state, groups[gain], is_tabu)
+                if pick is not None:
+                    return pick
+        return None
+
+    def _step_by_score(self, state: State, nb: Neighbourhood, is_tabu_wp: np.ndarray, best_score: int,
+                       best_value: float) -> tuple[State, float, list[int]] | None:
+        """`step` with priorities: the classes of the paper's ordering are the changes of the
+        plan-order score a move makes, best first (a swap that brings a waypoint of a higher
+        priority in for one of a lower is a gain, as an assignment is), in place of the
+        number of waypoints it schedules."""
+        weights = self.priorities.weights_array
+        score = float(self.score(state))
+        top = float(best_score)
+        cells: list[tuple[Batch, np.ndarray, np.ndarray]] = []
+        for move in self.moves:
+            for b in move.candidates(nb):
+                if len(b):
+                    self.evaluations += len(b)
+                    change = np.broadcast_to(move.score_change(b, weights), b.value.shape)
+                    hit = np.broadcast_to(b.tabu(is_tabu_wp), b.value.shape)
+                    after = score + change
+                    # Aspiration: a tabu neighbour that would be a new incumbent is not tabu.
+                    hit = hit & ~(after > top)
+                    if self.surrogate.exact_score:
+                        hit = hit & ~((after == top) & (b.value < best_value - 1e-9 * max(1.0, abs(best_value))))
+                    cells.append((b, hit, change))
+        classes = sorted({float(c) for b, _h, change in cells for c in np.unique(change[b.ok])}, reverse=True)
+        for is_tabu in (False, True):
+            for c in classes:
+                group = [(replace(b, ok=b.ok & (change == c)), hit) for b, hit, change in cells]
+                pick = self._best_of_class(state, group, is_tabu)
                 if pick is not None:
                     return pick
         return None

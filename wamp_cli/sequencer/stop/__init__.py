@@ -11,7 +11,7 @@ from .criteria import FirstOf, Progress, StoppingCriterion
 from .deadline import Deadline
 from .interrupted import Interrupted
 from .max_iterations import MaxIterations
-from .no_improvement import NoImprovement
+from .no_improvement import PARTIAL_FACTOR, NoImprovement
 from .stall_time import StallTime
 
 __all__ = [
@@ -20,6 +20,7 @@ __all__ = [
     "Interrupted",
     "MaxIterations",
     "NoImprovement",
+    "PARTIAL_FACTOR",
     "Progress",
     "StallTime",
     "StoppingCriterion",

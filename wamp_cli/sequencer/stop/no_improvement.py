@@ -1,9 +1,18 @@
-"""Stop once a full schedule has stood as the incumbent for a number of iterations."""
+"""Stop once a full schedule has stood as the incumbent for a number of iterations, or a
+schedule short of full for PARTIAL_FACTOR times as many.
+
+A search that cannot schedule everything (windows that exclude each other, say) would otherwise
+run to its iteration cap or the time limit; the longer wait leaves the ejection kicks, which
+are what gets the last waypoints in, time to work where a full schedule exists.
+"""
 
 from __future__ import annotations
 
 from ...errors import ParamError
 from .criteria import Progress
+
+
+PARTIAL_FACTOR = 10
 
 
 class NoImprovement:
@@ -13,4 +22,5 @@ class NoImprovement:
         self.iterations = iterations
 
     def __call__(self, progress: Progress) -> bool:
-        return progress.full and progress.iteration - progress.improved_at >= self.iterations
+        stalled = progress.iteration - progress.improved_at
+        return stalled >= (self.iterations if progress.full else PARTIAL_FACTOR * self.iterations)
