@@ -22,7 +22,6 @@ from . import __version__, compiled, interrupt
 from .assemble import FlownVehicle, assemble_plan
 from .budget import TimeBudget
 from .diagnose import explain_unassigned
-from .priority import Priorities
 from .errors import ParamError
 from .feedback import BoundRule, every_failure, twins_of
 from .fly import Flight, Flyer, flown_vehicles
@@ -38,6 +37,7 @@ from .options import (
 )
 from .parallel.speculation import SecondCore
 from .precompute import PrecomputeParams, precompute
+from .priority import Priorities
 from .router import STOPPED, RouterParams, VehicleRoute
 from .sequencer import SequencerParams, choose_method, is_tour, sequence, work_budget
 from .stages import Assignment, Bounds, Estimates, RouteFailure, TimetableStatus

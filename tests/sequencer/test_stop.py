@@ -10,11 +10,11 @@ import pytest
 from wamp_cli import interrupt
 from wamp_cli.errors import ParamError
 from wamp_cli.sequencer.stop import (
+    PARTIAL_FACTOR,
     Deadline,
     FirstOf,
     Interrupted,
     MaxIterations,
-    PARTIAL_FACTOR,
     NoImprovement,
     Progress,
     StallTime,

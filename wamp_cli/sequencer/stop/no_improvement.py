@@ -11,7 +11,6 @@ from __future__ import annotations
 from ...errors import ParamError
 from .criteria import Progress
 
-
 PARTIAL_FACTOR = 10
 
 
