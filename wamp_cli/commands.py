@@ -201,6 +201,9 @@ def check(
 def validate(
     plan: str = typer.Argument(..., help="Plan file (JSON), or - for standard input."),
     instance: Path | None = typer.Option(None, "--instance", help="Also check the embedded instance equals this file."),
+    against: str | None = typer.Option(
+        None, "--against", help="Check the plan's routes against this edited instance instead (YAML or JSON, or -)."
+    ),
     fmt: OutFormat = typer.Option(OutFormat.text, "--format", help="Report as text or JSON."),
 ) -> None:
     """Check a plan against every rule of the contract, trusting none of its numbers.
@@ -210,6 +213,8 @@ def validate(
     from .files import load_instance, load_plan
     from .validate import instance_difference, validate_plan
 
+    if against is not None:
+        _validate_against(plan, instance, against, fmt)
     p = load_plan(plan)
     if instance is not None:
         other = load_instance(instance)
@@ -238,6 +243,44 @@ def validate(
         else:
             typer.echo(f"invalid: {len(violations)} violation{'s' if len(violations) != 1 else ''}")
     raise typer.Exit(0 if complete else 1)
+
+
+def _validate_against(plan: str, instance: Path | None, against: str, fmt: OutFormat) -> None:
+    """`wamp validate PLAN --against EDITED`: what the edit broke of the plan's routes."""
+    from .against import validate_against
+    from .files import load_instance, load_plan
+
+    if instance is not None:
+        raise UsageError("--instance and --against cannot be given together: --instance checks that the plan was "
+                         "made for FILE, --against checks it on an edited instance")
+    if plan == "-" and against == "-":
+        raise UsageError("--against: - and PLAN - would both read standard input; give one of them as a file")
+    report = validate_against(load_plan(plan), load_instance(against))
+    if fmt is OutFormat.json:
+        typer.echo(json.dumps(report.to_dict(), indent=1))
+        raise typer.Exit(0 if report.complete else 1)
+    for edit in report.edits:
+        typer.echo(f"edit: {edit}")
+    for v in report.violations:
+        typer.echo(str(v))
+    for u in report.plan.unassigned:
+        typer.echo(_unassigned_line(u))
+    old, new = report.old, report.new
+    numbers = (f"cost {new.cost:.6g} (was {old.cost:.6g}), makespan {new.makespan:.6g} (was {old.makespan:.6g}), "
+               f"objective {new.objective:.6g} (was {old.objective:.6g})")
+    n, m = len(report.violations), len(report.plan.unassigned)
+    if report.complete:
+        typer.echo(f"still holds: complete, {numbers}")
+    elif report.valid:
+        typer.echo(f"holds but incomplete: {m} waypoint{'s' if m != 1 else ''} missing, {numbers}")
+    else:
+        missing = f", {m} waypoint{'s' if m != 1 else ''} missing" if m else ""
+        typer.echo(f"broken: {n} violation{'s' if n != 1 else ''}{missing}, {numbers}")
+    if report.before_edit:
+        k = len(report.before_edit)
+        typer.echo(f"note: the plan already broke {k} rule{'s' if k != 1 else ''} on its own instance "
+                   f"(wamp validate {plan} lists them)", err=True)
+    raise typer.Exit(0 if report.complete else 1)
 
 
 @app.command()
