@@ -69,8 +69,11 @@ def test_version_is_what_the_app_prints(capsys):
     ("validate", str(EXAMPLE_PLAN)),
     ("validate", str(EXAMPLE_PLAN), "--instance", str(EXAMPLE), "--format", "json"),
     ("check", str(EXAMPLE)),
+    ("show", str(EXAMPLE_PLAN)),
+    ("show", str(EXAMPLE_PLAN), "--format", "csv"),
+    ("show", str(EXAMPLE_PLAN), "--format", "json"),
 ])  # fmt: skip
-def test_validate_and_check_import_no_numba(args):
+def test_validate_check_and_show_import_no_numba(args):
     code, out, modules, kernels = run_wamp(*args)
     assert code == 0, out
     loaded = modules & set(SOLVER_ONLY)

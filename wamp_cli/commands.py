@@ -40,6 +40,12 @@ class OutFormat(StrEnum):
     json = "json"
 
 
+class ShowFormat(StrEnum):
+    text = "text"
+    csv = "csv"
+    json = "json"
+
+
 class SchemaKind(StrEnum):
     instance = "instance"
     plan = "plan"
@@ -238,6 +244,31 @@ def validate(
         else:
             typer.echo(f"invalid: {len(violations)} violation{'s' if len(violations) != 1 else ''}")
     raise typer.Exit(0 if complete else 1)
+
+
+@app.command()
+def show(
+    plan: str = typer.Argument(..., help="Plan file (JSON), or - for standard input."),
+    fmt: ShowFormat = typer.Option(ShowFormat.text, "--format", help="text (a table per vehicle), csv (a row per visit) or json."),
+) -> None:
+    """Print each vehicle's itinerary, the unassigned waypoints and a summary of the plan.
+
+    Per visit: time, window, slack, heading, and the length and cost of the leg flown to it,
+    recomputed from the path. Exit 0 for a readable plan, 2 unreadable.
+    """
+    from .files import load_plan
+    from .show import as_csv, as_json, as_text, itinerary
+
+    it = itinerary(load_plan(plan))
+    if fmt is ShowFormat.csv:
+        typer.echo(as_csv(it), nl=False)
+        if it.balance.hint:  # a script reads the rows; a person at the terminal still sees it
+            typer.echo(f"hint: {it.balance.hint}", err=True)
+    elif fmt is ShowFormat.json:
+        typer.echo(as_json(it), nl=False)
+    else:
+        typer.echo(as_text(it), nl=False)
+    raise typer.Exit(0)
 
 
 @app.command()
