@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 import os
+import subprocess
+import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -13,8 +15,12 @@ from wamp_cli.errors import UsageError
 from wamp_cli.geometry.segments import Pose, chain, to_model
 from wamp_cli.model import PLAN_FORMAT, Instance, Plan, Unassigned, VehiclePlan, Visit
 from wamp_cli.render import render
+from wamp_cli.render.constraints import WINDOW_LABELS
+from wamp_cli.render.style import PALETTE
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLE_PLAN = ROOT / "instances" / "example.plan.json"
 
 
 def small_instance(**changes) -> Instance:
@@ -192,3 +198,98 @@ def test_same_picture_twice(tmp_path: Path) -> None:
         render(small_plan(), tmp_path / f"a.{ext}")
         render(small_plan(), tmp_path / f"b.{ext}")
         assert (tmp_path / f"a.{ext}").read_bytes() == (tmp_path / f"b.{ext}").read_bytes()
+
+
+# ----------------------------------------------------------------------------- constraints, timeline
+
+
+def constrained_instance(**changes) -> Instance:
+    """The small instance with a window, a pin, a forbidden vehicle and two relative constraints."""
+    data = small_instance().model_dump(mode="json", by_alias=True)
+    wps = data["waypoints"]
+    wps[0].update(window=[0.5, 2.0], vehicle="uav2")
+    wps[1].update(forbidden_vehicles=["uav1"])
+    wps[2].update(window=[1.0, None])
+    data["relative"] = [{"from": "alpha", "to": "charlie", "min": 0.5, "max": 1.0},
+                        {"from": "charlie", "to": "delta", "max": 2.0}]  # fmt: skip
+    data.update(changes)
+    return Instance.model_validate(data)
+
+
+def test_instance_constraints_are_labelled(tmp_path: Path) -> None:
+    out = tmp_path / "constraints.svg"
+    render(constrained_instance(), out)
+    texts = svg_texts(out)
+    assert "[0.5, 2] · only uav2" in texts  # alpha: window and pin
+    assert "not uav1" in texts  # bravo
+    assert "[1, open]" in texts  # charlie's window without an end
+    assert "Δt [0.5, 1]" in texts and "Δt ≤ 2" in texts
+    assert not any(t.startswith("[0, open]") for t in texts)  # delta's default window says nothing
+    legend = "\n".join(texts)
+    assert "pinned (its vehicle's colour)" in legend and "relative timing (from → to)" in legend
+
+
+def test_a_pin_is_drawn_in_its_vehicles_colour(tmp_path: Path) -> None:
+    pinned, plain = tmp_path / "pinned.svg", tmp_path / "plain.svg"
+    render(constrained_instance(), pinned)
+    render(small_instance(), plain)
+    uav2 = PALETTE[1].lower()
+    assert uav2 in pinned.read_text().lower()  # the ring and uav2's start, coloured for the pin
+    assert uav2 not in plain.read_text().lower()  # without pins an instance's starts are black
+
+
+def test_a_crowded_map_labels_no_windows_but_still_vehicles(tmp_path: Path) -> None:
+    many = [{"id": f"w{i}", "center": [5 + 4 * (i % 20), 5 + 30 * (i // 20)], "radius": 1,
+             "window": [0.1, 3.0], **({"forbidden_vehicles": ["uav1"]} if i == 0 else {})}
+            for i in range(WINDOW_LABELS + 1)]  # fmt: skip
+    out = tmp_path / "crowded.svg"
+    render(small_instance(waypoints=many, keepouts=[]), out)
+    texts = svg_texts(out)
+    assert not any("[0.1, 3]" in t for t in texts)
+    assert "not uav1" in texts
+
+
+def test_a_plan_has_a_timeline_row_per_vehicle(tmp_path: Path) -> None:
+    inst = constrained_instance()
+    plan = small_plan().model_copy(update={"instance": inst})
+    out = tmp_path / "timeline.svg"
+    render(plan, out)
+    texts = svg_texts(out)
+    assert any(t.startswith("visits (dots) in their windows (bars)") for t in texts)
+    assert "time (h)" in texts
+    # The y labels of the timeline: the vehicles, then the unassigned waypoints' row.
+    assert texts.count("uav1") == 2 and texts.count("uav2") == 2 and "unassigned" in texts
+    assert texts.count("delta") >= 2  # on the map, and on the unassigned row of the timeline
+
+
+def test_an_instance_has_no_timeline(tmp_path: Path) -> None:
+    out = tmp_path / "instance.svg"
+    render(constrained_instance(), out)
+    assert not any("visits (dots)" in t for t in svg_texts(out))
+
+
+def test_standard_output_takes_a_format(tmp_path: Path, capfdbinary) -> None:
+    render(small_instance(), "-")
+    assert capfdbinary.readouterr().out.startswith(PNG_SIGNATURE)
+    render(small_instance(), "-", fmt="svg")
+    svg = capfdbinary.readouterr().out
+    assert ET.fromstring(svg).tag.endswith("svg")
+    with pytest.raises(UsageError, match="contradicts"):
+        render(small_instance(), tmp_path / "x.png", fmt="svg")
+    with pytest.raises(UsageError, match="png, svg"):
+        render(small_instance(), "-", fmt="gif")
+
+
+def wamp(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "wamp_cli", *args], capture_output=True, cwd=ROOT, timeout=120)
+
+
+def test_cli_writes_the_picture_to_standard_output(tmp_path: Path) -> None:
+    png = wamp("render", str(EXAMPLE_PLAN), "-o", "-")
+    assert png.returncode == 0, png.stderr
+    assert png.stdout.startswith(PNG_SIGNATURE) and png.stderr == b""
+    svg = wamp("render", str(EXAMPLE_PLAN), "-o", "-", "--format", "svg")
+    assert svg.returncode == 0 and ET.fromstring(svg.stdout).tag.endswith("svg")
+    wrong = wamp("render", str(EXAMPLE_PLAN), "-o", str(tmp_path / "x.png"), "--format", "svg")
+    assert wrong.returncode == 2 and wrong.stdout == b"" and len(wrong.stderr.splitlines()) == 1
+    assert not (tmp_path / "x.png").exists()

@@ -323,20 +323,34 @@ def _unassigned_line(u) -> str:
     return f"unassigned {reason}" if reason.startswith(f"{u.waypoint}:") else f"unassigned {u.waypoint}: {reason}"
 
 
+class PictureFormat(StrEnum):
+    png = "png"
+    svg = "svg"
+
+
 @app.command()
 def render(
     file: str = typer.Argument(..., help="An instance (YAML/JSON) or a plan (JSON), or -."),
-    out: str = typer.Option(..., "-o", "--out", help="Picture to write: .png or .svg."),
+    out: str = typer.Option(..., "-o", "--out", help="Picture to write: .png or .svg, or - for standard output."),
+    fmt: PictureFormat | None = typer.Option(
+        None, "--format", help="With -o -: png (the default) or svg. Otherwise the extension decides."
+    ),
 ) -> None:
-    """Draw an instance or a plan: cost heat map, keep-outs, waypoints, starts and paths."""
+    """Draw an instance or a plan: cost heat map, keep-outs, waypoints and their constraints,
+    starts, and a plan's paths and timeline."""
     from .files import check_output_path, load_any
     from .render import render as draw
 
-    if Path(out).suffix.lower() not in {".png", ".svg"}:
-        raise UsageError(f"--out: {out!r} must end in .png or .svg")
+    if out != "-":
+        suffix = Path(out).suffix.lower()
+        if suffix not in {".png", ".svg"}:
+            raise UsageError(f"--out: {out!r} must end in .png or .svg, or be - for standard output")
+        if fmt is not None and suffix != f".{fmt.value}":
+            raise UsageError(f"--format: {fmt.value!r} contradicts --out {out!r}; the extension decides (--format is for -o -)")
     check_output_path(out)
-    draw(load_any(file), out)
-    typer.echo(f"wrote {out}", err=True)
+    draw(load_any(file), out, fmt=None if fmt is None else fmt.value)
+    if out != "-":
+        typer.echo(f"wrote {out}", err=True)
 
 
 @app.command()

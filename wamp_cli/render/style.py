@@ -23,6 +23,10 @@ UNASSIGNED_COLOR = "#d7191c"
 KEEPOUT_FACE = "#8c8c8c"
 KEEPOUT_EDGE = "#4d4d4d"
 WEDGE_FACE = "#1b6f94"
+CONSTRAINT_TEXT = "#444444"  # windows, pins and forbidden vehicles under a waypoint
+RELATIVE_COLOR = "#5a3e8c"  # relative constraints
+WINDOW_ALPHA = 0.28  # a window bar in the timeline, in its vehicle's colour
+TIMELINE_ROW = 0.42  # inches per vehicle row in the timeline
 
 # Layers, bottom to top.
 Z_FIELD, Z_KEEPOUT, Z_WAYPOINT, Z_WEDGE, Z_PATH, Z_VISIT, Z_START, Z_TEXT = range(8)
