@@ -40,6 +40,12 @@ class OutFormat(StrEnum):
     json = "json"
 
 
+class ShowFormat(StrEnum):
+    text = "text"
+    csv = "csv"
+    json = "json"
+
+
 class SchemaKind(StrEnum):
     instance = "instance"
     plan = "plan"
@@ -289,6 +295,31 @@ def _validate_against(plan: str, instance: Path | None, against: str, fmt: OutFo
 
 
 @app.command()
+def show(
+    plan: str = typer.Argument(..., help="Plan file (JSON), or - for standard input."),
+    fmt: ShowFormat = typer.Option(ShowFormat.text, "--format", help="text (a table per vehicle), csv (a row per visit) or json."),
+) -> None:
+    """Print each vehicle's itinerary, the unassigned waypoints and a summary of the plan.
+
+    Per visit: time, window, slack, heading, and the length and cost of the leg flown to it,
+    recomputed from the path. Exit 0 for a readable plan, 2 unreadable.
+    """
+    from .files import load_plan
+    from .show import as_csv, as_json, as_text, itinerary
+
+    it = itinerary(load_plan(plan))
+    if fmt is ShowFormat.csv:
+        typer.echo(as_csv(it), nl=False)
+        if it.balance.hint:  # a script reads the rows; a person at the terminal still sees it
+            typer.echo(f"hint: {it.balance.hint}", err=True)
+    elif fmt is ShowFormat.json:
+        typer.echo(as_json(it), nl=False)
+    else:
+        typer.echo(as_text(it), nl=False)
+    raise typer.Exit(0)
+
+
+@app.command()
 def bench(
     folder: Path = typer.Argument(..., help="Folder of instances (*.yaml, *.yml, *.json; subfolders are groups)."),
     jobs: int = typer.Option(1, "--jobs", help="Worker processes."),
@@ -355,20 +386,34 @@ def _unassigned_line(u) -> str:
     return f"unassigned {reason}" if reason.startswith(f"{u.waypoint}:") else f"unassigned {u.waypoint}: {reason}"
 
 
+class PictureFormat(StrEnum):
+    png = "png"
+    svg = "svg"
+
+
 @app.command()
 def render(
     file: str = typer.Argument(..., help="An instance (YAML/JSON) or a plan (JSON), or -."),
-    out: str = typer.Option(..., "-o", "--out", help="Picture to write: .png or .svg."),
+    out: str = typer.Option(..., "-o", "--out", help="Picture to write: .png or .svg, or - for standard output."),
+    fmt: PictureFormat | None = typer.Option(
+        None, "--format", help="With -o -: png (the default) or svg. Otherwise the extension decides."
+    ),
 ) -> None:
-    """Draw an instance or a plan: cost heat map, keep-outs, waypoints, starts and paths."""
+    """Draw an instance or a plan: cost heat map, keep-outs, waypoints and their constraints,
+    starts, and a plan's paths and timeline."""
     from .files import check_output_path, load_any
     from .render import render as draw
 
-    if Path(out).suffix.lower() not in {".png", ".svg"}:
-        raise UsageError(f"--out: {out!r} must end in .png or .svg")
+    if out != "-":
+        suffix = Path(out).suffix.lower()
+        if suffix not in {".png", ".svg"}:
+            raise UsageError(f"--out: {out!r} must end in .png or .svg, or be - for standard output")
+        if fmt is not None and suffix != f".{fmt.value}":
+            raise UsageError(f"--format: {fmt.value!r} contradicts --out {out!r}; the extension decides (--format is for -o -)")
     check_output_path(out)
-    draw(load_any(file), out)
-    typer.echo(f"wrote {out}", err=True)
+    draw(load_any(file), out, fmt=None if fmt is None else fmt.value)
+    if out != "-":
+        typer.echo(f"wrote {out}", err=True)
 
 
 @app.command()
