@@ -23,6 +23,8 @@ from wamp_cli.bench import (
     BenchRow,
     GroupSummary,
     bench_exit_code,
+    bench_figure,
+    check_outputs,
     collect_instances,
     family_of,
     group_of,
@@ -405,8 +407,10 @@ def test_json_results_have_rows_and_groups_and_no_nan(bench_dir, tmp_path):
 
 def test_results_need_a_known_extension(tmp_path):
     for name in ("results.txt", "results"):
-        with pytest.raises(UsageError, match="use one of .csv, .json"):
+        with pytest.raises(UsageError, match=r"^--out: '.*results(\.txt)?' must end in \.csv or \.json$"):
             write_results([], [], tmp_path / name)
+    with pytest.raises(UsageError, match=r"^--plot: '.*fig\.pdf' must end in \.png or \.svg$"):
+        check_outputs(None, tmp_path / "fig.pdf")
     assert not list(tmp_path.iterdir())
 
 
@@ -429,11 +433,39 @@ def test_plot_png_and_svg(tmp_path):
     assert png.read_bytes().startswith(PNG_SIGNATURE)
     text = svg.read_text()
     assert text.lstrip().startswith("<?xml") and "<svg" in text
-    with pytest.raises(UsageError, match="use one of .png, .svg"):
+    with pytest.raises(UsageError, match="must end in .png or .svg"):
         plot_results(sums, tmp_path / "fig.pdf")
     # Nothing plottable still gives a picture.
     plot_results(summarize([row(status="error", valid=False, seconds=math.nan)]), tmp_path / "empty.png")
     assert (tmp_path / "empty.png").read_bytes().startswith(PNG_SIGNATURE)
+
+
+
+def test_plot_joins_no_two_groups():
+    """Markers per group and surrogate; a line only joins one group's markers across surrogates."""
+    rows = []
+    for sur in ("min", "greedy", "lp"):
+        for n in (10, 20, 30):
+            rows += [row(f"wp{n}-v4", sur, seconds=n / 10 + k / 20 + len(sur), cost=n * 10 + k + len(sur),
+                         waypoints=n) for k in range(2)]  # fmt: skip
+    rows.append(row("wp40-v4", "min", seconds=9.0, cost=400.0, waypoints=40))  # one surrogate: no line
+    sums = summarize(rows)
+    point_group = {(s.time_mean, s.cost_mean): s.group for s in sums}
+    (ax,) = bench_figure(sums).axes
+    joined = []
+    for line in ax.get_lines():
+        xs, ys = line.get_xdata(), line.get_ydata()
+        if line.get_linestyle() in ("None", "none", "", " ") or len(xs) < 2:
+            continue  # markers only (or an error bar's caps)
+        groups = {point_group.get((x, y)) for x, y in zip(xs, ys, strict=True)}
+        assert None not in groups, "a line through something that is not a group's point"
+        assert len(groups) == 1, f"a line joins different groups: {sorted(groups)}"
+        joined.append(groups.pop())
+    assert sorted(joined) == ["wp10-v4", "wp20-v4", "wp30-v4"]
+    markers = {(x, y) for line in ax.get_lines() if line.get_marker() not in ("None", "", None)
+               for x, y in zip(line.get_xdata(), line.get_ydata(), strict=True)}  # fmt: skip
+    assert set(point_group) <= markers  # every group and surrogate has its marker
+
 
 
 # ----------------------------------------------------------------------------- the real solver

@@ -1,8 +1,9 @@
 """`wamp bench`: solve and validate every instance of a folder, in parallel, and summarise.
 
 Paper, "Scaling Behavior" (Figure 3): each glyph is the mean time and cost over a group of
-instances, with 95% confidence intervals on both means, and a line joins the groups in order of
-size. This module produces those numbers, the tables, a results file and the picture.
+instances, with 95% confidence intervals on both means (the paper joins the groups in order of
+size; here groups are separate markers, see "Plot"). This module produces those numbers, the
+tables, a results file and the picture.
 
 Choices where the contract is silent:
 
@@ -42,19 +43,22 @@ Choices where the contract is silent:
   valid"); the tables show how many were complete.
 - **Results file.** `.csv`: the rows, one per line, columns in `BenchRow` field order, NaN and
   missing values empty, booleans `true`/`false`. `.json`: `{"format": "wamp-bench/1", "rows":
-  [...], "groups": [...]}` with NaN as `null`. Anything else is a `UsageError`. Written
+  [...], "groups": [...]}` with NaN as `null`. Anything else is a `UsageError` naming `--out`
+  (`--plot` for a picture other than `.png` or `.svg`), before any solve. Written
   atomically.
 - **Plot.** One panel per group family with at least two groups (so a folder holding both of
   the paper's scaling sets gives its left and centre plots), plus one panel for all the other
   groups; in each, one glyph and colour per surrogate at (mean time, mean cost) with 95%
-  error bars both ways, a line through the groups in size order, and each group's name next
-  to its first glyph; the time axis starts at 0. `.png` or `.svg`, drawn without pyplot,
-  written atomically. Groups without a valid complete plan have no glyph.
+  error bars both ways, and each group's name next to its first glyph; the time axis starts
+  at 0. No line joins two groups: they hold different instances, and a line would suggest a
+  trend between unrelated points. A faint grey line joins the glyphs of one group across
+  surrogates (the same instances, solved another way). `.png` or `.svg`, drawn without
+  pyplot, written atomically. Groups without a valid complete plan have no glyph.
 """
 
 
 from .discover import INSTANCE_SUFFIXES, collect_instances, family_of, group_of, natural_key
-from .plot import plot_results
+from .plot import bench_figure, plot_results
 from .results import RESULTS_FORMAT, check_outputs, write_results
 from .rows import STAGES, BenchRow, GroupSummary
 from .run import BenchParams, run_bench
@@ -69,6 +73,7 @@ __all__ = [
     "BenchRow",
     "GroupSummary",
     "bench_exit_code",
+    "bench_figure",
     "check_outputs",
     "collect_instances",
     "family_of",

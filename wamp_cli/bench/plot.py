@@ -1,4 +1,4 @@
-"""The bench's picture: the paper's Figure 3, mean time against mean cost per group."""
+"""The bench's picture: the paper's Figure 3, mean time against mean cost per group, as markers."""
 
 from __future__ import annotations
 
@@ -6,11 +6,15 @@ import io
 import math
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from .discover import family_of, natural_key
 from .results import PLOT_FORMATS, check_outputs
 from .rows import GroupSummary
 from .summary import size_key
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 _GLYPHS = {"min": ("tab:blue", "o"), "greedy": ("tab:orange", "s"), "lp": ("tab:green", "^")}
 _MORE = [("tab:red", "D"), ("tab:purple", "v"), ("tab:brown", "P"), ("tab:pink", "X")]
@@ -33,14 +37,33 @@ def _panels(summaries: Sequence[GroupSummary]) -> list[tuple[str, list[GroupSumm
 
 
 def plot_results(summaries: Sequence[GroupSummary], out: str | Path) -> None:
-    """Figure 3 of the paper: mean time vs mean cost per group, 95% error bars, size-ordered lines."""
+    """Write `bench_figure` as a `.png` or `.svg` picture, atomically."""
     check_outputs(None, out)
     path = Path(out)
-    ext = path.suffix.lower()
     import matplotlib
-    from matplotlib.figure import Figure
 
     from ..files import write_bytes_atomic
+
+    fig = bench_figure(summaries)
+    fmt = PLOT_FORMATS[path.suffix.lower()]
+    buf = io.BytesIO()
+    try:
+        with matplotlib.rc_context({"svg.hashsalt": "wamp"}):
+            fig.savefig(buf, format=fmt, metadata={"Date": None} if fmt == "svg" else None)
+    finally:
+        fig.clear()
+    write_bytes_atomic(path, buf.getvalue())
+
+
+def bench_figure(summaries: Sequence[GroupSummary]) -> Figure:
+    """Figure 3 of the paper: mean time against mean cost, one marker per group and surrogate
+    with 95% error bars, one panel per family of groups.
+
+    Groups are different instances, so nothing joins one group's marker to another's; a faint
+    line joins the markers of one group across surrogates (the same instances, solved in
+    different ways), so that what a surrogate changes is seen at a glance.
+    """
+    from matplotlib.figure import Figure
 
     panels = _panels(summaries) or [("", [])]
     cols = min(3, len(panels))
@@ -54,13 +77,22 @@ def plot_results(summaries: Sequence[GroupSummary], out: str | Path) -> None:
     glyph = {s: _GLYPHS.get(s) or next(spare) for s in surrogates}
     for k, (title, items) in enumerate(panels):
         ax = fig.add_subplot(nrows, cols, k + 1)
-        drawn = False
-        labelled: set[str] = set()
+        plotted = sorted(
+            (s for s in items if math.isfinite(s.time_mean) and math.isfinite(s.cost_mean)),
+            key=lambda s: (size_key(s), surrogates.index(s.surrogate)),
+        )
+        by_group: dict[str, list[GroupSummary]] = {}
+        for s in plotted:
+            by_group.setdefault(s.group, []).append(s)
+        for group, pts in by_group.items():
+            if len(pts) >= 2:
+                ax.plot([s.time_mean for s in pts], [s.cost_mean for s in pts], "-", color="0.6",
+                        linewidth=0.8, zorder=1)  # fmt: skip
+            first = pts[0]
+            ax.annotate(group, (first.time_mean, first.cost_mean), xytext=(5, 5), textcoords="offset points",
+                        fontsize=7, color="0.25")  # fmt: skip
         for sur in surrogates:
-            pts = sorted(
-                (s for s in items if s.surrogate == sur and math.isfinite(s.time_mean) and math.isfinite(s.cost_mean)),
-                key=size_key,
-            )
+            pts = [s for s in plotted if s.surrogate == sur]
             if not pts:
                 continue
             colour, marker = glyph[sur]
@@ -69,20 +101,16 @@ def plot_results(summaries: Sequence[GroupSummary], out: str | Path) -> None:
                 [s.cost_mean for s in pts],
                 xerr=[_bar(s.time_ci) for s in pts],
                 yerr=[_bar(s.cost_ci) for s in pts],
-                fmt="-" + marker,
+                fmt=marker,
+                linestyle="none",
                 color=colour,
                 markersize=6,
                 capsize=3,
-                linewidth=1.2,
                 elinewidth=0.9,
                 label=sur,
+                zorder=2,
             )
-            for s in pts:
-                if s.group not in labelled:  # once per group: the glyphs of one group sit together
-                    labelled.add(s.group)
-                    ax.annotate(s.group, (s.time_mean, s.cost_mean), xytext=(5, 5), textcoords="offset points", fontsize=7, color="0.25")
-            drawn = True
-        if drawn:
+        if plotted:
             ax.legend(title="surrogate", fontsize=8, title_fontsize=8)
             ax.set_xlim(left=0)  # a time is never negative, whatever the interval says
         else:
@@ -91,15 +119,9 @@ def plot_results(summaries: Sequence[GroupSummary], out: str | Path) -> None:
         ax.set_xlabel("mean solve time (s)")
         ax.set_ylabel("mean cost (valid complete plans)")
         ax.grid(True, alpha=0.3)
-    fig.suptitle("wamp bench: mean time and cost per group, 95% confidence intervals", fontsize=11)
-    fmt = PLOT_FORMATS[ext]
-    buf = io.BytesIO()
-    try:
-        with matplotlib.rc_context({"svg.hashsalt": "wamp"}):
-            fig.savefig(buf, format=fmt, metadata={"Date": None} if fmt == "svg" else None)
-    finally:
-        fig.clear()
-    write_bytes_atomic(path, buf.getvalue())
+    title = "wamp bench: mean time and cost per group, 95% confidence intervals"
+    fig.suptitle(title if cols > 1 else title.replace(", ", ",\n", 1), fontsize=11)  # one panel is narrow
+    return fig
 
 
 def _bar(ci: float) -> float:

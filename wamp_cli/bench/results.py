@@ -34,14 +34,12 @@ def check_outputs(out: str | Path | None, plot: str | Path | None) -> None:
     `plot_results` would refuse; `wamp bench` asks before its solves, not after them."""
     from ..files import check_output_path
 
-    for path, formats, what in ((out, RESULT_FORMATS, "results"), (plot, PLOT_FORMATS, "picture")):
+    for path, formats, option in ((out, RESULT_FORMATS, "--out"), (plot, PLOT_FORMATS, "--plot")):
         if path is None:
             continue
-        ext = Path(path).suffix.lower()
-        if ext not in formats:
-            shown = repr(ext) if ext else "none"
-            raise UsageError(f"{Path(path)}: unsupported {what} extension {shown}; use one of {', '.join(formats)}")
         check_output_path(path)
+        if Path(path).suffix.lower() not in formats:
+            raise UsageError(f"{option}: {str(path)!r} must end in {' or '.join(formats)}")
 
 
 def write_results(rows: Sequence[BenchRow], summaries: Sequence[GroupSummary], out: str | Path) -> None:
