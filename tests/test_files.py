@@ -14,6 +14,7 @@ import yaml
 
 from wamp_cli.errors import InputError, InstanceError, PlanError
 from wamp_cli.files import (
+    MAX_ERRORS_SHOWN,
     MAX_NODES,
     instance_from_data,
     instance_to_data,
@@ -26,6 +27,7 @@ from wamp_cli.files import (
 from wamp_cli.model import PLAN_FORMAT, Instance, Plan
 
 BAD = Path(__file__).parent / "data" / "bad_instances"
+EXAMPLE_PLAN = Path(__file__).resolve().parent.parent / "instances" / "example.plan.json"
 EXPECTED: dict[str, str] = yaml.safe_load((BAD / "expected.yaml").read_text(encoding="utf-8"))
 BAD_FILES = sorted(p.name for p in BAD.iterdir() if p.name != "expected.yaml")
 
@@ -132,12 +134,78 @@ def test_missing_file_and_directory(tmp_path: Path) -> None:
         load_instance(tmp_path)
 
 
-def test_more_errors_are_counted() -> None:
+def test_every_error_is_shown() -> None:
     data = yaml.safe_load(GOOD_YAML)
     data["vehicles"][0]["speed"] = 0
-    data["vehicles"][1]["speed"] = 0
-    with pytest.raises(InstanceError, match=r"^x: vehicles\[0\]\.speed: .* \[\+\d+ more\]$"):
+    data["vehicles"][1]["turn_radius"] = -2
+    with pytest.raises(InstanceError) as info:
         instance_from_data(data, "x")
+    assert str(info.value) == (
+        "x: vehicles[0].speed: Input should be greater than 0 (got 0); "
+        "vehicles[1].turn_radius: Input should be greater than 0 (got -2)"
+    )
+
+
+def test_a_typo_comes_first_and_explains_the_missing_field() -> None:
+    data = yaml.safe_load(GOOD_YAML)
+    data["vehicles"][0]["speed"] = 0
+    data["vehicles"][1]["turn_raduis"] = data["vehicles"][1].pop("turn_radius")
+    with pytest.raises(InstanceError) as info:
+        instance_from_data(data, "x")
+    assert str(info.value) == (
+        "x: vehicles[1].turn_raduis: unknown key (value 2); did you mean 'turn_radius'?; "
+        "vehicles[0].speed: Input should be greater than 0 (got 0)"
+    )  # and not "vehicles[1].turn_radius: required field is missing" as well
+
+
+def test_very_many_errors_end_with_a_count() -> None:
+    data = yaml.safe_load(GOOD_YAML)
+    data["waypoints"] = [{"id": f"w{i}", "center": [1, 1], "radius": -1} for i in range(MAX_ERRORS_SHOWN + 5)]
+    with pytest.raises(InstanceError) as info:
+        instance_from_data(data, "x")
+    parts = str(info.value).split("; ")
+    assert parts[0] == "x: waypoints[0].radius: Input should be greater than or equal to 0 (got -1)"
+    assert len(parts) == MAX_ERRORS_SHOWN + 1 and parts[-1] == "and 5 more errors"
+    assert "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize(("where", "key", "nearest"), [
+    (("waypoints", 0), "windw", "window"),
+    ((), "keep_outs", "keepouts"),
+    ((), "waypionts", "waypoints"),
+    (("relative", 0), "frm", "from"),  # the alias, as the file writes it
+    (("cost", "gaussians", 0), "corelation", "correlation"),
+    (("objective",), "makespan_wieght", "makespan_weight"),
+])  # fmt: skip
+def test_an_unknown_key_gets_the_nearest_allowed_one(where: tuple, key: str, nearest: str) -> None:
+    data = yaml.safe_load(GOOD_YAML)
+    data.setdefault("objective", {})
+    node = data
+    for part in where:
+        node = node[part]
+    node[key] = node.pop(nearest) if nearest in node else 1
+    with pytest.raises(InstanceError) as info:
+        instance_from_data(data, "x")
+    path = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in (*where, key)).lstrip(".")
+    assert re.fullmatch(rf"x: {re.escape(path)}: unknown key \(value .*\); did you mean '{nearest}'\?", str(info.value))
+
+
+def test_an_unknown_key_with_nothing_near_lists_the_allowed_keys() -> None:
+    data = yaml.safe_load(GOOD_YAML)
+    data["units"]["mass"] = "kg"
+    with pytest.raises(InstanceError, match=r"^x: units\.mass: unknown key \(value 'kg'\); the keys allowed here are distance, time$"):
+        instance_from_data(data, "x")
+
+
+def test_an_unknown_key_in_a_plan_gets_the_nearest_allowed_one() -> None:
+    plan = json.loads(EXAMPLE_PLAN.read_text())
+    plan["vehicles"][0]["path"][0]["lenght"] = 1.0
+    with pytest.raises(PlanError, match=r"^p: vehicles\[0\]\.path\[0\]\.lenght: unknown key \(value 1\.0\); did you mean 'length'\?$"):
+        plan_from_data(plan, "p")
+    plan = json.loads(EXAMPLE_PLAN.read_text())
+    plan["instance"]["waypoints"][1]["windw"] = [0, 1]
+    with pytest.raises(PlanError, match=r"^p: instance\.waypoints\[1\]\.windw: unknown key .*; did you mean 'window'\?$"):
+        plan_from_data(plan, "p")
 
 
 def test_non_mapping_data_rejected() -> None:

@@ -14,8 +14,9 @@ import re
 import stat
 import sys
 import tempfile
+import types
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Union, get_args, get_origin
 
 import yaml
 from pydantic import BaseModel, ValidationError
@@ -188,50 +189,124 @@ def _short(value: Any, limit: int = 60) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
-def describe_validation_error(exc: ValidationError, prefix: str = "") -> str:
-    """One line for the first error of a pydantic ValidationError (plus a count of the rest)."""
+MAX_ERRORS_SHOWN = 20  # a file with thousands of bad entries still gets a line one can read
+
+
+def describe_validation_error(exc: ValidationError, prefix: str = "", model: type[BaseModel] | None = None) -> str:
+    """One line for a pydantic ValidationError: every error, separated by `; `.
+
+    Each names the field path, the value and the rule. An unknown key comes first: it is
+    usually a typo, which also explains a field reported missing (then left out), and
+    `model` (the model validated) lets it suggest the nearest key allowed at that level.
+    Past `MAX_ERRORS_SHOWN` errors the line ends with how many more there are.
+    """
     errors = exc.errors(include_url=False)
-    # An unknown key is reported first: it is usually a typo that also explains a missing field.
-    first = next((e for e in errors if e["type"] == "extra_forbidden"), errors[0])
-    loc = tuple(p for p in first["loc"] if not (isinstance(p, str) and p in {"line", "arc"}))
+    errors.sort(key=lambda e: e["type"] != "extra_forbidden")  # stable: otherwise pydantic's order
+    texts: list[str] = []
+    explained: set[tuple[Any, ...]] = set()  # locations of errors another one's text covers
+    for error in errors:
+        loc = tuple(error["loc"])
+        if loc in explained:
+            continue
+        if error["type"] == "too_short" and any(tuple(e["loc"][: len(loc)]) == loc != tuple(e["loc"]) for e in errors):
+            continue  # "at least 1 item after validation, not 0": its items' own errors say why
+        text, covers = _describe_error(error, errors, model)
+        explained.update(covers)
+        if prefix:
+            text = f"{prefix}.{text}" if error["loc"] else f"{prefix}: {text}"
+        if text not in texts:  # the members of a union can tell the same thing twice
+            texts.append(text)
+    shown = texts[:MAX_ERRORS_SHOWN]
+    if len(texts) > len(shown):
+        shown.append(f"and {len(texts) - len(shown)} more errors")
+    return "; ".join(shown)
+
+
+def _describe_error(
+    error: Any, errors: list[Any], model: type[BaseModel] | None
+) -> tuple[str, set[tuple[Any, ...]]]:
+    """The text of one pydantic error, and the locations of the other errors it explains."""
+    loc = tuple(p for p in error["loc"] if not (isinstance(p, str) and p in {"line", "arc"}))
     path = format_loc(loc)
-    msg = first["msg"]
+    msg = error["msg"]
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, ") :]
-    kind, ctx = first["type"], first.get("ctx") or {}
+    kind, ctx = error["type"], error.get("ctx") or {}
+    parent = tuple(error["loc"][:-1])
+    covers: set[tuple[Any, ...]] = set()
     if kind == "missing" and loc and isinstance(loc[-1], int):  # a short fixed-size list: [x, y]
-        text = f"{format_loc(loc[:-1])}: needs more values (got {_short(first['input'])})"
+        text = f"{format_loc(loc[:-1])}: needs more values (got {_short(error['input'])})"
+        # The list's other missing values are this same error.
+        covers = {tuple(e["loc"]) for e in errors if e["type"] == "missing" and tuple(e["loc"][:-1]) == parent}
     elif kind == "missing":
         text = f"{path}: required field is missing"
     elif kind == "too_short":
         n = ctx.get("min_length")
-        text = f"{path}: needs at least {n} item{'s' if n != 1 else ''} (got {_short(first['input'])})"
+        text = f"{path}: needs at least {n} item{'s' if n != 1 else ''} (got {_short(error['input'])})"
     elif kind == "too_long":
         n = ctx.get("max_length")
-        text = f"{path}: takes at most {n} item{'s' if n != 1 else ''} (got {_short(first['input'])})"
+        text = f"{path}: takes at most {n} item{'s' if n != 1 else ''} (got {_short(error['input'])})"
     elif kind in ("tuple_type", "list_type"):
-        text = f"{path}: must be a list (got {_short(first['input'])})"
+        text = f"{path}: must be a list (got {_short(error['input'])})"
     elif kind == "extra_forbidden":
-        missing = [
-            str(e["loc"][-1])
-            for e in errors
-            if e["type"] == "missing" and tuple(e["loc"][:-1]) == tuple(first["loc"][:-1])
-        ]
-        close = difflib.get_close_matches(str(first["loc"][-1]), missing, n=1)
-        hint = f"did you mean {close[0]!r}?" if close else "check the spelling"
-        text = f"{path}: unknown key (value {_short(first['input'])}); {hint}"
+        key = str(error["loc"][-1])
+        missing = [str(e["loc"][-1]) for e in errors if e["type"] == "missing" and tuple(e["loc"][:-1]) == parent]
+        # A required key that is missing is the likeliest meaning; then any key allowed there.
+        allowed = _keys_at(model, parent) if model is not None else []
+        close = difflib.get_close_matches(key, missing, n=1) or difflib.get_close_matches(key, allowed, n=1)
+        if close:
+            hint = f"did you mean {close[0]!r}?"
+        elif allowed:
+            hint = f"the keys allowed here are {', '.join(allowed)}"
+        else:
+            hint = "check the spelling"
+        text = f"{path}: unknown key (value {_short(error['input'])}); {hint}"
+        if close:
+            covers = {parent + (close[0],)}
     elif kind == "value_error":
         # Our own rules already state the value in the message.
         text = f"{path}: {msg}" if path else msg
     else:
-        text = f"{path}: {msg} (got {_short(first['input'])})"
-    if prefix:
-        text = f"{prefix}.{text}" if path else f"{prefix}: {text}"
-    if kind == "missing" and loc and isinstance(loc[-1], int):  # the list's other missing values are this one
-        errors = [e for e in errors if not (e["type"] == "missing" and e["loc"][:-1] == first["loc"][:-1])] + [first]
-    if len(errors) > 1:
-        text += f" [+{len(errors) - 1} more]"
-    return text
+        text = f"{path}: {msg} (got {_short(error['input'])})"
+    return text, covers
+
+
+def _keys_at(model: type[BaseModel], loc: tuple[Any, ...]) -> list[str]:
+    """The keys a mapping at pydantic error location `loc` inside `model` may have: each
+    field's alias where it has one (`from`), else its name."""
+    kinds: list[Any] = [model]
+    for part in loc:
+        inner: list[Any] = []
+        for kind in kinds:
+            if isinstance(part, int) and get_origin(kind) in (tuple, list):
+                args = get_args(kind)
+                if get_origin(kind) is list or (len(args) == 2 and args[1] is Ellipsis):
+                    inner.extend(_members(args[0]))
+                elif part < len(args):
+                    inner.extend(_members(args[part]))
+            elif isinstance(part, str) and isinstance(kind, type) and issubclass(kind, BaseModel):
+                for name, field in kind.model_fields.items():
+                    if part in (name, field.alias):
+                        inner.extend(_members(field.annotation))
+        if inner or isinstance(part, int):
+            kinds = inner
+        # else: a union member's tag in the location (`line`, `arc`), not a key; stay put
+    return [
+        field.alias or name
+        for kind in kinds
+        if isinstance(kind, type) and issubclass(kind, BaseModel)
+        for name, field in kind.model_fields.items()
+    ]
+
+
+def _members(annotation: Any) -> list[Any]:
+    """The types a value of `annotation` may have, `Annotated` and unions taken apart."""
+    origin = get_origin(annotation)
+    if origin is Annotated:
+        return _members(get_args(annotation)[0])
+    if origin in (Union, types.UnionType):
+        return [m for arg in get_args(annotation) for m in _members(arg)]
+    return [annotation]
 
 
 def _validate(model: type[BaseModel], data: Any, name: str, error: type, what: str) -> Any:
@@ -240,7 +315,7 @@ def _validate(model: type[BaseModel], data: Any, name: str, error: type, what: s
     try:
         return model.model_validate(data)
     except ValidationError as exc:
-        raise error(f"{name}: {describe_validation_error(exc)}") from None
+        raise error(f"{name}: {describe_validation_error(exc, model=model)}") from None
     except RecursionError:
         raise error(f"{name}: {what} nested too deeply") from None
 
@@ -271,7 +346,7 @@ def plan_from_data(data: Any, name: str = "plan") -> Plan:
         try:
             Instance.model_validate(data["instance"])
         except ValidationError as exc:
-            raise PlanError(f"{name}: {describe_validation_error(exc, prefix='instance')}") from None
+            raise PlanError(f"{name}: {describe_validation_error(exc, prefix='instance', model=Instance)}") from None
     return _validate(Plan, data, name, PlanError, "plan")
 
 

@@ -64,11 +64,11 @@ top_level_list.json: 'expected a mapping at the top level, got list'
 top_level_list.yaml: 'expected a mapping at the top level, got list'
 truncated.json: 'line \d+ column \d+: invalid JSON \(Expecting value\)'
 turn_radius_zero.yaml: 'vehicles\[1\]\.turn_radius: Input should be greater than 0 \(got 0\)'
-unknown_key_relative.yaml: 'relative\[0\]\.minimum: unknown key \(value 0\.5\)'
-unknown_key_top_level.yaml: '\.yaml: keepout: unknown key \(value \[\[\[70, 70\]'
+unknown_key_relative.yaml: "relative\\[0\\]\\.minimum: unknown key \\(value 0\\.5\\); did you mean 'min'\\?"
+unknown_key_top_level.yaml: "\\.yaml: keepout: unknown key \\(value \\[\\[\\[70, 70\\].*; did you mean 'keepouts'\\?$"
 unknown_key_turn_raduis.yaml: "vehicles\\[0\\]\\.turn_raduis: unknown key \\(value 1\\.5\\); did you mean 'turn_radius'\\?"
-unknown_key_units.yaml: "units\\.speed: unknown key \\(value 'mph'\\)"
-unknown_key_waypoint.json: "waypoints\\[1\\]\\.forbiden_vehicles: unknown key \\(value \\['uav2'\\]\\)"
+unknown_key_units.yaml: "units\\.speed: unknown key \\(value 'mph'\\); the keys allowed here are distance, time$"
+unknown_key_waypoint.json: "waypoints\\[1\\]\\.forbiden_vehicles: unknown key \\(value \\['uav2'\\]\\); did you mean 'forbidden_vehicles'\\?"
 vehicle_not_mapping.json: "vehicles\\[0\\]: Input should be a valid dictionary.*\\(got 'uav1'\\)"
 vehicles_empty.yaml: 'vehicles: needs at least 1 item \(got \[\]\)'
 waypoint_center_outside_map.json: 'waypoints\[0\]\.center: \[50\.0, -1\.0\] lies outside the map \[0, 100\] x \[0, 100\]'
