@@ -1,18 +1,20 @@
-"""The command line's start-up: each command imports only what it needs.
+"""The command line: its start-up and its help.
 
-Every check runs the command in a fresh interpreter, through the console script's entry point
-(`wamp_cli.cli.main`), and looks at what that process imported: a test process has long
-imported everything.
+The start-up checks run the command in a fresh interpreter, through the console script's entry
+point (`wamp_cli.cli.main`), and look at what that process imported (each command imports only
+what it needs): a test process has long imported everything. The help is read in-process.
 """
 
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+import typer
 
 from wamp_cli import __version__, commands
 
@@ -85,3 +87,46 @@ def test_generate_is_mounted_only_when_the_command_line_can_reach_it():
     assert code == 0 and "generate" in out and "wamp_cli.generate.commands" in modules
     code, out, _, _ = run_wamp("generate", "--help")
     assert code == 0 and "planted" in out
+
+
+def test_dash_h_is_help_in_every_command(capsys):
+    code, out, modules, _ = run_wamp("-h")
+    assert code == 0 and "Usage:" in out and "solve" in out and "generate" in out
+    for args in (["solve", "-h"], ["generate", "planted", "-h"], ["generate", "-h"], ["bench", "-h"]):
+        assert commands.run(args) == 0, args
+        out = capsys.readouterr().out
+        assert out.startswith("Usage: ") and f" {args[-2]} " in out, args
+        assert "-h, --help" in out
+    code, out, modules, _ = run_wamp("--version")  # still answered before typer is imported
+    assert (code, out) == (0, __version__) and "typer" not in modules
+
+
+def _commands(group, path=()):
+    """(command path, click command) of every command of the app, `generate`'s kinds too."""
+    for name, command in group.commands.items():
+        if hasattr(command, "commands"):  # a group
+            yield from _commands(command, (*path, name))
+        else:
+            yield (*path, name), command
+
+
+def _app_commands():
+    commands.mount_generate()
+    return list(_commands(typer.main.get_command(commands.app)))
+
+
+@pytest.mark.parametrize("path", [p for p, _ in _app_commands()], ids=" ".join)
+def test_help_is_readable_at_80_columns(path, capsys, monkeypatch):
+    """Every option's name appears whole; no line is wider than the terminal; a flag takes no
+    `<bool>` value."""
+    monkeypatch.setenv("COLUMNS", "80")
+    command = dict(_app_commands())[path]
+    assert commands.run([*path, "--help"]) == 0
+    out = capsys.readouterr().out
+    assert max(len(line) for line in out.splitlines()) <= 80, out
+    assert "<bool>" not in out and "…" not in out, out
+    for param in command.params:
+        for name in (*param.opts, *param.secondary_opts):
+            if name.startswith("-"):
+                assert re.search(rf"(?<![\w-]){re.escape(name)}(?![\w-])", out), f"{name} is cut: {out}"
+

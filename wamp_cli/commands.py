@@ -26,13 +26,21 @@ from .options import PlannerMethod, SequencerMethod, StopRule, Surrogate, Timeta
 if TYPE_CHECKING:
     from .model import Instance
 
+# Click's own help layout (rich_markup_mode=None): at 80 columns it wraps the help text and
+# never cuts an option's name, and a flag shows no `<bool>`; `-h` is `--help` in every command.
+HELP_SETTINGS = {"help_option_names": ["-h", "--help"]}
+
 app = typer.Typer(
     name="wamp",
     help="Waypoint Allocation and Motion Planning for fixed-wing fleets.",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,
+    context_settings=HELP_SETTINGS,
 )
+
+
 
 
 class OutFormat(StrEnum):

@@ -29,6 +29,7 @@ app = typer.Typer(
     "scaling, tsp (TSPLIB), vrptw (Solomon), maze.",
     no_args_is_help=True,
     add_completion=False,
+    rich_markup_mode=None,  # as the main app's (wamp_cli/commands.py): readable at 80 columns
 )
 
 Out = Annotated[Path, typer.Option("--out", "-o", help="Folder to write into (created if missing).")]
@@ -64,7 +65,7 @@ def planted_cmd(
     count: Annotated[int, typer.Option(help="Instances to write, seeds SEED .. SEED+COUNT-1.")] = 1,
     vehicles: Annotated[int, typer.Option(help="Vehicles.")] = 3,
     waypoints: Annotated[int, typer.Option(help="Waypoints.")] = 20,
-    size: Annotated[tuple[float, float], typer.Option(help="Map x_max y_max.")] = (200.0, 200.0),
+    size: Annotated[tuple[float, float], typer.Option(metavar="X_MAX Y_MAX", help="Map x_max y_max.")] = (200.0, 200.0),
     slack: Annotated[float, typer.Option(help="Window width scale, x the planted makespan.")] = 0.25,
     exact_fraction: Annotated[float, typer.Option(help="Share of exact relative constraints.")] = 0.3,
     keepouts: Annotated[int, typer.Option(help="Keep-out triangles.")] = 2,
@@ -183,7 +184,7 @@ def maze_cmd(
     seed: Seed = 0,
     count: Annotated[int, typer.Option(help="Instances, seeds SEED .. SEED+COUNT-1.")] = 1,
     walls: Annotated[int, typer.Option(help="Walls of high-cost Gaussians.")] = 4,
-    size: Annotated[tuple[float, float], typer.Option(help="Map x_max y_max.")] = (100.0, 100.0),
+    size: Annotated[tuple[float, float], typer.Option(metavar="X_MAX Y_MAX", help="Map x_max y_max.")] = (100.0, 100.0),
 ) -> None:
     """Router stress mazes: maze-wW-sN.yaml."""
     _count(count)
