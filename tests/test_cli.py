@@ -1,4 +1,4 @@
-"""The command line: its start-up and its help.
+"""The command line: its start-up, its help, and the files `wamp solve` writes.
 
 The start-up checks run the command in a fresh interpreter, through the console script's entry
 point (`wamp_cli.cli.main`), and look at what that process imported (each command imports only
@@ -130,3 +130,19 @@ def test_help_is_readable_at_80_columns(path, capsys, monkeypatch):
             if name.startswith("-"):
                 assert re.search(rf"(?<![\w-]){re.escape(name)}(?![\w-])", out), f"{name} is cut: {out}"
 
+
+def test_solve_writes_the_plan_as_its_extension_says(tmp_path):
+    """`-o plan.yaml` writes YAML that `wamp validate` reads; `-o plan.json`, JSON."""
+    for name in ("plan.yaml", "plan.json"):
+        proc = subprocess.run([sys.executable, "-m", "wamp_cli", "solve", str(EXAMPLE), "-o", str(tmp_path / name),
+                               "--max-iterations", "5", "--time-limit", "60"],
+                              capture_output=True, text=True, timeout=120, cwd=ROOT)  # fmt: skip
+        assert proc.returncode in (0, 1), proc.stderr
+    text = (tmp_path / "plan.yaml").read_text()
+    assert text.startswith("format: wamp-plan/1\n")
+    assert json.loads((tmp_path / "plan.json").read_text())["format"] == "wamp-plan/1"
+    from wamp_cli.files import load_plan
+
+    assert load_plan(tmp_path / "plan.yaml").vehicles == load_plan(tmp_path / "plan.json").vehicles
+    code, out, _, _ = run_wamp("validate", str(tmp_path / "plan.yaml"), "--instance", str(EXAMPLE))
+    assert out.splitlines()[-1].startswith("valid: "), out

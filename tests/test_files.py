@@ -12,17 +12,22 @@ from pathlib import Path
 import pytest
 import yaml
 
-from wamp_cli.errors import InputError, InstanceError, PlanError
+from wamp_cli.errors import InputError, InstanceError, PlanError, UsageError
 from wamp_cli.files import (
     MAX_ERRORS_SHOWN,
     MAX_NODES,
+    PLAN_FORMATS,
+    REPORT_FORMATS,
     instance_from_data,
     instance_to_data,
     load_any,
     load_instance,
     load_plan,
+    output_format,
     parse_document,
     plan_from_data,
+    plan_to_json,
+    plan_to_yaml,
 )
 from wamp_cli.model import PLAN_FORMAT, Instance, Plan
 
@@ -295,6 +300,47 @@ def test_load_any_tells_plan_from_instance(tmp_path: Path) -> None:
         load_any(_write(tmp_path, "p2.json", json.dumps(plan)))
     with pytest.raises(PlanError, match=r"instance\.vehicles\[0\]\.speed"):
         plan_from_data(plan)
+
+
+@pytest.mark.parametrize("suffix", [".yaml", ".yml"])
+def test_a_yaml_plan_reads_back_as_the_same_plan(tmp_path: Path, suffix: str) -> None:
+    plan = load_plan(EXAMPLE_PLAN)
+    # Ids the YAML reader would take for something else unless they are quoted.
+    text = plan_to_json(plan)
+    for old, new in (('"w1"', '"1e3"'), ('"w2"', '"yes"'), ('"w3"', '"12:30"'), ('"uav1"', '"0x1F"'), ('"w4"', '"null"')):
+        text = text.replace(old, new)
+    plan = plan_from_data(json.loads(text))
+    path = _write(tmp_path, f"plan{suffix}", plan_to_yaml(plan))
+    assert not path.read_text().lstrip().startswith("{")  # YAML, not JSON under another name
+    assert load_plan(path) == plan
+    assert load_any(path) == plan
+    assert plan_to_json(load_plan(path)) == plan_to_json(plan)
+
+
+@pytest.mark.parametrize(("target", "formats", "want"), [
+    ("plan.json", PLAN_FORMATS, "json"),
+    ("plan.yaml", PLAN_FORMATS, "yaml"),
+    ("out/plan.YML", PLAN_FORMATS, "yaml"),
+    ("-", PLAN_FORMATS, "json"),
+    ("/dev/null", PLAN_FORMATS, "json"),  # a device has no extension of its own
+    ("/dev/stdout", PLAN_FORMATS, "json"),
+    ("timing.json", REPORT_FORMATS, "json"),
+    ("-", REPORT_FORMATS, "json"),
+])  # fmt: skip
+def test_an_output_file_is_written_as_its_extension_says(target: str, formats: dict, want: str) -> None:
+    assert output_format("--out", target, formats) == want
+
+
+@pytest.mark.parametrize(("target", "formats", "rule"), [
+    ("plan.kml", PLAN_FORMATS, "must end in .json, .yaml or .yml"),
+    ("plan.txt", PLAN_FORMATS, "must end in .json, .yaml or .yml"),
+    ("plan", PLAN_FORMATS, "must end in .json, .yaml or .yml"),
+    ("timing.yaml", REPORT_FORMATS, "must end in .json"),
+])  # fmt: skip
+def test_an_output_file_of_another_kind_is_refused(target: str, formats: dict, rule: str) -> None:
+    with pytest.raises(UsageError) as info:
+        output_format("--report", target, formats)
+    assert str(info.value) == f"--report: {target!r} {rule} (or be - for standard output)"
 
 
 def test_load_from_stdin(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:

@@ -520,6 +520,9 @@ BAD_OPTIONS = {
     "out_is_a_folder": (["-o", "."], ".: is a folder"),
     "out_under_a_file": (["-o", "README.md/p.json"], "cannot make the folder 'README.md': a file is in the way"),
     "report_under_a_file": (["-o", "-", "--report", "README.md/r.json"], "a file is in the way"),
+    "out_kml": (["-o", "plan.kml"], "--out: 'plan.kml' must end in .json, .yaml or .yml (or be - for standard output)"),
+    "out_no_extension": (["-o", "plan"], "--out: 'plan' must end in .json, .yaml or .yml"),
+    "report_yaml": (["-o", "-", "--report", "timing.yaml"], "--report: 'timing.yaml' must end in .json"),
 }
 
 

@@ -41,8 +41,6 @@ app = typer.Typer(
 )
 
 
-
-
 class OutFormat(StrEnum):
     text = "text"
     json = "json"
@@ -56,7 +54,9 @@ class SchemaKind(StrEnum):
 @app.command()
 def solve(
     instance: str = typer.Argument(..., help="Instance file (YAML or JSON), or - for standard input."),
-    out: str = typer.Option("-", "-o", "--out", help="Plan file to write (JSON); - for standard output."),
+    out: str = typer.Option(
+        "-", "-o", "--out", help="Plan file to write: .json, or .yaml/.yml for YAML; - for standard output (JSON)."
+    ),
     time_limit: float = typer.Option(10.0, "--time-limit", help="Seconds for the whole run."),
     max_iterations: int | None = typer.Option(
         None, "--max-iterations", help="Sequencer iteration budget and no clock at all, not even the time limit (experiments)."
@@ -89,7 +89,16 @@ def solve(
     Exit 0 complete, 1 partial or infeasible (the plan is still written), 2 bad input.
     """
     from . import STARTED, compiled, interrupt
-    from .files import check_output_path, load_instance, plan_to_json, write_text_atomic
+    from .files import (
+        PLAN_FORMATS,
+        REPORT_FORMATS,
+        check_output_path,
+        load_instance,
+        output_format,
+        plan_to_json,
+        plan_to_yaml,
+        write_text_atomic,
+    )
     from .planner import SolveParams
     from .planner import solve as run_solver
     from .precompute import check_cell_size
@@ -113,8 +122,10 @@ def solve(
     except ParamError as exc:
         raise exc.as_option() from None
     check_output_path(out)  # before the solve, not after it
+    plan_format = output_format("--out", out, PLAN_FORMATS)
     if report:
         check_output_path(report)
+        output_format("--report", report, REPORT_FORMATS)
     if method is PlannerMethod.ASTAR:
         from .astar_baseline import solve_astar
 
@@ -153,7 +164,7 @@ def solve(
     if stages.get("sequencer", {}).get("stopped") == "time_limit":
         typer.echo("warning: the time limit cut the sequencer's search short, so this plan depends on how fast "
                    "the machine was; a longer --time-limit or a lower --effort makes it repeatable", err=True)
-    write_text_atomic(out, plan_to_json(plan))
+    write_text_atomic(out, plan_to_yaml(plan) if plan_format == "yaml" else plan_to_json(plan))
     if report:
         write_text_atomic(report, json.dumps({"solver": plan.solver, "stats": plan.stats}, indent=1) + "\n")
     n_un = len(plan.unassigned)
@@ -207,7 +218,7 @@ def check(
 
 @app.command()
 def validate(
-    plan: str = typer.Argument(..., help="Plan file (JSON), or - for standard input."),
+    plan: str = typer.Argument(..., help="Plan file (JSON or YAML), or - for standard input."),
     instance: Path | None = typer.Option(None, "--instance", help="Also check the embedded instance equals this file."),
     fmt: OutFormat = typer.Option(OutFormat.text, "--format", help="Report as text or JSON."),
 ) -> None:
@@ -302,7 +313,7 @@ def _unassigned_line(u) -> str:
 
 @app.command()
 def render(
-    file: str = typer.Argument(..., help="An instance (YAML/JSON) or a plan (JSON), or -."),
+    file: str = typer.Argument(..., help="An instance or a plan (YAML or JSON), or -."),
     out: str = typer.Option(..., "-o", "--out", help="Picture to write: .png or .svg."),
 ) -> None:
     """Draw an instance or a plan: cost heat map, keep-outs, waypoints, starts and paths."""

@@ -1,4 +1,5 @@
-"""Reading instances and plans (YAML or JSON, a path or '-') and writing files atomically.
+"""Reading instances and plans (YAML or JSON, a path or '-'), writing plans (JSON or YAML, as
+the file's extension says) and writing files atomically.
 
 Every failure becomes one `WampError` line that names the field path, the value and the rule.
 The YAML reader is the safe loader plus two guards: duplicate keys are errors, and a document
@@ -21,7 +22,7 @@ from typing import Annotated, Any, Union, get_args, get_origin
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from .errors import InputError, InstanceError, OutputError, PlanError
+from .errors import InputError, InstanceError, OutputError, PlanError, UsageError
 from .model import Instance, Plan
 
 MAX_BYTES = 64 * 1024 * 1024
@@ -127,9 +128,10 @@ def _construct_mapping(loader: _SafeLoader, node: yaml.MappingNode, deep: bool =
 
 _SafeLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 # PyYAML follows YAML 1.1, where 1e3 and 1.5e3 are strings; read them as numbers like JSON does.
+_EXPONENT_FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$")
 _SafeLoader.add_implicit_resolver(
     "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    _EXPONENT_FLOAT,
     list("-+.0123456789"),
 )
 
@@ -370,6 +372,56 @@ def instance_to_data(instance: Instance) -> dict[str, Any]:
 
 def plan_to_json(plan: Plan) -> str:
     return json.dumps(plan.model_dump(mode="json", by_alias=True), indent=1) + "\n"
+
+
+class _SafeDumper(getattr(yaml, "CSafeDumper", yaml.SafeDumper)):  # type: ignore[misc]
+    """The safe dumper, quoting every string that `_SafeLoader` would read as something else
+    (an id `1e3`, which it reads as a number)."""
+
+
+_SafeDumper.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    _EXPONENT_FLOAT,
+    list("-+.0123456789"),
+)
+
+
+def plan_to_yaml(plan: Plan) -> str:
+    """The plan file as YAML: the same document as `plan_to_json`, which `load_plan` reads back
+    to an equal plan (every float written as its shortest exact form)."""
+    data = plan.model_dump(mode="json", by_alias=True)
+    return yaml.dump(data, Dumper=_SafeDumper, sort_keys=False, default_flow_style=None, width=100, allow_unicode=True)
+
+
+# What an output file's extension asks for; the first is also what a stream gets.
+PLAN_FORMATS = {".json": "json", ".yaml": "yaml", ".yml": "yaml"}
+REPORT_FORMATS = {".json": "json"}
+
+
+def output_format(option: str, target: str | Path, formats: dict[str, str]) -> str:
+    """The format, one of `formats`' values, that the output file `target` asks for by its
+    extension. Standard output (`-`) and what has no extension of its own, a descriptor
+    (`/dev/stdout`, `/dev/fd/3`) or an existing device or FIFO (`/dev/null`), get the first.
+    Any other name is a `UsageError` naming `option`, the value and the rule: a plan written
+    as JSON to `plan.kml` is a surprise, so it is refused before any work is done."""
+    ext = Path(target).suffix.lower()
+    if ext in formats:
+        return formats[ext]
+    if str(target) == "-" or _is_stream(target):
+        return next(iter(formats.values()))
+    names = list(formats)
+    either = names[0] if len(names) == 1 else f"{', '.join(names[:-1])} or {names[-1]}"
+    raise UsageError(f"{option}: {str(target)!r} must end in {either} (or be - for standard output)")
+
+
+def _is_stream(target: str | Path) -> bool:
+    if _inherited_fd(target) is not None:
+        return True
+    try:
+        mode = os.stat(target).st_mode
+    except OSError:
+        return False
+    return not stat.S_ISREG(mode) and not stat.S_ISDIR(mode)
 
 
 def write_text_atomic(target: str | Path, text: str) -> None:
