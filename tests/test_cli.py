@@ -97,6 +97,8 @@ def test_dash_h_is_help_in_every_command(capsys):
         out = capsys.readouterr().out
         assert out.startswith("Usage: ") and f" {args[-2]} " in out, args
         assert "-h, --help" in out
+    code, out, _, _ = run_wamp()  # no command at all: the same help, and the exit code of a usage error
+    assert code == 2 and out.startswith("Usage: ") and "-h, --help" in out
     code, out, modules, _ = run_wamp("--version")  # still answered before typer is imported
     assert (code, out) == (0, __version__) and "typer" not in modules
 

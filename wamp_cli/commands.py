@@ -377,9 +377,9 @@ def run(argv: list[str]) -> int:
         # a missing argument) comes here as an exception, to be told in one line.
         code = app(args=argv, standalone_mode=False)
         return code if isinstance(code, int) else 0
-    except click_errors.NoArgsIsHelpError as exc:  # plain `wamp` or `wamp generate`: the help
-        if exc.format_message().strip():  # (typer's rich help has printed itself already)
-            typer.echo(exc.format_message(), err=True)
+    except click_errors.NoArgsIsHelpError as exc:  # plain `wamp` or `wamp generate`: the help,
+        if exc.format_message().strip():  # on standard output as `wamp -h` prints it
+            typer.echo(exc.format_message())
         return exc.exit_code
     except click_errors.ClickException as exc:
         where = f" (see: {exc.ctx.command_path} --help)" if getattr(exc, "ctx", None) is not None else ""
