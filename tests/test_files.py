@@ -12,20 +12,27 @@ from pathlib import Path
 import pytest
 import yaml
 
-from wamp_cli.errors import InputError, InstanceError, PlanError
+from wamp_cli.errors import InputError, InstanceError, PlanError, UsageError
 from wamp_cli.files import (
+    MAX_ERRORS_SHOWN,
     MAX_NODES,
+    PLAN_FORMATS,
+    REPORT_FORMATS,
     instance_from_data,
     instance_to_data,
     load_any,
     load_instance,
     load_plan,
+    output_format,
     parse_document,
     plan_from_data,
+    plan_to_json,
+    plan_to_yaml,
 )
 from wamp_cli.model import PLAN_FORMAT, Instance, Plan
 
 BAD = Path(__file__).parent / "data" / "bad_instances"
+EXAMPLE_PLAN = Path(__file__).resolve().parent.parent / "instances" / "example.plan.json"
 EXPECTED: dict[str, str] = yaml.safe_load((BAD / "expected.yaml").read_text(encoding="utf-8"))
 BAD_FILES = sorted(p.name for p in BAD.iterdir() if p.name != "expected.yaml")
 
@@ -132,12 +139,78 @@ def test_missing_file_and_directory(tmp_path: Path) -> None:
         load_instance(tmp_path)
 
 
-def test_more_errors_are_counted() -> None:
+def test_every_error_is_shown() -> None:
     data = yaml.safe_load(GOOD_YAML)
     data["vehicles"][0]["speed"] = 0
-    data["vehicles"][1]["speed"] = 0
-    with pytest.raises(InstanceError, match=r"^x: vehicles\[0\]\.speed: .* \[\+\d+ more\]$"):
+    data["vehicles"][1]["turn_radius"] = -2
+    with pytest.raises(InstanceError) as info:
         instance_from_data(data, "x")
+    assert str(info.value) == (
+        "x: vehicles[0].speed: Input should be greater than 0 (got 0); "
+        "vehicles[1].turn_radius: Input should be greater than 0 (got -2)"
+    )
+
+
+def test_a_typo_comes_first_and_explains_the_missing_field() -> None:
+    data = yaml.safe_load(GOOD_YAML)
+    data["vehicles"][0]["speed"] = 0
+    data["vehicles"][1]["turn_raduis"] = data["vehicles"][1].pop("turn_radius")
+    with pytest.raises(InstanceError) as info:
+        instance_from_data(data, "x")
+    assert str(info.value) == (
+        "x: vehicles[1].turn_raduis: unknown key (value 2); did you mean 'turn_radius'?; "
+        "vehicles[0].speed: Input should be greater than 0 (got 0)"
+    )  # and not "vehicles[1].turn_radius: required field is missing" as well
+
+
+def test_very_many_errors_end_with_a_count() -> None:
+    data = yaml.safe_load(GOOD_YAML)
+    data["waypoints"] = [{"id": f"w{i}", "center": [1, 1], "radius": -1} for i in range(MAX_ERRORS_SHOWN + 5)]
+    with pytest.raises(InstanceError) as info:
+        instance_from_data(data, "x")
+    parts = str(info.value).split("; ")
+    assert parts[0] == "x: waypoints[0].radius: Input should be greater than or equal to 0 (got -1)"
+    assert len(parts) == MAX_ERRORS_SHOWN + 1 and parts[-1] == "and 5 more errors"
+    assert "\n" not in str(info.value)
+
+
+@pytest.mark.parametrize(("where", "key", "nearest"), [
+    (("waypoints", 0), "windw", "window"),
+    ((), "keep_outs", "keepouts"),
+    ((), "waypionts", "waypoints"),
+    (("relative", 0), "frm", "from"),  # the alias, as the file writes it
+    (("cost", "gaussians", 0), "corelation", "correlation"),
+    (("objective",), "makespan_wieght", "makespan_weight"),
+])  # fmt: skip
+def test_an_unknown_key_gets_the_nearest_allowed_one(where: tuple, key: str, nearest: str) -> None:
+    data = yaml.safe_load(GOOD_YAML)
+    data.setdefault("objective", {})
+    node = data
+    for part in where:
+        node = node[part]
+    node[key] = node.pop(nearest) if nearest in node else 1
+    with pytest.raises(InstanceError) as info:
+        instance_from_data(data, "x")
+    path = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in (*where, key)).lstrip(".")
+    assert re.fullmatch(rf"x: {re.escape(path)}: unknown key \(value .*\); did you mean '{nearest}'\?", str(info.value))
+
+
+def test_an_unknown_key_with_nothing_near_lists_the_allowed_keys() -> None:
+    data = yaml.safe_load(GOOD_YAML)
+    data["units"]["mass"] = "kg"
+    with pytest.raises(InstanceError, match=r"^x: units\.mass: unknown key \(value 'kg'\); the keys allowed here are distance, time$"):
+        instance_from_data(data, "x")
+
+
+def test_an_unknown_key_in_a_plan_gets_the_nearest_allowed_one() -> None:
+    plan = json.loads(EXAMPLE_PLAN.read_text())
+    plan["vehicles"][0]["path"][0]["lenght"] = 1.0
+    with pytest.raises(PlanError, match=r"^p: vehicles\[0\]\.path\[0\]\.lenght: unknown key \(value 1\.0\); did you mean 'length'\?$"):
+        plan_from_data(plan, "p")
+    plan = json.loads(EXAMPLE_PLAN.read_text())
+    plan["instance"]["waypoints"][1]["windw"] = [0, 1]
+    with pytest.raises(PlanError, match=r"^p: instance\.waypoints\[1\]\.windw: unknown key .*; did you mean 'window'\?$"):
+        plan_from_data(plan, "p")
 
 
 def test_non_mapping_data_rejected() -> None:
@@ -227,6 +300,47 @@ def test_load_any_tells_plan_from_instance(tmp_path: Path) -> None:
         load_any(_write(tmp_path, "p2.json", json.dumps(plan)))
     with pytest.raises(PlanError, match=r"instance\.vehicles\[0\]\.speed"):
         plan_from_data(plan)
+
+
+@pytest.mark.parametrize("suffix", [".yaml", ".yml"])
+def test_a_yaml_plan_reads_back_as_the_same_plan(tmp_path: Path, suffix: str) -> None:
+    plan = load_plan(EXAMPLE_PLAN)
+    # Ids the YAML reader would take for something else unless they are quoted.
+    text = plan_to_json(plan)
+    for old, new in (('"w1"', '"1e3"'), ('"w2"', '"yes"'), ('"w3"', '"12:30"'), ('"uav1"', '"0x1F"'), ('"w4"', '"null"')):
+        text = text.replace(old, new)
+    plan = plan_from_data(json.loads(text))
+    path = _write(tmp_path, f"plan{suffix}", plan_to_yaml(plan))
+    assert not path.read_text().lstrip().startswith("{")  # YAML, not JSON under another name
+    assert load_plan(path) == plan
+    assert load_any(path) == plan
+    assert plan_to_json(load_plan(path)) == plan_to_json(plan)
+
+
+@pytest.mark.parametrize(("target", "formats", "want"), [
+    ("plan.json", PLAN_FORMATS, "json"),
+    ("plan.yaml", PLAN_FORMATS, "yaml"),
+    ("out/plan.YML", PLAN_FORMATS, "yaml"),
+    ("-", PLAN_FORMATS, "json"),
+    ("/dev/null", PLAN_FORMATS, "json"),  # a device has no extension of its own
+    ("/dev/stdout", PLAN_FORMATS, "json"),
+    ("timing.json", REPORT_FORMATS, "json"),
+    ("-", REPORT_FORMATS, "json"),
+])  # fmt: skip
+def test_an_output_file_is_written_as_its_extension_says(target: str, formats: dict, want: str) -> None:
+    assert output_format("--out", target, formats) == want
+
+
+@pytest.mark.parametrize(("target", "formats", "rule"), [
+    ("plan.kml", PLAN_FORMATS, "must end in .json, .yaml or .yml"),
+    ("plan.txt", PLAN_FORMATS, "must end in .json, .yaml or .yml"),
+    ("plan", PLAN_FORMATS, "must end in .json, .yaml or .yml"),
+    ("timing.yaml", REPORT_FORMATS, "must end in .json"),
+])  # fmt: skip
+def test_an_output_file_of_another_kind_is_refused(target: str, formats: dict, rule: str) -> None:
+    with pytest.raises(UsageError) as info:
+        output_format("--report", target, formats)
+    assert str(info.value) == f"--report: {target!r} {rule} (or be - for standard output)"
 
 
 def test_load_from_stdin(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:

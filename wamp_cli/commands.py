@@ -26,12 +26,18 @@ from .options import PlannerMethod, SequencerMethod, StopRule, Surrogate, Timeta
 if TYPE_CHECKING:
     from .model import Instance
 
+# Click's own help layout (rich_markup_mode=None): at 80 columns it wraps the help text and
+# never cuts an option's name, and a flag shows no `<bool>`; `-h` is `--help` in every command.
+HELP_SETTINGS = {"help_option_names": ["-h", "--help"]}
+
 app = typer.Typer(
     name="wamp",
     help="Waypoint Allocation and Motion Planning for fixed-wing fleets.",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,
+    context_settings=HELP_SETTINGS,
 )
 
 
@@ -54,7 +60,9 @@ class SchemaKind(StrEnum):
 @app.command()
 def solve(
     instance: str = typer.Argument(..., help="Instance file (YAML or JSON), or - for standard input."),
-    out: str = typer.Option("-", "-o", "--out", help="Plan file to write (JSON); - for standard output."),
+    out: str = typer.Option(
+        "-", "-o", "--out", help="Plan file to write: .json, or .yaml/.yml for YAML; - for standard output (JSON)."
+    ),
     time_limit: float = typer.Option(10.0, "--time-limit", help="Seconds for the whole run."),
     max_iterations: int | None = typer.Option(
         None, "--max-iterations", help="Sequencer iteration budget and no clock at all, not even the time limit (experiments)."
@@ -87,7 +95,16 @@ def solve(
     Exit 0 complete, 1 partial or infeasible (the plan is still written), 2 bad input.
     """
     from . import STARTED, compiled, interrupt
-    from .files import check_output_path, load_instance, plan_to_json, write_text_atomic
+    from .files import (
+        PLAN_FORMATS,
+        REPORT_FORMATS,
+        check_output_path,
+        load_instance,
+        output_format,
+        plan_to_json,
+        plan_to_yaml,
+        write_text_atomic,
+    )
     from .planner import SolveParams
     from .planner import solve as run_solver
     from .precompute import check_cell_size
@@ -111,8 +128,10 @@ def solve(
     except ParamError as exc:
         raise exc.as_option() from None
     check_output_path(out)  # before the solve, not after it
+    plan_format = output_format("--out", out, PLAN_FORMATS)
     if report:
         check_output_path(report)
+        output_format("--report", report, REPORT_FORMATS)
     if method is PlannerMethod.ASTAR:
         from .astar_baseline import solve_astar
 
@@ -151,7 +170,7 @@ def solve(
     if stages.get("sequencer", {}).get("stopped") == "time_limit":
         typer.echo("warning: the time limit cut the sequencer's search short, so this plan depends on how fast "
                    "the machine was; a longer --time-limit or a lower --effort makes it repeatable", err=True)
-    write_text_atomic(out, plan_to_json(plan))
+    write_text_atomic(out, plan_to_yaml(plan) if plan_format == "yaml" else plan_to_json(plan))
     if report:
         write_text_atomic(report, json.dumps({"solver": plan.solver, "stats": plan.stats}, indent=1) + "\n")
     n_un = len(plan.unassigned)
@@ -207,7 +226,7 @@ def check(
 
 @app.command()
 def validate(
-    plan: str = typer.Argument(..., help="Plan file (JSON), or - for standard input."),
+    plan: str = typer.Argument(..., help="Plan file (JSON or YAML), or - for standard input."),
     instance: Path | None = typer.Option(None, "--instance", help="Also check the embedded instance equals this file."),
     against: str | None = typer.Option(
         None, "--against", help="Check the plan's routes against this edited instance instead (YAML or JSON, or -)."
@@ -393,7 +412,7 @@ class PictureFormat(StrEnum):
 
 @app.command()
 def render(
-    file: str = typer.Argument(..., help="An instance (YAML/JSON) or a plan (JSON), or -."),
+    file: str = typer.Argument(..., help="An instance or a plan (YAML or JSON), or -."),
     out: str = typer.Option(..., "-o", "--out", help="Picture to write: .png or .svg, or - for standard output."),
     fmt: PictureFormat | None = typer.Option(
         None, "--format", help="With -o -: png (the default) or svg. Otherwise the extension decides."
@@ -466,9 +485,9 @@ def run(argv: list[str]) -> int:
         # a missing argument) comes here as an exception, to be told in one line.
         code = app(args=argv, standalone_mode=False)
         return code if isinstance(code, int) else 0
-    except click_errors.NoArgsIsHelpError as exc:  # plain `wamp` or `wamp generate`: the help
-        if exc.format_message().strip():  # (typer's rich help has printed itself already)
-            typer.echo(exc.format_message(), err=True)
+    except click_errors.NoArgsIsHelpError as exc:  # plain `wamp` or `wamp generate`: the help,
+        if exc.format_message().strip():  # on standard output as `wamp -h` prints it
+            typer.echo(exc.format_message())
         return exc.exit_code
     except click_errors.ClickException as exc:
         where = f" (see: {exc.ctx.command_path} --help)" if getattr(exc, "ctx", None) is not None else ""
