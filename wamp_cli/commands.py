@@ -89,6 +89,21 @@ def solve(
         PlannerMethod.WAMP, "--method", help="wamp: the staged planner; astar: the paper's unified A* baseline."
     ),
     node_limit: int = typer.Option(200_000, "--node-limit", help="Expansion limit of --method astar."),
+    previous: str | None = typer.Option(
+        None, "--from", help="Re-plan from this earlier plan (of this or an edited instance): its orders seed "
+        "the search, and the new plan stays close to it."
+    ),
+    at: float | None = typer.Option(
+        None, "--at", help="With --from: re-plan in flight at this time (the instance's unit): the old plan's "
+        "past is kept, the rest planned from where the vehicles are."
+    ),
+    lost: list[str] = typer.Option(
+        [], "--lost", help="With --at: this vehicle flies nothing after the time (repeat for several)."
+    ),
+    switch_gain: float = typer.Option(
+        0.01, "--switch-gain", help="With --from: the surrogate cost share a waypoint's change of vehicle must save "
+        "(0.01: 1 % per waypoint moved; 0: any saving)."
+    ),
 ) -> None:
     """Plan who visits what, when, and the route each vehicle flies.
 
@@ -100,6 +115,7 @@ def solve(
         REPORT_FORMATS,
         check_output_path,
         load_instance,
+        load_plan,
         output_format,
         plan_to_json,
         plan_to_yaml,
@@ -124,9 +140,16 @@ def solve(
             cell_size=cell_size,
             effort=effort,
             stop=stop,
+            switch_gain=switch_gain,
         )
     except ParamError as exc:
         raise exc.as_option() from None
+    if at is not None and previous is None:
+        raise UsageError("--at: re-planning in flight needs the plan being flown (--from OLD.plan.json)")
+    if lost and at is None:
+        raise UsageError("--lost: needs --at, the time from which the vehicle flies nothing")
+    if previous is not None and method is PlannerMethod.ASTAR:
+        raise UsageError("--from: re-planning needs --method wamp; the A* baseline plans from scratch")
     check_output_path(out)  # before the solve, not after it
     plan_format = output_format("--out", out, PLAN_FORMATS)
     if report:
@@ -155,12 +178,18 @@ def solve(
                 _warn_findings(inst)
                 if interrupt.requested() is not None:
                     raise interrupt.Interrupted(interrupt.requested(), "loading")
+                old_plan = load_plan(previous) if previous is not None else None
                 loaded = compiled.load()
                 if loaded.compiled:  # the first run on this machine; the time limit starts after it
                     typer.echo(f"wamp: compiled its Numba kernels in {loaded.seconds:.1f} s "
                                "(once: they are cached on disk)", err=True)
                     started = time.perf_counter()
-                plan = run_solver(inst, params, started=started)
+                if at is not None:
+                    from .inflight import solve_in_flight
+
+                    plan = solve_in_flight(inst, old_plan, at, lost, params, started=started)
+                else:
+                    plan = run_solver(inst, params, started=started, previous=old_plan)
         except interrupt.Interrupted as exc:
             typer.echo(f"error: {exc}; nothing written", err=True)
             raise typer.Exit(128 + exc.signum) from None

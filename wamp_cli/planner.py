@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 import signal
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from . import __version__, compiled, interrupt
@@ -38,8 +38,16 @@ from .options import (
 from .parallel.speculation import SecondCore
 from .precompute import PrecomputeParams, precompute
 from .priority import Priorities
+from .replan import DEFAULT_SWITCH_GAIN, Previous, differences, moved, take_free
 from .router import STOPPED, RouterParams, VehicleRoute
-from .sequencer import SequencerParams, choose_method, is_tour, sequence, work_budget
+from .sequencer import (
+    SequencerParams,
+    SequencerResult,
+    choose_method,
+    is_tour,
+    sequence,
+    work_budget,
+)
 from .stages import Assignment, Bounds, Estimates, RouteFailure, TimetableStatus
 from .stats import SolveStats
 from .validate import validate_plan
@@ -72,6 +80,7 @@ class SolveParams:
     parallel: bool = True  # use a free second core (pre-computation, routing); never changes the plan
     effort: float = 1.0  # scales the sequencer's work budget (sequencer.work_budget)
     stop: StopRule | str = StopRule.WORK  # the sequencer stops on work done, or on the paper's clock
+    switch_gain: float = DEFAULT_SWITCH_GAIN  # re-planning: what a waypoint's change of vehicle must buy
 
     def __post_init__(self) -> None:
         def bad(name: str, rule: str) -> ParamError:
@@ -96,17 +105,21 @@ class SolveParams:
             raise bad("max_replans", "must be >= 0")
         if isinstance(self.effort, bool) or not (0 < self.effort <= MAX_EFFORT and math.isfinite(self.effort)):
             raise bad("effort", f"must be a number above 0 and at most {MAX_EFFORT:g}")
+        if isinstance(self.switch_gain, bool) or not (0 <= self.switch_gain <= 1):
+            raise bad("switch_gain", "must be a number from 0 to 1")
 
 
-def solve(instance: Instance, params: SolveParams | None = None, *, started: float | None = None, **kwargs: Any) -> Plan:
+def solve(instance: Instance, params: SolveParams | None = None, *, started: float | None = None,
+          previous: Plan | None = None, **kwargs: Any) -> Plan:
     """Plan `instance`: who visits what, when, and the exact route each vehicle flies.
 
     Keyword arguments are `SolveParams` fields (`solve(inst, surrogate="min", seed=3)`).
     `started` (a `time.perf_counter()` value, default now) is when the time limit began, so a
-    caller can count its own loading against it.
+    caller can count its own loading against it. `previous`, an earlier plan of this or an
+    edited instance, seeds the search and the new plan stays close to it (`replan`).
     """
     params = params or SolveParams(**kwargs)
-    return Planner(instance, params, started=started).run()
+    return Planner(instance, params, started=started, previous=previous).run()
 
 
 def precompute_params(instance: Instance, params: SolveParams) -> PrecomputeParams:
@@ -135,9 +148,11 @@ def _with_weight(instance: Instance, weight: float | None) -> Instance:
 class Planner:
     """One solve: the stages tied together with their feedback (see the module doc)."""
 
-    def __init__(self, instance: Instance, params: SolveParams, *, started: float | None = None):
+    def __init__(self, instance: Instance, params: SolveParams, *, started: float | None = None,
+                 previous: Plan | None = None):
         self.params = params
         self.instance = _with_weight(instance, params.makespan_weight)
+        self.previous = None if previous is None else Previous.of(previous, self.instance)
         loaded = compiled.load()  # Numba's kernels, before anything forks
         began = time.perf_counter() if started is None else started
         if loaded.compiled:  # the first run on this machine: compiling is not the solve's time
@@ -173,7 +188,7 @@ class Planner:
         self._check_interrupt("pre-computation")
         flyer = self._flyer(est)
         bounds = Bounds()
-        asg = self._sequence(est, bounds, None)
+        asg = self._sequence(est, bounds, None) if self.previous is None else self._resequence(est, bounds)
         self._check_interrupt("sequencing")
         for _ in range(self.params.max_replans + 1):
             flight = flyer.fly(asg, bounds)
@@ -221,8 +236,31 @@ class Planner:
         return flyer
 
     def _sequence(self, est: Estimates, bounds: Bounds, initial: Assignment | None) -> Assignment:
+        res = self._run_sequencer(self.instance, est, bounds, self._sequencer_params(initial is not None), initial)
+        return self._without_dropped(res.assignment)
+
+    def _resequence(self, est: Estimates, bounds: Bounds) -> Assignment:
+        """The first schedule of a re-plan (`replan`): the search from the old orders with each
+        old waypoint held to its old vehicle, then freely from that answer; the free answer is
+        kept only when it buys what `replan.take_free` asks of it."""
+        prev = self.previous
+        sp = self._sequencer_params(restart=True)
+        if sp.method is not SequencerMethod.TOUR:  # PyVRP's search would start afresh
+            sp = replace(sp, method=SequencerMethod.TABU)
+        held = self._run_sequencer(prev.held(self.instance), est, bounds, sp, prev.initial())
+        chosen = held
+        if len(self.instance.vehicles) > 1:
+            free = self._run_sequencer(self.instance, est, bounds, replace(sp, seed=sp.seed + 1), held.assignment)
+            pr = Priorities.of(self.instance)
+            score = lambda a: pr.score(j for r in a.routes for j in r)  # noqa: E731
+            if take_free(score(held.assignment), held.objective, score(free.assignment), free.objective,
+                         moved(prev, free.assignment), self.params.switch_gain):  # fmt: skip
+                chosen = free
+        self.stats.surrogate_objective = chosen.objective if math.isfinite(chosen.objective) else None
+        return self._without_dropped(chosen.assignment)
+
+    def _sequencer_params(self, restart: bool) -> SequencerParams:
         p = self.params
-        restart = initial is not None
         if p.max_iterations is not None:  # an explicit budget and no clock: the same plan anywhere
             stop = {"max_iterations": p.max_iterations, "time_limit": math.inf,
                     **({"stall_iterations": RESTART_STALL_ITERATIONS} if restart else {})}
@@ -233,17 +271,21 @@ class Planner:
             max_iterations, stall, vrp = work_budget(len(self.instance.waypoints), p.effort, restart)
             stop = {"time_limit": min(self.budget.remaining(), p.time_limit), "max_iterations": max_iterations,
                     "stall_iterations": stall, "vrp_iterations": vrp}
-        sp = SequencerParams(
+        return SequencerParams(
             surrogate=p.surrogate,
-            method=p.sequencer,
+            method=choose_method(self.instance, p.sequencer),
             seed=p.seed + self.stats.sequencer_runs,
             free_rate=self.instance.cost.base if p.free_rate is FreeRate.BASE else 0.0,
             **stop,
         )
+
+    def _run_sequencer(self, instance: Instance, est: Estimates, bounds: Bounds, sp: SequencerParams,
+                       initial: Assignment | None) -> SequencerResult:
         t0 = time.perf_counter()
         core = self.second_core
-        steady = (lambda a: core.offer(a, bounds)) if core is not None else None
-        res = sequence(self.instance, est, bounds, sp, initial=initial, deadline=self.budget.sequencer_stop_by(),
+        # The second core routes likely answers of the instance itself, not of a held copy.
+        steady = (lambda a: core.offer(a, bounds)) if core is not None and instance is self.instance else None
+        res = sequence(instance, est, bounds, sp, initial=initial, deadline=self.budget.sequencer_stop_by(),
                        on_steady=steady)  # fmt: skip
         self.stats.sequencer_seconds += time.perf_counter() - t0
         if res.stopped is Stopped.TIME_LIMIT:
@@ -255,7 +297,7 @@ class Planner:
         self.stats.evaluations += res.evaluations
         self.stats.surrogate_objective = res.objective if math.isfinite(res.objective) else None
         self.stats.stopped.append(res.stopped)
-        return self._without_dropped(res.assignment)
+        return res
 
     def _flown_late(self, flight: Flight) -> list[VehicleRoute] | None:
         """Where a route's cost does not depend on when it flies (`sequencer.is_tour`), a round
@@ -393,6 +435,8 @@ class Planner:
         reasons = explain_unassigned(inst, est, unassigned_idx, {**self.waiting, **self.dropped})
         unassigned = [Unassigned(waypoint=inst.waypoints[j].id, reason=reasons[j]) for j in unassigned_idx]
         plan = assemble_plan(inst, flown, unassigned, stats=None, solver=self._solver_info())
+        if self.previous is not None:
+            self.stats.replan = differences(self.previous, asg.routes)
         violations = validate_plan(plan)
         if violations:
             # Never write an invalid plan: give up the offending vehicles' waypoints, say why.

@@ -28,6 +28,7 @@ class SolveStats:
     stopped: list[Stopped] = field(default_factory=list)  # what ended each run of the sequencer
     flights: FlightLog = field(default_factory=FlightLog)  # the timetable's and router's counts
     replans: int = 0
+    replan: dict[str, Any] | None = None  # what a re-plan from an earlier plan changed (`replan`)
     restarts: int = 0
     dropped: int = 0
     bound_ratios: list[float] = field(default_factory=list)  # each bound over its estimate
@@ -75,4 +76,5 @@ class SolveStats:
                 },
                 "assemble": {"seconds": round(self.assemble_seconds, 6)},
             },
+            **({} if self.replan is None else {"replan": self.replan}),
         }

@@ -1,0 +1,71 @@
+"""Re-planning from an earlier plan (`solve(..., previous=OLD)`, `wamp solve --from`)."""
+
+from __future__ import annotations
+
+import pytest
+
+from wamp_cli.generate import planted
+from wamp_cli.model import Waypoint
+from wamp_cli.planner import SolveParams, solve
+from wamp_cli.replan import Previous, differences
+from wamp_cli.validate import validate_plan
+
+PARAMS = SolveParams(seed=0, time_limit=60)
+
+
+@pytest.fixture(scope="module")
+def cold():
+    inst, _ = planted(3, 14, 21)
+    return inst, solve(inst, PARAMS)
+
+
+def routes_of(plan):
+    return {vp.id: [x.waypoint for x in vp.visits] for vp in plan.vehicles}
+
+
+def test_replanning_the_same_instance_keeps_every_vehicle_when_moves_must_pay_fully(cold):
+    inst, old = cold
+    plan = solve(inst, SolveParams(seed=0, time_limit=60, switch_gain=1.0), previous=old)
+    assert validate_plan(plan) == [] and plan.status == "complete"
+    replan = plan.stats["replan"]
+    assert replan["changed_vehicle"] == 0 and replan["added"] == 0 and replan["removed"] == 0
+    assert all(set(r) == set(routes_of(old)[v]) for v, r in routes_of(plan).items())
+
+
+def test_an_added_waypoint_is_planned_and_counted(cold):
+    inst, old = cold
+    w0 = inst.waypoints[0]
+    extra = Waypoint(id="added", center=(w0.center[0] + 3, w0.center[1]), radius=w0.radius)
+    edited = inst.model_copy(update={"waypoints": (*inst.waypoints, extra)})
+    plan = solve(edited, PARAMS, previous=old)
+    assert validate_plan(plan) == []
+    assert plan.status == "complete"
+    assert plan.stats["replan"]["added"] == 1 and plan.stats["replan"]["kept_from_previous"] == len(inst.waypoints)
+
+
+def test_a_removed_waypoint_is_counted_and_the_rest_kept(cold):
+    inst, old = cold
+    gone = old.vehicles[0].visits[0].waypoint
+    edited = inst.model_copy(update={
+        "waypoints": tuple(w for w in inst.waypoints if w.id != gone),
+        "relative": tuple(r for r in inst.relative if gone not in (r.from_, r.to)),
+    })
+    plan = solve(edited, PARAMS, previous=old)
+    assert validate_plan(plan) == [] and plan.status == "complete"
+    assert plan.stats["replan"]["removed"] == 1
+    assert gone not in {x.waypoint for vp in plan.vehicles for x in vp.visits}
+
+
+def test_differences_count_vehicle_changes_and_order_changes(cold):
+    inst, old = cold
+    prev = Previous.of(old, inst)
+    same = differences(prev, prev.routes)
+    assert same["changed_vehicle"] == 0 and same["changed_order"] == 0
+    longest = max(range(len(prev.routes)), key=lambda v: len(prev.routes[v]))
+    reversed_routes = [tuple(reversed(r)) if v == longest else r for v, r in enumerate(prev.routes)]
+    n = len(prev.routes[longest])
+    assert differences(prev, reversed_routes)["changed_order"] == n - 1
+    other = (longest + 1) % len(prev.routes)
+    moved = [list(r) for r in prev.routes]
+    moved[other].append(moved[longest].pop())
+    assert differences(prev, moved)["changed_vehicle"] == 1
