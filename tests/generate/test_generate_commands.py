@@ -45,6 +45,14 @@ def test_planted_compact_and_name(tmp_path):
     assert load_instance(tmp_path / "ex.yaml") == load_plan(tmp_path / "ex.plan.json").instance
 
 
+def test_planted_prefix_names_files_and_instances(tmp_path):
+    lines = _run("planted", "-o", str(tmp_path), "--waypoints", "4", "--count", "2", "--seed", "7",
+                 "--prefix", "mission-x")
+    assert [Path(line.split()[-1]).name for line in lines] == [
+        "mission-x-s7.yaml", "mission-x-s7.plan.json", "mission-x-s8.yaml", "mission-x-s8.plan.json"]
+    assert load_instance(tmp_path / "mission-x-s8.yaml").name == "mission-x-s8"
+
+
 def test_other_commands(tmp_path):
     out = str(tmp_path)
     assert len(_run("application", "-o", out, "--count", "2", "--seed", "5")) == 2
@@ -78,6 +86,8 @@ def test_same_seed_same_bytes(tmp_path):
         ["planted", "-o", "{out}", "--vehicles", "0"],
         ["planted", "-o", "{out}", "--count", "2", "--name", "x"],
         ["planted", "-o", "{out}", "--name", "a/b"],
+        ["planted", "-o", "{out}", "--name", "a", "--prefix", "b"],
+        ["planted", "-o", "{out}", "--prefix", "a/b"],
         ["scaling", "-o", "{out}", "--waypoint-counts", "ten"],
         ["vrptw", str(ROOT / "solomon" / "C101.txt"), "-o", "{out}", "--vehicles", "0"],
         ["maze", "-o", "{out}", "--walls", "0"],

@@ -97,6 +97,25 @@ def test_switches_turn_features_off():
     assert all(w.forbidden_vehicles == () for w in inst.waypoints)
 
 
+def test_no_open_windows_closes_every_window_and_changes_nothing_else(check_plan):
+    for seed in range(3):
+        default, _ = planted(3, 30, seed)
+        closed, plan = planted(3, 30, seed, open_windows=False)
+        assert any(w.window[1] is None for w in default.waypoints)
+        assert all(w.window[1] is not None for w in closed.waypoints)
+        assert [w.model_copy(update={"window": None}) for w in closed.waypoints] == [
+            w.model_copy(update={"window": None}) for w in default.waypoints]
+        assert (closed.vehicles, closed.relative, closed.cost) == (default.vehicles, default.relative, default.cost)
+        check_plan(plan)
+
+
+def test_gaussian_ranges_shape_the_cost_field():
+    inst, _ = planted(3, 10, 4, gaussians=20, gaussian_height=(10.0, 40.0), gaussian_sigma=(0.02, 0.06))
+    for g in inst.cost.gaussians:
+        assert 10.0 <= g.height <= 40.0
+        assert all(0.02 * 200 - 0.01 <= s <= 0.06 * 200 + 0.01 for s in g.sigma)
+
+
 def _circle_points(w, n=32):
     a = np.linspace(0, 2 * math.pi, n, endpoint=False)
     return [(w.center[0] + w.radius * math.cos(t), w.center[1] + w.radius * math.sin(t)) for t in a]
@@ -124,6 +143,8 @@ def test_keepouts_avoid_starts_and_waypoint_circles():
         {"exact_fraction": 1.5},
         {"speed": (150.0, 100.0)},
         {"turn_radius": (0.0, 1.0)},
+        {"gaussian_height": (5.0, 1.0)},
+        {"gaussian_sigma": (0.0, 0.1)},
     ],
 )
 def test_bad_arguments_are_usage_errors(kwargs):

@@ -74,8 +74,16 @@ def planted_cmd(
     heading_ranges: Annotated[bool, typer.Option(help="Give some waypoints heading ranges.")] = True,
     forbidden: Annotated[bool, typer.Option(help="Give some waypoints forbidden vehicles.")] = True,
     tight_fraction: Annotated[float, typer.Option(help="Share of tight windows.")] = 0.2,
+    open_windows: Annotated[bool, typer.Option(
+        help="Let some windows stay open or never close (--no-open-windows: every window closes).")] = True,
+    gaussian_height: Annotated[tuple[float, float], typer.Option(
+        metavar="LO HI", help="Range of the Gaussians' heights (the base cost rate is 1).")] = (2.0, 20.0),
+    gaussian_sigma: Annotated[tuple[float, float], typer.Option(
+        metavar="LO HI", help="Range of the Gaussians' sigmas, as a fraction of the map side.")] = (0.03, 0.15),
     makespan_weight: Annotated[float, typer.Option(help="Objective makespan weight.")] = 0.0,
     name: Annotated[str | None, typer.Option(help="File and instance name (only with --count 1).")] = None,
+    prefix: Annotated[str | None, typer.Option(
+        help="Name files and instances PREFIX-sSEED (default planted-vV-wpW-sSEED).")] = None,
     compact: Annotated[
         bool, typer.Option(help="Leave default values out of the YAML (easier to read).")
     ] = False,
@@ -83,13 +91,15 @@ def planted_cmd(
     """Feasible-by-construction instances, each with the plan that proves it (NAME.plan.json)."""
     _count(count)
     check(name is None or count == 1, "--name: only with --count 1")
+    check(name is None or prefix is None, "--prefix: not with --name")
     out = _out_dir(out)
     for s in range(seed, seed + count):
         inst, plan = make_planted(
             vehicles, waypoints, s, size=size, slack=slack, exact_fraction=exact_fraction,
             keepouts=keepouts, gaussians=gaussians, heading_ranges=heading_ranges,
             forbidden=forbidden, relative=relative, tight_fraction=tight_fraction,
-            makespan_weight=makespan_weight, name=name,
+            open_windows=open_windows, gaussian_height=gaussian_height, gaussian_sigma=gaussian_sigma,
+            makespan_weight=makespan_weight, name=f"{prefix}-s{s}" if prefix else name,
         )
         _write(out, inst.name or f"planted-s{s}", inst, plan, compact=compact)
 

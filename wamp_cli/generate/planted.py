@@ -91,6 +91,9 @@ def planted(
     heading_fraction: float = 0.6,
     heading_width: Sequence[float] = (30.0, 180.0),
     forbidden_fraction: float = 0.2,
+    open_windows: bool = True,
+    gaussian_height: Sequence[float] = (2.0, 20.0),
+    gaussian_sigma: Sequence[float] = (0.03, 0.15),
     leg: float | None = None,
     makespan_weight: float = 0.0,
     name: str | None = None,
@@ -125,6 +128,8 @@ def planted(
     rad_lo, rad_hi = check_range("radius", radius, positive=False)
     check(rad_lo >= 0, f"radius: low end {rad_lo:g} must be >= 0")
     hw_lo, hw_hi = check_range("heading_width", heading_width)
+    gh_lo, gh_hi = check_range("gaussian_height", gaussian_height)
+    gs_lo, gs_hi = check_range("gaussian_sigma", gaussian_sigma)
     check(hw_hi < 360, f"heading_width: high end {hw_hi:g} must be below 360")
     if leg is None:
         leg = 0.25 * 0.5 * (sx + sy)
@@ -228,7 +233,7 @@ def planted(
         cy = round_to(d.y + off * math.sin(ang), q_pos)
         if not (0 <= cx <= sx and 0 <= cy <= sy and math.hypot(cx - d.x, cy - d.y) <= 0.9 * r):
             cx, cy = d.x, d.y
-        window = _window(rng, d.time, w_scale, q_t, tight_fraction)
+        window = _window(rng, d.time, w_scale, q_t, tight_fraction, open_windows)
         heading = (0.0, 360.0)
         if heading_ranges and float(rng.uniform()) < heading_fraction:
             heading = _heading_range(rng, d.heading, hw_lo, hw_hi)
@@ -278,9 +283,9 @@ def planted(
         gs.append(Gaussian(
             center=(round_to(float(rng.uniform(0, sx)), q_pos),
                     round_to(float(rng.uniform(0, sy)), q_pos)),
-            height=round(float(rng.uniform(2.0, 20.0)), 2),
-            sigma=(round(float(rng.uniform(0.03, 0.15)) * sx, 2),
-                   round(float(rng.uniform(0.03, 0.15)) * sy, 2)),
+            height=round(float(rng.uniform(gh_lo, gh_hi)), 2),
+            sigma=(round(float(rng.uniform(gs_lo, gs_hi)) * sx, 2),
+                   round(float(rng.uniform(gs_lo, gs_hi)) * sy, 2)),
             correlation=round(float(rng.uniform(-0.6, 0.6)), 2),
         ))
     cost = CostField(base=1.0, gaussians=tuple(gs))
@@ -384,14 +389,16 @@ def _turn_then_line(x, y, th, k, r, px, py) -> list[Seg] | None:
     return out
 
 
-def _window(rng, t: float, w: float, q: float, tight_fraction: float):
+def _window(rng, t: float, w: float, q: float, tight_fraction: float, open_windows: bool = True):
+    """A window around pass time t: tight, wide, opening late and never closing, or open.
+    Without open_windows the last two kinds are wide too (the same draws either way)."""
     u = float(rng.uniform())
     a, b = float(rng.uniform()), float(rng.uniform())
     if u < tight_fraction:
         lo, hi = t - (0.02 + 0.08 * a) * w, t + (0.02 + 0.08 * b) * w
         return (max(0.0, floor_to(lo, q)), ceil_to(hi, q))
     rest = (u - tight_fraction) / max(1e-12, 1.0 - tight_fraction)
-    if rest < 0.45:  # wide
+    if rest < 0.45 or not open_windows:  # wide
         lo, hi = t - (0.2 + 0.8 * a) * w, t + (0.2 + 0.8 * b) * w
         return (max(0.0, floor_to(lo, q)), ceil_to(hi, q))
     if rest < 0.75:  # opens late, never closes
