@@ -1,11 +1,14 @@
-"""Benchmark: solve the application set (200 x 200 mi, 3 vehicles, 41 waypoints) per surrogate.
+"""Benchmark: solve the application-sized sets (200 x 200 mi, 3 vehicles, 41 waypoints) per surrogate.
 
-Prints, per surrogate, the median and worst solve time (each instance's time is the median of
---runs runs), the mean cost and objective, how many plans were complete and valid, the router's
-cache hit rate and how often feedback fired; then the process's resident memory before and after
-(a long-lived process solving one instance after another must not grow). Run by `make bench`.
+The sets are `instances/application/` (the paper's generator) and `instances/mission/` (planted
+missions: every window closes, tight and loose cost fields). Prints, for each set and surrogate,
+the median and worst solve time (each instance's time is the median of --runs runs), the mean
+cost and objective, how many plans were complete and valid, the router's cache hit rate and how
+often feedback fired; then the process's resident memory before and after (a long-lived process
+solving one instance after another must not grow). Run by `make bench`.
 
-    python scripts/bench_application.py [--dir instances/application] [--runs 3] [--surrogates min greedy lp]
+    python scripts/bench_application.py [--dir instances/application instances/mission] [--runs 3]
+        [--surrogates min greedy lp]
 """
 
 from __future__ import annotations
@@ -18,42 +21,53 @@ from pathlib import Path
 
 from wamp_cli import compiled
 from wamp_cli.files import load_instance
+from wamp_cli.model import Instance
 from wamp_cli.planner import SolveParams, solve
 from wamp_cli.validate import validate_plan
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--dir", default="instances/application")
+    ap.add_argument("--dir", nargs="+", default=["instances/application", "instances/mission"])
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--surrogates", nargs="+", default=["min", "greedy", "lp"])
     ap.add_argument("--time-limit", type=float, default=10.0)
     args = ap.parse_args()
 
-    files = sorted(p for p in Path(args.dir).iterdir() if p.suffix in {".yaml", ".yml", ".json"} and not p.name.endswith(".plan.json"))
-    instances = [(p.stem, load_instance(p)) for p in files]
+    sets = [(d, [(p.stem, load_instance(p)) for p in _instance_files(Path(d))]) for d in args.dir]
     # One-time set-up, reported apart from solve times: Numba's compiled searches (compiled on
     # the first run on a machine, then loaded from its disk cache), then a first solve.
     t0 = time.perf_counter()
     how = "compiled" if compiled.load().compiled else "loaded from disk cache"
     print(f"one-time Numba set-up ({how}): {time.perf_counter() - t0:.2f} s")
     t0 = time.perf_counter()
-    solve(instances[0][1], SolveParams(max_iterations=5))
+    solve(sets[0][1][0][1], SolveParams(max_iterations=5))
     print(f"one-time warm-up (first solve): {time.perf_counter() - t0:.2f} s")
     rss_start = _rss_mb()
-    print(f"{len(instances)} instances from {args.dir}, {args.runs} runs each, time limit {args.time_limit} s\n")
+    for folder, instances in sets:
+        print(f"\n{len(instances)} instances from {folder}, {args.runs} runs each, time limit {args.time_limit} s\n")
+        _bench_set(instances, args.surrogates, args.runs, args.time_limit)
+    print(f"\nmemory of this process (resident): {rss_start:.0f} MB after the warm-up, {_rss_mb():.0f} MB at the end")
+
+
+def _instance_files(folder: Path) -> list[Path]:
+    return sorted(p for p in folder.iterdir() if p.suffix in {".yaml", ".yml", ".json"} and not p.name.endswith(".plan.json"))
+
+
+def _bench_set(instances: list[tuple[str, Instance]], surrogates: list[str], runs_per: int, time_limit: float) -> None:
+    """One table: a row per surrogate over the set's instances."""
     header = f"{'surrogate':9} {'median s':>9} {'worst s':>8} {'mean cost':>10} {'mean obj':>10} {'complete':>8} {'valid':>5} {'cache hit':>9} {'feedback':>8} {'stage medians (pre/seq/tt/route)':>34}"
     print(header)
-    for surrogate in args.surrogates:
+    for surrogate in surrogates:
         times, costs, objs = [], [], []
         complete = valid = 0
         legs = hits = replans = 0
         stage = {k: [] for k in ("precompute", "sequencer", "timetable", "router")}
         for _, inst in instances:
             runs = []
-            for r in range(args.runs):
+            for r in range(runs_per):
                 t = time.perf_counter()
-                plan = solve(inst, SolveParams(surrogate=surrogate, seed=r, time_limit=args.time_limit))
+                plan = solve(inst, SolveParams(surrogate=surrogate, seed=r, time_limit=time_limit))
                 runs.append(time.perf_counter() - t)
             times.append(statistics.median(runs))
             costs.append(plan.cost)
@@ -73,7 +87,6 @@ def main() -> None:
             f"{statistics.mean(objs):10.2f} {complete:>5}/{len(instances)} {valid:>3}/{len(instances)} "
             f"{hit_rate:9.1%} {replans:8d} {meds:>34}"
         )
-    print(f"\nmemory of this process (resident): {rss_start:.0f} MB after the warm-up, {_rss_mb():.0f} MB at the end")
 
 
 def _rss_mb() -> float:

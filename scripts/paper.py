@@ -15,7 +15,8 @@ Sections (paper section in brackets):
                 [Evaluating the Scheduler, Figure 3 right]
 - `vrptw`       the m-VRPTW reduction of Solomon instances beside OR-Tools and PyVRP (the
                 optional `bench` extra; see scripts/peers.py) [Relations to Other Problems]
-- `application` the application set: mean, median and worst solve time [Application]
+- `application` the application-sized sets, `instances/application/` and `instances/mission/`:
+                mean, median and worst solve time [Application]
 - `maze`        the router on mazes: pictures and each leg against the cheapest grid path
                 [Evaluating the Router, Figure 1d]
 - `feedback`    how often routing failed and fed back; final objective against the
@@ -78,7 +79,7 @@ def make_config(args: argparse.Namespace) -> Config:
             scaling_surrogates=("greedy",),
             tsp_names=("eil51",), tsp_seeds=(0,), tsp_methods=("greedy", "nn"), tsp_large_names=("kroA200",),
             vrptw_names=("R101",),
-            app_count=1, app_seeds=(0,),
+            app_count=1, mission_count=1, app_seeds=(0,),
             maze_count=1,
             astar_k=1, astar_max_n=2, astar_node_limit=20_000,
         )
@@ -87,7 +88,7 @@ def make_config(args: argparse.Namespace) -> Config:
         scaling_per_point=5, scaling_names=None, scaling_surrogates=("min", "greedy", "lp"),
         tsp_names=None, tsp_seeds=(0, 1), tsp_methods=("min", "greedy", "nn"), tsp_large_names=None,
         vrptw_names=tuple(read_best_known(ROOT / "instances" / "solomon" / "best_known.csv")),  # all 56
-        app_count=10, app_seeds=(0, 1, 2),
+        app_count=10, mission_count=None, app_seeds=(0, 1, 2),
         maze_count=3,
         astar_k=10, astar_max_n=6, astar_node_limit=200_000,
     )

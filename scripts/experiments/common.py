@@ -65,8 +65,9 @@ class Config:
     tsp_large_names: tuple[str, ...] | None  # None: every instance of instances/tsplib-large
     # vrptw
     vrptw_names: tuple[str, ...]
-    # application
+    # application (instances/application/ and instances/mission/)
     app_count: int
+    mission_count: int | None  # None: every file of instances/mission/
     app_seeds: tuple[int, ...]
     # maze
     maze_count: int

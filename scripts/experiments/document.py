@@ -72,9 +72,16 @@ def summary(cfg: Config, done: dict[str, Section]) -> str:
     lines = []
     if "application" in done:
         h = done["application"].headline
-        lines.append(f"- **Application set** (3 vehicles, 41 waypoints, {h['n']} solves): median solve time "
-                     f"**{fmt(h['median'], '.2f')} s**, mean {fmt(h['mean'], '.2f')} s, worst {fmt(h['worst'], '.2f')} s; "
-                     f"{h['complete']}/{h['n']} valid and complete (paper: mean 2.5 s).")
+        if "application" in h:
+            a = h["application"]
+            lines.append(f"- **Application set** (3 vehicles, 41 waypoints, {a['n']} solves): median solve time "
+                         f"**{fmt(a['median'], '.2f')} s**, mean {fmt(a['mean'], '.2f')} s, worst {fmt(a['worst'], '.2f')} s; "
+                         f"{a['complete']}/{a['n']} valid and complete (paper: mean 2.5 s).")
+        if "mission" in h:
+            m = h["mission"]
+            lines.append(f"- **Mission set** (the same size, every window closing, {m['n']} solves): median solve time "
+                         f"**{fmt(m['median'], '.2f')} s**, mean {fmt(m['mean'], '.2f')} s, worst {fmt(m['worst'], '.2f')} s; "
+                         f"{m['complete']}/{m['n']} valid and complete.")
     if "tsp" in done:
         h = done["tsp"].headline
         parts = [f"{m} {fmt(v['median'], '.4f')}" for m, v in h.items()]
