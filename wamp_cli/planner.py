@@ -188,6 +188,9 @@ class Planner:
         self._check_interrupt("pre-computation")
         flyer = self._flyer(est)
         bounds = Bounds()
+        if self.previous is not None:  # the old plan's legs: flown already, and how long they take
+            self.previous.seed(flyer.cache)
+            bounds = self.previous.bounds(len(self.instance.vehicles))
         asg = self._sequence(est, bounds, None) if self.previous is None else self._resequence(est, bounds)
         self._check_interrupt("sequencing")
         for _ in range(self.params.max_replans + 1):

@@ -13,12 +13,17 @@ lower by at least `switch_gain` times the held answer's for each waypoint that c
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
+from .geometry import PathGeom, from_model
+from .geometry.segments import Pose
 from .model import Instance, Plan
-from .stages import Assignment
+from .router.cache import CachedLeg, LegCache
+from .router.pieces import pieces_of
+from .stages import Assignment, Bounds
 
 # What one waypoint's move to another vehicle must buy, as a fraction of the surrogate cost.
 DEFAULT_SWITCH_GAIN = 0.01
@@ -32,6 +37,7 @@ class Previous:
     vehicle_of: dict[int, int]  # waypoint index -> the vehicle index that visited it
     removed: tuple[str, ...]  # ids the old plan visited that this instance no longer has
     added: tuple[int, ...]  # waypoint indices the old plan did not know
+    legs: tuple[OldLeg, ...] = ()  # the old plan's legs that still fly in this instance
 
     @classmethod
     def of(cls, plan: Plan, instance: Instance) -> Previous:
@@ -49,7 +55,18 @@ class Previous:
         known = {w.id for w in plan.instance.waypoints}
         added = tuple(j for j, w in enumerate(instance.waypoints) if w.id not in known)
         vehicle_of = {j: v for v, r in enumerate(routes) for j in r}
-        return cls(tuple(tuple(r) for r in routes), vehicle_of, tuple(removed), added)
+        return cls(tuple(tuple(r) for r in routes), vehicle_of, tuple(removed), added, _old_legs(plan, instance))
+
+    def bounds(self, n_vehicles: int) -> Bounds:
+        """Each old leg's flown duration as its minimum: the timetable then gives a leg the
+        old plan kept its old duration, which the leg cache (`seed`) holds flown, instead of a
+        shorter one the router would first have to fail."""
+        return Bounds({(leg.vehicle, leg.node, leg.waypoint): leg.t_end - leg.t_start for leg in self.legs})
+
+    def seed(self, cache: LegCache) -> None:
+        """Put the old legs into a router's leg cache, as if flown in this solve."""
+        for leg in self.legs:
+            cache.put(cache.key(leg.vehicle, leg.pose, leg.waypoint, leg.t_start, leg.t_end), CachedLeg(leg.pieces))
 
     def initial(self) -> Assignment:
         """The old orders as a seed (the sequencer repairs what the edit made impossible)."""
@@ -65,6 +82,77 @@ class Previous:
                 w = w.model_copy(update={"vehicle": ids[v]})
             waypoints.append(w)
         return instance.model_copy(update={"waypoints": tuple(waypoints)})
+
+
+@dataclass(frozen=True)
+class OldLeg:
+    """One leg of the old plan, in this instance's indices, as the router's cache keeps legs."""
+
+    vehicle: int
+    node: int  # the leg's start node: the vehicle (its start) or V + the previous waypoint
+    waypoint: int
+    t_start: float
+    t_end: float
+    pose: Pose  # where the leg starts
+    pieces: tuple[tuple[int, float, float], ...]
+
+
+def _old_legs(plan: Plan, instance: Instance) -> tuple[OldLeg, ...]:
+    """The old plan's legs that are still flyable as they were: same map, keep-outs and cost
+    field, same vehicle, a target waypoint unchanged (circle and heading range). A leg is
+    re-used only from the very pose it started at (the cache's key), so a leg after a change
+    in its route is simply never looked up."""
+    old = plan.instance
+    if (old.size, old.keepouts, old.cost) != (instance.size, instance.keepouts, instance.cost):
+        return ()
+    vindex, windex = instance.vehicle_index(), instance.waypoint_index()
+    old_vehicles = {v.id: v for v in old.vehicles}
+    old_waypoints = {w.id: w for w in old.waypoints}
+    n_vehicles = len(instance.vehicles)
+    out: list[OldLeg] = []
+    for vp in plan.vehicles:
+        v = vindex.get(vp.id)
+        if v is None or not vp.path:
+            continue
+        veh = instance.vehicles[v]
+        if old_vehicles.get(vp.id) != veh:
+            continue
+        segs = [from_model(s) for s in vp.path]
+        geom = PathGeom(segs)
+        node, t_prev = v, 0.0
+        pose = Pose(float(veh.start[0]), float(veh.start[1]), math.radians(veh.heading))
+        for visit in vp.visits:
+            j = windex.get(visit.waypoint)
+            w_old = old_waypoints.get(visit.waypoint)
+            piece = _between(segs, geom, veh.speed * t_prev, veh.speed * visit.time)
+            end = _pose_at(geom, veh.speed * visit.time)
+            if j is not None and w_old is not None and node is not None and piece and _same_target(w_old, instance.waypoints[j]):
+                out.append(OldLeg(v, node, j, t_prev, visit.time, pose, tuple(pieces_of(piece))))
+            node = None if j is None else n_vehicles + j
+            t_prev, pose = visit.time, end
+    return tuple(out)
+
+
+def _same_target(a, b) -> bool:
+    return (a.center, a.radius, a.heading) == (b.center, b.radius, b.heading)
+
+
+def _pose_at(geom: PathGeom, s: float) -> Pose:
+    x, y, th = geom.at([s])
+    return Pose(float(x[0]), float(y[0]), float(th[0]))
+
+
+def _between(segs, geom: PathGeom, s0: float, s1: float):
+    """The path's segments between arc lengths s0 and s1, the first and last cut there."""
+    out = []
+    for k, seg in enumerate(segs):
+        a, b = float(geom.cum[k]), float(geom.cum[k + 1])
+        lo, hi = max(a, s0), min(b, s1)
+        if hi - lo <= 0:
+            continue
+        start = _pose_at(geom, lo) if lo > a else seg.start
+        out.append(replace(seg, x=start.x, y=start.y, theta=start.theta, length=hi - lo))
+    return out
 
 
 def moved(previous: Previous, assignment: Assignment) -> int:

@@ -12,7 +12,8 @@ from ..model import Instance
 from ..parallel.fork import can_fork, forked, shared_arrays
 from ..stages import Estimates, Grid
 from . import searches
-from .grid import build_grid, goal_cells
+from .grid import build_grid, choose_cell, goal_cells
+from .kept import kept
 from .line_of_sight import correct, geometric_paths
 from .params import PrecomputeParams
 from .searches import grid_search
@@ -40,7 +41,11 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
        `cheap_len >= fast_len` and `cheap_int <= fast_int` are enforced. Without Gaussians
        (a uniform cost rate) the cheapest path is the fastest one.
     """
-    grid, notes = build_grid(instance, params)
+    map_key = _map_key(instance, params)
+    store = kept()
+    hit = store.grid_for(map_key)
+    grid, notes = hit if hit is not None else build_grid(instance, params)
+    store.keep_grid(map_key, grid, notes)
     n_v, n_w = len(instance.vehicles), len(instance.waypoints)
     speeds = np.array([v.speed for v in instance.vehicles], dtype=float)
     n = grid.n_cells
@@ -59,26 +64,35 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
     py = np.array([v.start[1] for v in instance.vehicles] + [w.center[1] for w in instance.waypoints])
     cand, off = _node_candidates(grid, px, py)
 
-    k = px.size
-    # dist_to, fast_pred, cost_to, cheap_pred, then (W, K) grid values of the node pairs: one
-    # block of memory that a forked child writes its rows of directly (shared, no copies).
-    specs = [((n_w, n), np.float64), ((n_w, n), np.int32)] * 2 + [((n_w, k), np.float64)] * 4
+    # The searches of waypoints whose goal cells the kept map has searched already are taken
+    # from there (`kept`); the rest are searched, half in a forked child on big grids.
+    goal_keys = [g.tobytes() for g in goals]
+    todo = np.array([j for j in range(n_w) if goal_keys[j] not in store.rows], dtype=np.int64)
+    # dist_to, fast_pred, fast_int, cost_to, cheap_pred, cheap_len of the waypoints searched
+    # here: one block of memory that a forked child writes its rows of directly (no copies).
+    specs = [((todo.size, n), np.float64), ((todo.size, n), np.int32), ((todo.size, n), np.float64)] * 2
     searches.warm()  # before the fork: the child inherits the compiled searches
-    split = fork_split(n_w, n, params.parallel)
+    split = fork_split(todo.size, n, params.parallel)
     parts = shared_arrays(specs) if split else [np.empty(shape, dtype) for shape, dtype in specs]
 
     def block(rows: slice) -> None:
-        _block(grid, goals, np.arange(n_w)[rows], cand, off, [a[rows] for a in parts])
+        _search(grid, goals, todo[rows], [a[rows] for a in parts])
 
     if split:
-        ok, geo = forked(lambda: block(slice(0, split)), lambda: (block(slice(split, n_w)), geometric_paths(instance, px, py))[1])
+        ok, geo = forked(lambda: block(slice(0, split)),
+                         lambda: (block(slice(split, todo.size)), geometric_paths(instance, px, py))[1])  # fmt: skip
         if not ok:  # pragma: no cover - the child died; do its share here
             block(slice(0, split))
     else:
-        block(slice(0, n_w))
+        block(slice(0, todo.size))
         geo = geometric_paths(instance, px, py)
-    dist_to, fast_pred, cost_to, cheap_pred = parts[:4]
-    grid_vals = tuple(np.ascontiguousarray(x.T) for x in parts[4:])  # (K, W) each
+    searched = {goal_keys[j]: tuple(np.array(a[r]) for a in parts) for r, j in enumerate(todo.tolist())}
+    rows_of = [searched.get(key) or store.rows[key] for key in goal_keys]
+    store.keep_rows({key: rows for key, rows in zip(goal_keys, rows_of, strict=True)})
+    dist_to, fast_pred, fast_int_map, cost_to, cheap_pred, cheap_len_map = (
+        np.stack([r[i] for r in rows_of]) for i in range(6))  # fmt: skip
+    grid_vals = tuple(np.ascontiguousarray(x.T) for x in _node_values(
+        grid, (dist_to, fast_int_map, cost_to, cheap_len_map), cand, off))  # (K, W) each
 
     fast_len, fast_int, cheap_len, cheap_int = correct(grid, *geo, *grid_vals)
     if not instance.cost.gaussians:
@@ -109,34 +123,34 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
     )
 
 
-def _block(
-    grid: Grid,
-    goals: tuple[np.ndarray, ...],
-    ks: np.ndarray,
-    cand: np.ndarray,
-    off: np.ndarray,
-    out: list[np.ndarray],
-) -> None:
-    """Both searches for waypoints `ks` and the grid's values at every node, into `out`.
+def _map_key(instance: Instance, params: PrecomputeParams) -> tuple:
+    """What the grid depends on: equal keys, equal grids."""
+    cell, _notes = choose_cell(instance, params)
+    return (instance.size, instance.cost, instance.keepouts, cell, params.samples)
 
-    `out` holds rows ks of dist_to, fast_pred, cost_to, cheap_pred and, as (len(ks), K)
-    arrays, the fastest path's length and cost integral and the cheapest path's length and
-    cost integral.
-    """
+
+def _search(grid: Grid, goals: tuple[np.ndarray, ...], ks: np.ndarray, out: list[np.ndarray]) -> None:
+    """Both searches for waypoints `ks`, into `out`: rows of dist_to, fast_pred, the cost
+    integral along each fastest path, cost_to, cheap_pred, the length of each cheapest path."""
     free = ~grid.blocked
-    fast_int = np.empty_like(out[0])  # the cost integral along each fastest path
-    cheap_len = np.empty_like(out[2])  # the length of each cheapest path
-    grid_search(free, grid.cost, grid.cell, goals, ks, False, (out[0], out[1], fast_int))
-    grid_search(free, grid.cost, grid.cell, goals, ks, True, (out[2], out[3], cheap_len))
+    grid_search(free, grid.cost, grid.cell, goals, ks, False, (out[0], out[1], out[2]))
+    grid_search(free, grid.cost, grid.cell, goals, ks, True, (out[3], out[4], out[5]))
+
+
+def _node_values(grid: Grid, maps: tuple[np.ndarray, ...], cand: np.ndarray, off: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The grid's values at every node, (W, K) each: the fastest path's length and cost
+    integral, the cheapest path's length and cost integral."""
+    dist_to, fast_int, cost_to, cheap_len = maps
     costflat = grid.cost.ravel()
     cand_cost = np.where(cand >= 0, costflat[np.maximum(cand, 0)], 0.0)
-    rows = np.arange(ks.size)[:, None]
+    rows = np.arange(dist_to.shape[0])[:, None]
     # Fastest grid path: its length from dist_to, its cost integral summed along the search.
-    out[4][...], f_start, f_pick = _pick(out[0], cand, off)
-    out[5][...] = np.where(f_start >= 0, fast_int[rows, np.maximum(f_start, 0)], 0.0) + (off * cand_cost)[f_pick]
+    fast_len_v, f_start, f_pick = _pick(dist_to, cand, off)
+    fast_int_v = np.where(f_start >= 0, fast_int[rows, np.maximum(f_start, 0)], 0.0) + (off * cand_cost)[f_pick]
     # Cheapest grid path: its cost integral from cost_to, its length summed along the search.
-    out[7][...], c_start, c_pick = _pick(out[2], cand, off * cand_cost)
-    out[6][...] = np.where(c_start >= 0, cheap_len[rows, np.maximum(c_start, 0)], 0.0) + off[c_pick]
+    cheap_int_v, c_start, c_pick = _pick(cost_to, cand, off * cand_cost)
+    cheap_len_v = np.where(c_start >= 0, cheap_len[rows, np.maximum(c_start, 0)], 0.0) + off[c_pick]
+    return fast_len_v, fast_int_v, cheap_len_v, cheap_int_v
 
 
 def fork_split(n_w: int, n_cells: int, parallel: bool) -> int:
