@@ -38,3 +38,20 @@ def test_no_kick_when_nothing_can_move() -> None:
     inst, est = euclid([(0.0, 0.0)], [(1.0, 0.0), (2.0, 0.0)])
     p = build_problem(inst, est)
     assert kick(p, State(((0, 1),), ()), np.random.default_rng(0)) is None
+
+
+def test_ruin_and_recreate_frees_the_only_vehicle_of_a_waiting_waypoint() -> None:
+    from wamp_cli.sequencer.kick import _ruin
+
+    # w0 only v0 may take, at t in [10, 11]; v0 is busy with w1 then, which v1 can take instead.
+    inst, est = euclid([(0.0, 0.0), (0.0, 20.0)], [(10.0, 0.0), (0.0, 10.0)],
+                       windows={0: (10.0, 11.0), 1: (10.0, 11.0)}, forbidden={0: [1]})
+    p = build_problem(inst, est)
+    state = State(((1,), ()), (0,))
+    assert stn.consistent(p, state)
+    outs = [_ruin(p, state, 0, np.random.default_rng(seed)) for seed in range(10)]
+    for out in outs:
+        assert out is not None
+        cand, moved = out
+        assert moved == [0] and stn.consistent(p, cand)
+        assert cand.routes == ((0,), (1,)) and cand.holding == ()

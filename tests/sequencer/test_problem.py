@@ -44,3 +44,17 @@ def test_a_return_after_every_other_waypoint_is_pinned() -> None:
     inst, est = euclid([(0.0, 0.0)], pts, relative=[(2, 0, None, 0.0), (1, 2, 1.0, 5.0)])
     assert build_problem(inst, est).pinned.tolist() == [False, False, True]
     assert np.array_equal(build_problem(inst, est).rel_arrays[0], [2, 1])
+
+
+def test_turn_pad_lengthens_legs_without_a_bound_only() -> None:
+    inst, est = euclid([(0.0, 0.0)], [(30.0, 0.0), (30.0, 40.0)], speeds=[2.0])  # turn radius 1
+    V = 1
+    p = build_problem(inst, est, Bounds().with_bound(0, V + 0, 1, 25.0), turn_pad=1.0)
+    assert p.turn_pad == 1.0
+    assert p.t_min[0, 0, V + 0] == 15.0 + 0.5  # 30 / 2, and one radius at speed 2
+    assert p.t_min[0, V + 1, V + 0] == 20.0 + 0.5
+    assert p.t_min[0, V + 0, V + 1] == 25.0  # the bound includes the turn: nothing on top
+    assert p.t_min_est[0, 0, V + 0] == 15.0  # the estimates stay bare
+    assert p.t_min[0, V + 1, p.end_node] == 0.0  # ending takes no time
+    bare = build_problem(inst, est, Bounds().with_bound(0, V + 0, 1, 25.0))
+    assert bare.t_min[0, 0, V + 0] == 15.0 and bare.turn_pad == 0.0

@@ -50,6 +50,11 @@ MAX_ITERATIONS = 5000
 # likely the answer, short against the stall rule's quarter second, which is then spent
 # routing it on the other core.
 STEADY_ITERATIONS = 10
+# Turn radii added to every leg without a router bound in the sequencer's STN (docs/design.md,
+# "Ruin and recreate ..."): the median router failure on the mission set needed 1.3 turn radii
+# more than its estimate, and 1 took its restarts from 29 to 6, but cost 8.8 % of the
+# application set's objective; off until it is given per leg rather than to every leg alike.
+TURN_PAD = 0.0
 
 
 @dataclass(frozen=True)
@@ -76,6 +81,10 @@ class SequencerParams:
     # Kicks of the tours' local search per waypoint (methods TOUR, and PYVRP without windows);
     # None: TOUR_KICKS_PER_WAYPOINT.
     tour_kicks: float | None = None
+    # Turn radii of flying added to each leg's minimum duration in the STN, for the turn the
+    # straight-line estimates leave out (0: the paper's bare estimates); not on legs with a
+    # router bound, which include it.
+    turn_pad: float = TURN_PAD
 
     def __post_init__(self) -> None:
         def bad(name: str, rule: str) -> ParamError:
@@ -99,6 +108,8 @@ class SequencerParams:
             raise bad("tabu_tenure", "must be at least 1")
         if not (self.free_rate >= 0 and math.isfinite(self.free_rate)):
             raise bad("free_rate", "must be a finite number >= 0")
+        if not (self.turn_pad >= 0 and math.isfinite(self.turn_pad)):
+            raise bad("turn_pad", "must be a finite number >= 0")
 
 
 def choose_method(instance: Instance, method: SequencerMethod | str) -> SequencerMethod:
@@ -182,7 +193,7 @@ def sequence(
     """
     t0 = time.perf_counter()
     params = replace(params, method=choose_method(instance, params.method))
-    problem = build_problem(instance, estimates, bounds, free_rate=params.free_rate)
+    problem = build_problem(instance, estimates, bounds, free_rate=params.free_rate, turn_pad=params.turn_pad)
     surrogate = SurrogateObjective(params.surrogate, problem, instance=instance, estimates=estimates, bounds=bounds)
     V, W = problem.n_vehicles, problem.n_waypoints
     start = State.empty(V, W) if initial is None else repair(problem, State.from_assignment(initial, W))

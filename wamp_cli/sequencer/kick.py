@@ -8,7 +8,13 @@ A C B D, the classic iterated-local-search kick of Martin, Otto and Felten), or,
 vehicles, a waypoint moved to a random place on another vehicle. While waypoints wait in the
 holding list, most kicks force one of them into a random place and eject the waypoints the
 STN blames (an ejection chain), so that a search stuck one waypoint short of a full schedule
-gets to rebuild the routes around it. Kicks are seeded and counted
+gets to rebuild the routes around it; half of them ruin and recreate instead (Schrimpf et
+al. 2000): every waypoint the chosen vehicle (or, half the time, the fleet) visits within the
+waiting one's window (widened by a random share of it) leaves, the waiting one takes its
+cheapest consistent place there, and the others go back one at a time, the most constrained
+first, each to its cheapest consistent place on any vehicle. That frees a whole stretch of a route at once, which the
+ejection of the STN's culprits, three at most, rarely does when the waypoint is the only one
+of its vehicle and a fleet's worth of others crowd its window. Kicks are seeded and counted
 in iterations, so a run with `max_iterations` stays deterministic. Every kick is checked with
 the STN; when none passes the walk simply goes on.
 """
@@ -23,6 +29,9 @@ from .state import State
 
 ATTEMPTS = 20
 PLACES = 8  # insertion places an ejection kick tries for its waypoint
+# Of the kicks that bring a waiting waypoint in, the share that ruins and recreates (`_ruin`)
+# rather than ejects a few culprits (`_eject`).
+RUIN_SHARE = 0.5
 
 
 def kick(problem: Problem, state: State, rng: np.random.Generator) -> tuple[State, list[int]] | None:
@@ -37,7 +46,9 @@ def kick(problem: Problem, state: State, rng: np.random.Generator) -> tuple[Stat
         waiting = [h for h in waiting if levels[h] == top]
     for _ in range(ATTEMPTS):
         if waiting and rng.random() < 0.7:
-            out = _eject(problem, state, waiting[int(rng.integers(len(waiting)))], rng)
+            h = waiting[int(rng.integers(len(waiting)))]
+            ruin = RUIN_SHARE > 0.0 and rng.random() < RUIN_SHARE  # 0: the ejections alone, as before
+            out = _ruin(problem, state, h, rng) if ruin else _eject(problem, state, h, rng)
             if out is not None:
                 return out
             continue
@@ -154,3 +165,65 @@ def _transfer(problem: Problem, state: State, rng: np.random.Generator) -> tuple
             return None
         q = len(ru)
     return state.with_routes({v: rv[:k] + rv[k + 1 :], u: ru[:q] + (j,) + ru[q:]}), [j]
+
+
+def _ruin(problem: Problem, state: State, h: int, rng: np.random.Generator) -> tuple[State, list[int]] | None:
+    """Ruin and recreate around holding-list waypoint h (see the module doc): the waypoints that
+    a vehicle allowed h (or, half the time, every vehicle) visits within h's window, widened by
+    up to its width on either side (and h's relative partners, at random), go to the holding
+    list; h takes its cheapest consistent place on that vehicle, then the others theirs
+    anywhere, the most constrained first. What finds no place waits. None when h finds none."""
+    V = problem.n_vehicles
+    vehicles = np.flatnonzero(problem.allowed[:, h])
+    if len(vehicles) == 0:
+        return None
+    v = int(vehicles[rng.integers(len(vehicles))])
+    res = stn.check(problem, state)
+    if not res.consistent:
+        return None
+    lo, hi = float(problem.window_start[V + h]), float(problem.window_end[V + h])
+    width = (hi - lo) if np.isfinite(hi) else max(1.0, lo)
+    pad = float(rng.random()) * width
+    fleet = rng.random() < 0.5  # the window's stretch of every route, or of v's alone
+    out = {j for u, route in enumerate(state.routes) if fleet or u == v
+           for j, t in zip(route, res.times[u], strict=True) if lo - pad <= t <= hi + pad and not problem.pinned[j]}  # fmt: skip
+    if rng.random() < 0.5:
+        out |= {x for i in problem.rel_of[h] for x in (problem.relative[i].a, problem.relative[i].b)
+                if x != h and x in state.where and not problem.pinned[x]}  # fmt: skip
+    routes = {u: tuple(j for j in r if j not in out) for u, r in enumerate(state.routes)}
+    cand = State(tuple(routes[u] for u in range(V)), tuple(sorted((*state.holding, *out))))
+    cand = _cheapest_place(problem, cand, h, [v])
+    if cand is None:
+        return None
+    # The most constrained first: fewest vehicles allowed, then the narrowest window.
+    rest = sorted(out, key=lambda j: (int(problem.allowed[:, j].sum()),
+                                      problem.window_end[V + j] - problem.window_start[V + j], float(rng.random())))  # fmt: skip
+    for x in rest:
+        cand = _cheapest_place(problem, cand, x, np.flatnonzero(problem.allowed[:, x]).tolist()) or cand
+    # Only h is made tabu: the search's next steps should bring the others back in.
+    return cand, [h]
+
+
+def _cheapest_place(problem: Problem, state: State, x: int, vehicles: list[int]) -> State | None:
+    """`state` with holding-list waypoint x at its cheapest STN-consistent place on one of
+    `vehicles` (cheapest by the cheapest paths' costs of the legs it adds and removes), or None."""
+    V, end = problem.n_vehicles, problem.end_node
+    places = []
+    for u in vehicles:
+        u = int(u)
+        r = state.routes[u]
+        n = _movable(problem, r)
+        nodes = [u, *(V + j for j in r), end]
+        c = problem.c_cheap[u]
+        for k in ([len(r)] if problem.pinned[x] else range(n + 1)):
+            a, b = nodes[k], nodes[k + 1]
+            delta = c[a, V + x] + c[V + x, b] - c[a, b]
+            if np.isfinite(delta):
+                places.append((float(delta), u, k))
+    places.sort()
+    for _delta, u, k in places:
+        r = state.routes[u]
+        cand = state.with_routes({u: r[:k] + (x,) + r[k:]}, state.holding_without(x))
+        if stn.consistent(problem, cand):
+            return cand
+    return None

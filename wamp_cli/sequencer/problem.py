@@ -44,7 +44,7 @@ class Problem:
 
     n_vehicles: int
     n_waypoints: int
-    t_min: np.ndarray  # (V, N, N) minimum leg duration, router bounds applied; inf: unreachable
+    t_min: np.ndarray  # (V, N, N) minimum leg duration, turn pad and router bounds applied; inf: unreachable
     t_cheap: np.ndarray  # (V, N, N) duration of the cheapest path (>= t_min)
     c_cheap: np.ndarray  # (V, N, N) cost of the cheapest path
     c_fast: np.ndarray  # (V, N, N) cost of the fastest path
@@ -61,6 +61,7 @@ class Problem:
     makespan_weight: float
     free_rate: float
     priorities: Priorities  # the plan order's weights (uniform without priorities)
+    turn_pad: float = 0.0  # turn radii added to t_min of the legs without a router bound
 
     @cached_property
     def rel_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -108,8 +109,15 @@ def build_problem(
     *,
     free_rate: float = 0.0,
     makespan_weight: float | None = None,
+    turn_pad: float = 0.0,
 ) -> Problem:
-    """Gather the sequencer's arrays from an instance, its estimates and the router's bounds."""
+    """Gather the sequencer's arrays from an instance, its estimates and the router's bounds.
+
+    `turn_pad` (in turn radii) lengthens each leg into a waypoint without a router bound by the
+    time its vehicle takes to fly that many of its turn radii: the estimates are straight lines,
+    the router flies Dubins curves, so schedules the STN passes on bare estimates leave no time
+    to turn where windows are tight (docs/design.md, "Ruin and recreate ...").
+    """
     V, W = len(instance.vehicles), len(instance.waypoints)
     estimates.check_sizes(V, W)
     arrays = InstanceArrays.of(instance)
@@ -130,9 +138,13 @@ def build_problem(
     c_fast = table(estimates.fast_int, 0.0)
     c_cheap = table(estimates.cheap_int, 0.0)
     t_min = t_min_est.copy()
+    if turn_pad > 0.0:  # time to turn, which the straight-line estimates leave out
+        radii = np.array([float(veh.turn_radius) for veh in instance.vehicles])
+        t_min[:, : V + W, V : V + W] += (turn_pad * radii / speeds)[:, None, None]
     for (v, n, j), d in bounds.min_duration.items():
         if 0 <= v < V and 0 <= n < V + W and 0 <= j < W:
-            t_min[v, n, V + j] = max(t_min[v, n, V + j], float(d))
+            # A router bound is an honest minimum that includes the turn: no pad on top of it.
+            t_min[v, n, V + j] = max(t_min_est[v, n, V + j], float(d))
     t_cheap = np.maximum(t_cheap_est, t_min)
     with np.errstate(invalid="ignore", divide="ignore"):
         span = t_cheap_est - t_min_est
@@ -185,6 +197,7 @@ def build_problem(
         makespan_weight=float(mw),
         free_rate=float(free_rate),
         priorities=Priorities.of(instance),
+        turn_pad=float(turn_pad),
     )
 
 

@@ -85,8 +85,9 @@ def vrptw_model(instance: Instance, problem: Problem) -> VrptwModel:
     cost_scale = scale / rate if rate > 0.0 else TIME_UNITS / max(1.0, _cost_span(problem))
     nodes = np.array([V + j for j in clients], dtype=np.intp)
     # Time to turn, which the estimates (straight lines) leave out and the router needs: with
-    # it, PyVRP leaves that much slack before each window.
-    turn_pad = [TURN_PAD * float(veh.turn_radius) / float(veh.speed) for veh in instance.vehicles]
+    # it, PyVRP leaves that much slack before each window (less what `problem.t_min` has already).
+    pad = max(0.0, TURN_PAD - problem.turn_pad)
+    turn_pad = [pad * float(veh.turn_radius) / float(veh.speed) for veh in instance.vehicles]
 
     def legs(v: int, src: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Integer durations and distances of vehicle v from nodes `src` to every client."""
