@@ -6,7 +6,10 @@ window by a tenth of the makespan where the plan still fits, and in flight at ha
 makespan: lose the busiest vehicle) is solved twice in this warm process, cold and with the
 old plan (`previous=` / `solve_in_flight`). Reported per edit, as medians over the set:
 re-plan time, cold time, re-plan objective / cold objective, the share of untouched waypoints
-(in both plans, not the edited one) that changed vehicle, and how many plans were complete.
+(in both plans, not the edited one) that changed vehicle, and how many plans were complete
+(in flight also: complete but for the waypoints only the lost vehicle may take). The cold
+solve of the in-flight edit is of the instance itself (nothing lost): its objective ratio
+says what losing the vehicle cost, not how good the re-plan is.
 
     .venv/bin/python scripts/replan_bench.py [--set instances/application] [--out docs/results/replan.json]
 """
@@ -84,6 +87,9 @@ def main() -> None:
             rows.append({
                 "instance": f.stem, "edit": name, "valid": validate_plan(new) == [],
                 "complete": new.status == "complete", "cold_complete": cold.status == "complete",
+                # In flight, waypoints only a lost vehicle may take cannot be achieved: complete
+                # where possible means nothing else is unassigned.
+                "complete_where_possible": len(new.unassigned) == (new.stats or {}).get("in_flight", {}).get("closed", 0),
                 "replan_seconds": round(t_new, 4), "cold_seconds": round(t_cold, 4),
                 "objective_ratio": new.objective / cold.objective if cold.objective else 1.0,
                 "changed_vehicle_share": changed / len(untouched) if untouched else 0.0,
@@ -104,6 +110,7 @@ def main() -> None:
             "changed_vehicle_share_median": statistics.median(r["changed_vehicle_share"] for r in rs),
             "changed_vehicle_share_max": max(r["changed_vehicle_share"] for r in rs),
             "complete": sum(r["complete"] for r in rs), "cold_complete": sum(r["cold_complete"] for r in rs),
+            "complete_where_possible": sum(r["complete_where_possible"] for r in rs),
             "valid": sum(r["valid"] for r in rs),
         }
     print(f"\nload average {load:.2f} (1 min), seed {args.seed}, {len(files)} instances")
@@ -112,7 +119,8 @@ def main() -> None:
         print(f"{name:22s} {s['replan_seconds_median']:9.3f} {s['cold_seconds_median']:8.3f} "
               f"{s['objective_ratio_median']:10.4f} {s['objective_ratio_max']:7.4f} "
               f"{s['changed_vehicle_share_median']:6.3f} {s['changed_vehicle_share_max']:6.3f} "
-              f"{s['complete']}/{s['instances']} (cold {s['cold_complete']}), valid {s['valid']}")
+              f"{s['complete']}/{s['instances']} (cold {s['cold_complete']}, where possible "
+              f"{s['complete_where_possible']}), valid {s['valid']}")
     if args.out:
         Path(args.out).write_text(json.dumps({"load": load, "seed": args.seed, "rows": rows, "summary": summary},
                                              indent=1) + "\n")  # fmt: skip

@@ -69,3 +69,19 @@ def test_differences_count_vehicle_changes_and_order_changes(cold):
     moved = [list(r) for r in prev.routes]
     moved[other].append(moved[longest].pop())
     assert differences(prev, moved)["changed_vehicle"] == 1
+
+
+def test_a_change_must_buy_its_stated_gain():
+    from wamp_cli.replan import buys_enough, reordered
+    from wamp_cli.stages import Assignment
+
+    # Keeping more waypoints always wins; otherwise 1 % per waypoint changed, at least one.
+    assert buys_enough(5, 100.0, 6, 150.0, 3, 0.01)
+    assert not buys_enough(6, 100.0, 5, 50.0, 0, 0.01)
+    assert buys_enough(5, 100.0, 5, 97.9, 2, 0.01) and not buys_enough(5, 100.0, 5, 98.1, 2, 0.01)
+    assert not buys_enough(5, 100.0, 5, 99.5, 0, 0.01)
+    assert buys_enough(5, 100.0, 5, 99.999, 3, 0.0)
+    base = Assignment(((0, 1, 2, 3), (4,)))
+    assert reordered(base, Assignment(((0, 1, 2, 3), (4,)))) == 0
+    assert reordered(base, Assignment(((1, 0, 2, 3), (4,)))) == 1
+    assert reordered(base, Assignment(((3, 2, 1, 0), (4,)))) == 3

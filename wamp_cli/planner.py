@@ -38,7 +38,7 @@ from .options import (
 from .parallel.speculation import SecondCore
 from .precompute import PrecomputeParams, precompute
 from .priority import Priorities
-from .replan import DEFAULT_SWITCH_GAIN, Previous, differences, moved, take_free
+from .replan import DEFAULT_SWITCH_GAIN, Previous, buys_enough, differences, moved, reordered
 from .router import STOPPED, RouterParams, VehicleRoute
 from .sequencer import (
     SequencerParams,
@@ -243,21 +243,30 @@ class Planner:
         return self._without_dropped(res.assignment)
 
     def _resequence(self, est: Estimates, bounds: Bounds) -> Assignment:
-        """The first schedule of a re-plan (`replan`): the search from the old orders with each
-        old waypoint held to its old vehicle, then freely from that answer; the free answer is
-        kept only when it buys what `replan.take_free` asks of it."""
+        """The first schedule of a re-plan (`replan`): the old orders with the waypoints that
+        wait inserted (a search of as many iterations as they are); then the search from the
+        old orders with each old waypoint held to its old vehicle; then freely from that
+        answer. Each later answer is kept only when it buys what `replan.buys_enough` asks of
+        it for the waypoints it reorders or moves to another vehicle."""
         prev = self.previous
         sp = self._sequencer_params(restart=True)
         if sp.method is not SequencerMethod.TOUR:  # PyVRP's search would start afresh
             sp = replace(sp, method=SequencerMethod.TABU)
-        held = self._run_sequencer(prev.held(self.instance), est, bounds, sp, prev.initial())
-        chosen = held
+        held_instance = prev.held(self.instance)
+        waiting = len(self.instance.waypoints) - sum(len(r) for r in prev.routes)
+        few = replace(sp, method=SequencerMethod.TABU, max_iterations=waiting)
+        chosen = self._run_sequencer(held_instance, est, bounds, few, prev.initial())
+        pr = Priorities.of(self.instance)
+        score = lambda a: pr.score(j for r in a.routes for j in r)  # noqa: E731
+        gain = self.params.switch_gain
+        held = self._run_sequencer(held_instance, est, bounds, sp, chosen.assignment)
+        if buys_enough(score(chosen.assignment), chosen.objective, score(held.assignment), held.objective,
+                       reordered(chosen.assignment, held.assignment), gain):  # fmt: skip
+            chosen = held
         if len(self.instance.vehicles) > 1:
-            free = self._run_sequencer(self.instance, est, bounds, replace(sp, seed=sp.seed + 1), held.assignment)
-            pr = Priorities.of(self.instance)
-            score = lambda a: pr.score(j for r in a.routes for j in r)  # noqa: E731
-            if take_free(score(held.assignment), held.objective, score(free.assignment), free.objective,
-                         moved(prev, free.assignment), self.params.switch_gain):  # fmt: skip
+            free = self._run_sequencer(self.instance, est, bounds, replace(sp, seed=sp.seed + 1), chosen.assignment)
+            if buys_enough(score(chosen.assignment), chosen.objective, score(free.assignment), free.objective,
+                           moved(prev, free.assignment), gain):  # fmt: skip
                 chosen = free
         self.stats.surrogate_objective = chosen.objective if math.isfinite(chosen.objective) else None
         return self._without_dropped(chosen.assignment)

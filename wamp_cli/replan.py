@@ -4,10 +4,11 @@ The old plan, of the same instance or an edited one, is read against the instanc
 planned, vehicles and waypoints matched by id (`Previous.of`): its visiting orders, without the
 waypoints the edit removed, seed the search, and the waypoints the edit added wait in the
 holding list. The new plan stays close to the old one by a stated rule (docs/design.md,
-"Re-planning"): the search runs first with every old waypoint held to its old vehicle (new
-waypoints free), then freely from that answer; the free answer is taken only when it keeps
-waypoints the held one cannot (by the plan order of `priority`), or when its surrogate cost is
-lower by at least `switch_gain` times the held answer's for each waypoint that changes vehicle.
+"Re-planning"): first the old orders with the waiting waypoints inserted; then the search with
+every old waypoint held to its old vehicle (new waypoints free); then freely. A later answer is
+taken only when it keeps waypoints the one before cannot (by the plan order of `priority`), or
+when its surrogate cost is lower by at least `switch_gain` times the one before's for each
+waypoint it reorders (the held search) or gives to another vehicle (the free one).
 `differences` counts what changed, for the plan's stats.
 """
 
@@ -161,12 +162,29 @@ def moved(previous: Previous, assignment: Assignment) -> int:
                if previous.vehicle_of.get(j, v) != v)  # fmt: skip
 
 
-def take_free(held_score: int, held_value: float, free_score: int, free_value: float, n_moved: int,
-              switch_gain: float) -> bool:
-    """The rule of the module doc: whether the free search's answer replaces the held one."""
-    if free_score != held_score:
-        return free_score > held_score
-    return free_value < held_value - switch_gain * abs(held_value) * max(1, n_moved)
+def buys_enough(base_score: int, base_value: float, score: int, value: float, n_changed: int,
+                switch_gain: float) -> bool:
+    """Whether an answer that changes `n_changed` waypoints (of vehicle, or of order) replaces
+    the base answer: it keeps more by the plan order, or at an equal score its surrogate is
+    lower by `switch_gain` x the base's per waypoint changed (at least one)."""
+    if score != base_score:
+        return score > base_score
+    return value < base_value - switch_gain * abs(base_value) * max(1, n_changed)
+
+
+def reordered(base: Assignment, other: Assignment) -> int:
+    """Waypoints `other` must move to restore `base`'s order on each vehicle (those both
+    put on that vehicle: the longest common subsequence's complement)."""
+    return _order_changes(base, other)
+
+
+def _order_changes(a: Assignment, b: Assignment) -> int:
+    """Waypoints b must move to restore a's orders (by vehicle)."""
+    n = 0
+    for ra, rb in zip(a.routes, b.routes, strict=True):
+        common = [j for j in rb if j in set(ra)]
+        n += len(common) - _lcs([j for j in ra if j in set(rb)], common)
+    return n
 
 
 def differences(previous: Previous, routes: Sequence[Sequence[int]]) -> dict[str, Any]:
