@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from wamp_cli.sequencer import stn
-from wamp_cli.sequencer.kick import kick
+from wamp_cli.sequencer.kick import kick, ruin_and_recreate
 from wamp_cli.sequencer.problem import build_problem
 from wamp_cli.sequencer.state import State
 
@@ -41,15 +41,13 @@ def test_no_kick_when_nothing_can_move() -> None:
 
 
 def test_ruin_and_recreate_frees_the_only_vehicle_of_a_waiting_waypoint() -> None:
-    from wamp_cli.sequencer.kick import _ruin
-
     # w0 only v0 may take, at t in [10, 11]; v0 is busy with w1 then, which v1 can take instead.
     inst, est = euclid([(0.0, 0.0), (0.0, 20.0)], [(10.0, 0.0), (0.0, 10.0)],
                        windows={0: (10.0, 11.0), 1: (10.0, 11.0)}, forbidden={0: [1]})
     p = build_problem(inst, est)
     state = State(((1,), ()), (0,))
     assert stn.consistent(p, state)
-    outs = [_ruin(p, state, 0, np.random.default_rng(seed)) for seed in range(10)]
+    outs = [ruin_and_recreate(p, state, 0, np.random.default_rng(seed)) for seed in range(10)]
     for out in outs:
         assert out is not None
         cand, moved = out

@@ -29,7 +29,7 @@ from .state import State
 
 ATTEMPTS = 20
 PLACES = 8  # insertion places an ejection kick tries for its waypoint
-# Of the kicks that bring a waiting waypoint in, the share that ruins and recreates (`_ruin`)
+# Of the kicks that bring a waiting waypoint in, the share that ruins and recreates (`ruin_and_recreate`)
 # rather than ejects a few culprits (`_eject`).
 RUIN_SHARE = 0.5
 
@@ -48,7 +48,7 @@ def kick(problem: Problem, state: State, rng: np.random.Generator) -> tuple[Stat
         if waiting and rng.random() < 0.7:
             h = waiting[int(rng.integers(len(waiting)))]
             ruin = RUIN_SHARE > 0.0 and rng.random() < RUIN_SHARE  # 0: the ejections alone, as before
-            out = _ruin(problem, state, h, rng) if ruin else _eject(problem, state, h, rng)
+            out = ruin_and_recreate(problem, state, h, rng) if ruin else _eject(problem, state, h, rng)
             if out is not None:
                 return out
             continue
@@ -167,7 +167,7 @@ def _transfer(problem: Problem, state: State, rng: np.random.Generator) -> tuple
     return state.with_routes({v: rv[:k] + rv[k + 1 :], u: ru[:q] + (j,) + ru[q:]}), [j]
 
 
-def _ruin(problem: Problem, state: State, h: int, rng: np.random.Generator) -> tuple[State, list[int]] | None:
+def ruin_and_recreate(problem: Problem, state: State, h: int, rng: np.random.Generator) -> tuple[State, list[int]] | None:
     """Ruin and recreate around holding-list waypoint h (see the module doc): the waypoints that
     a vehicle allowed h (or, half the time, every vehicle) visits within h's window, widened by
     up to its width on either side (and h's relative partners, at random), go to the holding
