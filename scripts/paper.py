@@ -17,6 +17,8 @@ Sections (paper section in brackets):
                 optional `bench` extra; see scripts/peers.py) [Relations to Other Problems]
 - `application` the application-sized sets, `instances/application/` and `instances/mission/`:
                 mean, median and worst solve time [Application]
+- `replan`      re-planning from a plan and in flight against cold solves, on the
+                application set with scripted edits (issue 17)
 - `maze`        the router on mazes: pictures and each leg against the cheapest grid path
                 [Evaluating the Router, Figure 1d]
 - `feedback`    how often routing failed and fed back; final objective against the
@@ -56,6 +58,7 @@ from experiments.common import (  # noqa: E402
 from experiments.document import cpu_seconds, load, machine, write_document  # noqa: E402
 from experiments.feedback import sec_feedback  # noqa: E402
 from experiments.maze import sec_maze  # noqa: E402
+from experiments.replan import sec_replan  # noqa: E402
 from experiments.scaling import sec_scaling  # noqa: E402
 from experiments.tsp import sec_tsp, sec_tsp_large  # noqa: E402
 from experiments.vrptw import sec_vrptw  # noqa: E402
@@ -125,6 +128,7 @@ def main(argv: list[str] | None = None) -> int:
         "vrptw": lambda: sec_vrptw(cfg),
         "application": lambda: sec_application(cfg),
         "maze": lambda: sec_maze(cfg),
+        "replan": lambda: sec_replan(cfg),
         "feedback": lambda: sec_feedback(cfg, done),
         "astar": lambda: sec_astar(cfg),
     }

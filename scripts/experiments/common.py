@@ -26,7 +26,7 @@ for _path in (SCRIPTS, ROOT):  # `peers` beside this package, `wamp_cli` from th
     if str(_path) not in sys.path:
         sys.path.insert(0, str(_path))
 
-SECTIONS = ("scaling", "tsp", "tsp-large", "vrptw", "application", "maze", "feedback", "astar")
+SECTIONS = ("scaling", "tsp", "tsp-large", "vrptw", "application", "replan", "maze", "feedback", "astar")
 STAGES = ("precompute", "sequencer", "timetable", "router")
 TSPLIB = ROOT / "instances" / "tsplib"
 TSPLIB_LARGE = ROOT / "instances" / "tsplib-large"
