@@ -138,7 +138,8 @@ def sec_replan(cfg: Config) -> Section:
     write_csv(cfg.fig_dir / "replan.csv", list(rows[0]), [list(r.values()) for r in rows])
     sec.headline = summary
     sec.body = f"""
-Command: `.venv/bin/python scripts/replan_bench.py` (the same code as this section). Instances:
+Command: `.venv/bin/python scripts/paper.py --sections replan`, or on any folder
+`.venv/bin/python scripts/replan_bench.py --set FOLDER` (the same code). Instances:
 the first {len(files)} of `instances/application/`, seed 0, {cfg.time_limit:g} s limit, one warm
 process (the Python API; the first instance solved once untimed first). Edits: add a waypoint 4
 mi beside the middle one; remove the middle visit of the old plan's busiest vehicle; shift that
