@@ -52,6 +52,11 @@ class ShowFormat(StrEnum):
     json = "json"
 
 
+class PictureFormat(StrEnum):
+    png = "png"
+    svg = "svg"
+
+
 class SchemaKind(StrEnum):
     instance = "instance"
     plan = "plan"
@@ -432,11 +437,6 @@ def _unassigned_line(u) -> str:
     """`unassigned w7: reason`; wamp's own reasons already begin with the waypoint's id."""
     reason = u.reason or "no reason given"
     return f"unassigned {reason}" if reason.startswith(f"{u.waypoint}:") else f"unassigned {u.waypoint}: {reason}"
-
-
-class PictureFormat(StrEnum):
-    png = "png"
-    svg = "svg"
 
 
 @app.command()

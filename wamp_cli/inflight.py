@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from .assemble import FlownVehicle, assemble_plan
 from .errors import InputError, UsageError
@@ -83,7 +83,7 @@ def freeze(old: Plan, instance: Instance, at: float, lost: Sequence[str] = ()) -
                                      f"{_show(getattr(spec, name))} in the plan; {v.id} has flown since time 0")
         vp = old_vehicles.get(v.id)
         segs = [from_model(s) for s in vp.path] if vp is not None else []
-        kept, end = _cut(segs, v, v.speed * at)
+        kept, end = _cut(segs, v.speed * at)
         _check_flown(instance, i, kept, at, tol)
         visits = tuple((x.waypoint, x.time) for x in (vp.visits if vp is not None else ()) if x.time < at)
         goes_on = v.id not in lost
@@ -119,25 +119,17 @@ def join(flight: InFlight, instance: Instance, rest_plan: Plan | None) -> tuple[
 # ----------------------------------------------------------------------------- the past
 
 
-def _cut(segs: list[Seg], v: Vehicle, length: float) -> tuple[list[Seg], float]:
+def _cut(segs: list[Seg], length: float) -> tuple[list[Seg], float]:
     """The first `length` of a path (the last segment cut there), and the length kept."""
-    kept: list[Seg] = []
-    done = 0.0
-    for s in segs:
-        if done + s.length >= length:
-            if length - done > 0:
-                kept.append(replace(s, length=length - done))
-            return kept, length
-        kept.append(s)
-        done += s.length
-    return kept, done
+    geom = PathGeom(segs)
+    return geom.between(0.0, length), min(length, geom.length)
 
 
 def _end_pose(v: Vehicle, segs: list[Seg]) -> tuple[float, float, float]:
     if not segs:
         return v.start[0], v.start[1], math.radians(v.heading)
-    x, y, th = PathGeom(segs).at([sum(s.length for s in segs)])
-    return float(x[0]), float(y[0]), float(th[0])
+    pose = PathGeom(segs).pose_at(sum(s.length for s in segs))
+    return pose.x, pose.y, pose.theta
 
 
 def _loiter(instance: Instance, v: Vehicle, segs: list[Seg], length: float, tol: float) -> list[Seg] | None:

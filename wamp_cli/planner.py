@@ -190,7 +190,7 @@ class Planner:
         bounds = Bounds()
         if self.previous is not None:  # the old plan's legs: flown already, and how long they take
             self.previous.seed(flyer.cache)
-            bounds = self.previous.bounds(len(self.instance.vehicles))
+            bounds = self.previous.bounds()
         asg = self._sequence(est, bounds, None) if self.previous is None else self._resequence(est, bounds)
         self._check_interrupt("sequencing")
         for _ in range(self.params.max_replans + 1):

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any
 
 from .geometry import PathGeom, from_model
@@ -58,7 +58,7 @@ class Previous:
         vehicle_of = {j: v for v, r in enumerate(routes) for j in r}
         return cls(tuple(tuple(r) for r in routes), vehicle_of, tuple(removed), added, _old_legs(plan, instance))
 
-    def bounds(self, n_vehicles: int) -> Bounds:
+    def bounds(self) -> Bounds:
         """Each old leg's flown duration as its minimum: the timetable then gives a leg the
         old plan kept its old duration, which the leg cache (`seed`) holds flown, instead of a
         shorter one the router would first have to fail."""
@@ -125,8 +125,8 @@ def _old_legs(plan: Plan, instance: Instance) -> tuple[OldLeg, ...]:
         for visit in vp.visits:
             j = windex.get(visit.waypoint)
             w_old = old_waypoints.get(visit.waypoint)
-            piece = _between(segs, geom, veh.speed * t_prev, veh.speed * visit.time)
-            end = _pose_at(geom, veh.speed * visit.time)
+            piece = geom.between(veh.speed * t_prev, veh.speed * visit.time)
+            end = geom.pose_at(veh.speed * visit.time)
             if j is not None and w_old is not None and node is not None and piece and _same_target(w_old, instance.waypoints[j]):
                 out.append(OldLeg(v, node, j, t_prev, visit.time, pose, tuple(pieces_of(piece))))
             node = None if j is None else n_vehicles + j
@@ -136,24 +136,6 @@ def _old_legs(plan: Plan, instance: Instance) -> tuple[OldLeg, ...]:
 
 def _same_target(a, b) -> bool:
     return (a.center, a.radius, a.heading) == (b.center, b.radius, b.heading)
-
-
-def _pose_at(geom: PathGeom, s: float) -> Pose:
-    x, y, th = geom.at([s])
-    return Pose(float(x[0]), float(y[0]), float(th[0]))
-
-
-def _between(segs, geom: PathGeom, s0: float, s1: float):
-    """The path's segments between arc lengths s0 and s1, the first and last cut there."""
-    out = []
-    for k, seg in enumerate(segs):
-        a, b = float(geom.cum[k]), float(geom.cum[k + 1])
-        lo, hi = max(a, s0), min(b, s1)
-        if hi - lo <= 0:
-            continue
-        start = _pose_at(geom, lo) if lo > a else seg.start
-        out.append(replace(seg, x=start.x, y=start.y, theta=start.theta, length=hi - lo))
-    return out
 
 
 def moved(previous: Previous, assignment: Assignment) -> int:
@@ -172,14 +154,9 @@ def buys_enough(base_score: int, base_value: float, score: int, value: float, n_
     return value < base_value - switch_gain * abs(base_value) * max(1, n_changed)
 
 
-def reordered(base: Assignment, other: Assignment) -> int:
-    """Waypoints `other` must move to restore `base`'s order on each vehicle (those both
-    put on that vehicle: the longest common subsequence's complement)."""
-    return _order_changes(base, other)
-
-
-def _order_changes(a: Assignment, b: Assignment) -> int:
-    """Waypoints b must move to restore a's orders (by vehicle)."""
+def reordered(a: Assignment, b: Assignment) -> int:
+    """Waypoints `b` must move to restore `a`'s order on each vehicle (of those both put on
+    that vehicle: the longest common subsequence's complement)."""
     n = 0
     for ra, rb in zip(a.routes, b.routes, strict=True):
         common = [j for j in rb if j in set(ra)]
@@ -191,15 +168,12 @@ def differences(previous: Previous, routes: Sequence[Sequence[int]]) -> dict[str
     """What a re-plan changed: old waypoints now on another vehicle, old waypoints on their old
     vehicle but out of their old order (those a vehicle's new order must move to restore the
     old one: the longest common subsequence's complement), waypoints added and removed."""
-    changed_order = 0
-    for v, new in enumerate(routes):
-        old = [j for j in previous.routes[v] if j in set(new)]
-        common = [j for j in new if previous.vehicle_of.get(j) == v]
-        changed_order += len(common) - _lcs(old, common)
+    new = Assignment(tuple(tuple(r) for r in routes))
+    changed_order = reordered(Assignment(previous.routes), new)
     kept = sum(1 for r in routes for j in r if j in previous.vehicle_of)
     return {
         "kept_from_previous": kept,
-        "changed_vehicle": moved(previous, Assignment(tuple(tuple(r) for r in routes))),
+        "changed_vehicle": moved(previous, new),
         "changed_order": changed_order,
         "added": len(previous.added),
         "removed": len(previous.removed),

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -114,6 +114,24 @@ class PathGeom:
             xi, yi, ti = self.segs[i].at(s[m] - self.cum[i])
             x[m], y[m], t[m] = xi, yi, ti
         return x, y, norm_rad(t)
+
+    def pose_at(self, s: float) -> Pose:
+        """The pose at one arc length `s` (`at`)."""
+        x, y, t = self.at([s])
+        return Pose(float(x[0]), float(y[0]), float(t[0]))
+
+    def between(self, s0: float, s1: float) -> list[Seg]:
+        """The segments between arc lengths s0 and s1, the first starting at s0 and the last
+        cut at s1 (a segment that starts inside the span keeps its own start pose)."""
+        out = []
+        for k, seg in enumerate(self.segs):
+            a, b = float(self.cum[k]), float(self.cum[k + 1])
+            lo, hi = max(a, s0), min(b, s1)
+            if hi - lo <= 0:
+                continue
+            start = self.pose_at(lo) if lo > a else seg.start
+            out.append(replace(seg, x=start.x, y=start.y, theta=start.theta, length=hi - lo))
+        return out
 
 
 def from_model(seg: LineSegment | ArcSegment) -> Seg:
