@@ -4,8 +4,7 @@ A re-plan (`solve(edited, previous=old)`) usually keeps the map, the cost field 
 keep-outs, and most waypoints: their grid searches are the same arrays again (a search depends
 only on the grid and the waypoint's goal cells), so the pre-computation takes them from here
 and searches only for waypoints it has not seen. One map is kept at a time, and only the
-waypoints of its latest solve (the rows of one instance's `Estimates`: about 2 MB per waypoint
-on a 200 x 200 map); `forget()` frees them. A search taken from here is the array the search
+waypoints of its latest solve (the rows of one instance's `Estimates`); `forget()` frees them. A search taken from here is the array the search
 would have computed, so plans do not change.
 """
 
