@@ -85,3 +85,28 @@ def test_a_change_must_buy_its_stated_gain():
     assert reordered(base, Assignment(((0, 1, 2, 3), (4,)))) == 0
     assert reordered(base, Assignment(((1, 0, 2, 3), (4,)))) == 1
     assert reordered(base, Assignment(((3, 2, 1, 0), (4,)))) == 3
+
+
+def test_a_re_plan_flies_the_rest_of_a_route_as_before(cold):
+    """Removing a visit changes only the legs next to it: the legs before it, and those after
+    the next visit, keep their durations (`Bounds.kept`), and the next visit is reached at its
+    old pose, so that the rest of the route is the old one (the leg cache's `arrival`)."""
+    inst, old = cold
+    vp = max(old.vehicles, key=lambda v: len(v.visits))
+    k = len(vp.visits) // 2
+    gone = vp.visits[k].waypoint
+    edited = inst.model_copy(update={
+        "waypoints": tuple(w for w in inst.waypoints if w.id != gone),
+        "relative": tuple(r for r in inst.relative if gone not in (r.from_, r.to)),
+    })
+    plan = solve(edited, SolveParams(seed=0, time_limit=60, switch_gain=1.0), previous=old)
+    assert validate_plan(plan) == [] and plan.status == "complete"
+    new = next(v for v in plan.vehicles if v.id == vp.id)
+    was = [x for x in vp.visits if x.waypoint != gone]
+    assert [x.waypoint for x in new.visits] == [x.waypoint for x in was]
+    assert [x.time for x in new.visits[:k]] == pytest.approx([x.time for x in was[:k]], abs=1e-9)
+    durations = lambda visits: [b.time - a.time for a, b in zip(visits[k:-1], visits[k + 1:], strict=True)]  # noqa: E731
+    assert durations(new.visits) == pytest.approx(durations(was), abs=1e-9)
+    for a, b in zip(new.visits[k:], was[k:], strict=True):
+        assert a.pose[:2] == pytest.approx(b.pose[:2], abs=1e-6)
+        assert abs((a.pose[2] - b.pose[2] + 180.0) % 360.0 - 180.0) < 1e-6

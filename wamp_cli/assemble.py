@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from .geometry import Field, PathGeom, Seg, path_cost, to_model
+from .geometry import Field, PathGeom, Seg, from_model, path_cost, to_model
 from .geometry.angles import norm_deg
 from .model import PLAN_FORMAT, Instance, Plan, Unassigned, VehiclePlan, Visit, status_for
 
@@ -49,12 +49,14 @@ def assemble_plan(
             for (wid, t), px, py, h in zip(fv.visits, x, y, th, strict=True)
         )
         makespan = float(times.max())
-        cost = path_cost(field, segs, vehicle.speed, vehicle.speed * makespan)
+        path = tuple(to_model(s) for s in segs)
+        # The cost of the path as written (headings in degrees), as the validator reads it.
+        cost = path_cost(field, [from_model(s) for s in path], vehicle.speed, vehicle.speed * makespan)
         vehicles.append(
             VehiclePlan(
                 id=vehicle.id,
                 visits=visits,
-                path=tuple(to_model(s) for s in segs),
+                path=path,
                 cost=cost,
                 makespan=makespan,
             )

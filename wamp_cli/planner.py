@@ -59,6 +59,9 @@ MIN_CELLS = 2_500
 # paper's quarter second (and 200 iterations with an iteration budget).
 RESTART_STALL_SECONDS = 0.1
 RESTART_STALL_ITERATIONS = 80
+# A re-plan's searches stop after this share of a restart's stall: they start from the old
+# plan's orders, a local optimum but for the edit (docs/design.md, "Re-planning").
+REPLAN_STALL = 0.1
 PAPER_STALL_SECONDS = 0.25  # paper, "Sequencer": a quarter second without a new incumbent
 MAX_EFFORT = 1000.0
 
@@ -283,6 +286,10 @@ class Planner:
             max_iterations, stall, vrp = work_budget(len(self.instance.waypoints), p.effort, restart)
             stop = {"time_limit": min(self.budget.remaining(), p.time_limit), "max_iterations": max_iterations,
                     "stall_iterations": stall, "vrp_iterations": vrp}
+        if self.previous is not None and "stall_iterations" in stop:
+            # A re-plan's searches start from the old plan's orders: a local optimum, but for
+            # the edit.
+            stop["stall_iterations"] = max(1, round(REPLAN_STALL * stop["stall_iterations"]))
         return SequencerParams(
             surrogate=p.surrogate,
             method=choose_method(self.instance, p.sequencer),

@@ -62,12 +62,16 @@ class Previous:
         """Each old leg's flown duration as its minimum: the timetable then gives a leg the
         old plan kept its old duration, which the leg cache (`seed`) holds flown, instead of a
         shorter one the router would first have to fail."""
-        return Bounds({(leg.vehicle, leg.node, leg.waypoint): leg.t_end - leg.t_start for leg in self.legs})
+        durations = {(leg.vehicle, leg.node, leg.waypoint): leg.t_end - leg.t_start for leg in self.legs}
+        return Bounds(durations, kept=frozenset(durations))
 
     def seed(self, cache: LegCache) -> None:
         """Put the old legs into a router's leg cache, as if flown in this solve."""
+        n_vehicles = len(self.routes)
         for leg in self.legs:
             cache.put(cache.key(leg.vehicle, leg.pose, leg.waypoint, leg.t_start, leg.t_end), CachedLeg(leg.pieces))
+            if leg.node >= n_vehicles:  # it departs from a waypoint: arriving there as before re-uses it
+                cache.arrivals[(leg.vehicle, leg.node - n_vehicles)] = leg.pose
 
     def initial(self) -> Assignment:
         """The old orders as a seed (the sequencer repairs what the edit made impossible)."""

@@ -11,8 +11,9 @@ from __future__ import annotations
 import enum
 import functools
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -102,6 +103,37 @@ class Grid:
         return np.where(np.isfinite(dist), acc, np.inf)
 
 
+class Rows:
+    """Per-waypoint rows over the grid's cells, indexed as a (W, n_cells) array would be
+    (`rows[j]`, `rows[j, cells]`, `rows[:, cells]`, `.shape`), but kept as separate rows: the
+    pre-computation takes the rows of waypoints searched before (`precompute.kept`) as they
+    are, instead of copying every row into one block on every solve."""
+
+    __slots__ = ("rows", "shape", "dtype")
+
+    def __init__(self, rows: Sequence[np.ndarray], n_cells: int, dtype: Any = float):
+        self.rows = tuple(rows)
+        self.shape = (len(self.rows), int(n_cells))
+        self.dtype = np.dtype(dtype)
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    def __getitem__(self, key: Any) -> np.ndarray:
+        which, cells = (key[0], key[1:]) if isinstance(key, tuple) else (key, ())
+        if isinstance(which, (int, np.integer)):
+            row = self.rows[which]
+            return row[cells[0]] if cells else row
+        picked = self.rows[which] if isinstance(which, slice) else [self.rows[i] for i in np.asarray(which)]
+        if not picked:
+            return np.asarray(self)[key]
+        return np.stack([r[cells[0]] if cells else r for r in picked])
+
+    def __array__(self, dtype: Any = None, copy: Any = None) -> np.ndarray:
+        out = np.stack(self.rows) if self.rows else np.zeros(self.shape, self.dtype)
+        return out if dtype is None else out.astype(dtype)
+
+
 @dataclass(frozen=True)
 class Estimates:
     """What the sequencer, timetable and router know before any path is flown."""
@@ -114,15 +146,15 @@ class Estimates:
     fast_int: np.ndarray  # (V+W, W) its cost integral
     cheap_len: np.ndarray  # (V+W, W) length of the cheapest path
     cheap_int: np.ndarray  # (V+W, W) its cost integral
-    dist_to: np.ndarray  # (W, n_cells) grid distance from each cell to waypoint j's goal cells
-    cost_to: np.ndarray  # (W, n_cells) cheapest grid cost integral from each cell to waypoint j
+    dist_to: np.ndarray | Rows  # (W, n_cells) grid distance from each cell to waypoint j's goal cells
+    cost_to: np.ndarray | Rows  # (W, n_cells) cheapest grid cost integral from each cell to waypoint j
     goal_cells: tuple[np.ndarray, ...]  # per waypoint, flat cell indices counted as its goal
     warnings: tuple[str, ...] = field(default=())
     # Optional extras filled by `precompute` (None when an Estimates is built by hand): for each
     # waypoint j and cell c, the next cell on the shortest (fast_pred) / cheapest (cheap_pred)
     # grid path from c to j's goal cells; -1 at goal cells and where j is unreachable.
-    fast_pred: np.ndarray | None = field(default=None, repr=False)  # (W, n_cells) int32
-    cheap_pred: np.ndarray | None = field(default=None, repr=False)  # (W, n_cells) int32
+    fast_pred: np.ndarray | Rows | None = field(default=None, repr=False)  # (W, n_cells) int32
+    cheap_pred: np.ndarray | Rows | None = field(default=None, repr=False)  # (W, n_cells) int32
 
     def leg(self, v: int, n: int, j: int) -> LegEstimate:
         """Estimate for vehicle v flying from node n (see docs/design.md) to waypoint j
@@ -255,9 +287,15 @@ BoundKey = tuple[int, int, int]
 
 @dataclass(frozen=True)
 class Bounds:
-    """Minimum leg durations fed back by the router (paper, "When Routing Fails")."""
+    """Minimum leg durations fed back by the router (paper, "When Routing Fails").
+
+    `kept`: legs whose bound is a duration already flown (a re-plan's old legs, `replan`); the
+    timetable keeps them at it unless a constraint needs them longer, so that the router's
+    cache still holds them flown.
+    """
 
     min_duration: Mapping[BoundKey, float] = field(default_factory=dict)
+    kept: frozenset[BoundKey] = frozenset()
 
     def get(self, v: int, n: int, j: int, default: float) -> float:
         return max(default, self.min_duration.get((v, n, j), -math.inf))
@@ -265,4 +303,4 @@ class Bounds:
     def with_bound(self, v: int, n: int, j: int, duration: float) -> Bounds:
         new = dict(self.min_duration)
         new[(v, n, j)] = max(duration, new.get((v, n, j), -math.inf))
-        return Bounds(new)
+        return Bounds(new, self.kept)

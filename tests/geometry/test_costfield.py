@@ -261,3 +261,17 @@ def test_rate_along_the_ridge_of_an_almost_singular_gaussian(one_minus_rho: floa
     t = np.linspace(-2.0, 2.0, 41)
     want = 1.0 + 5.0 * np.exp(-0.5 * 2.0 * t * t / (1.0 + rho))
     np.testing.assert_allclose(field.rate(t, t), want, rtol=1e-12)
+
+
+def test_integrals_are_remembered_per_cost_field_and_only_for_it():
+    """`segment_integral` keeps what it computed for the latest cost field: the same segment
+    gives the same value from the memo, and another field never reads the first one's."""
+    seg = Seg(1.0, 2.0, 0.3, 4.0, 1, 2.5)
+    one = CostField(base=1.0, gaussians=(Gaussian(center=(3.0, 3.0), height=2.0, sigma=(1.0, 1.5)),))
+    two = CostField(base=1.0, gaussians=(Gaussian(center=(3.0, 3.0), height=5.0, sigma=(1.0, 1.5)),))
+    first = segment_integral(Field(one), seg)
+    assert segment_integral(Field(one), seg) == first  # a new Field of an equal field shares it
+    other = segment_integral(Field(two), seg)
+    assert other > first
+    assert segment_integral(Field(one), seg) == first  # and back again
+    assert segment_integral(Field(one), seg, upto=2.0) < first  # a part is another entry

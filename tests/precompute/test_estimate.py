@@ -158,3 +158,17 @@ def test_waypoint_next_to_keepout_reachable():
 def test_no_waypoints():
     est = precompute(inst(waypoints=()))
     assert est.fast_len.shape == (1, 0) and est.dist_to.shape == (0, 400)
+
+
+def test_rows_index_as_the_stacked_array_would():
+    from wamp_cli.stages import Rows
+
+    a = np.arange(12.0).reshape(3, 4)
+    rows = Rows(list(a), 4)
+    assert rows.shape == (3, 4) and len(rows) == 3
+    np.testing.assert_array_equal(rows[1], a[1])
+    assert rows[1, 2] == a[1, 2]
+    np.testing.assert_array_equal(rows[:, [0, 3]], a[:, [0, 3]])
+    np.testing.assert_array_equal(rows[[2, 0]], a[[2, 0]])
+    np.testing.assert_array_equal(np.asarray(rows), a)
+    assert np.asarray(Rows([], 4)).shape == (0, 4)

@@ -236,3 +236,24 @@ def test_without_presolve_the_same_status_and_objective(seed):
         if on.status is TimetableStatus.OPTIMAL:
             check_feasible(inst, est, asg, off)
             assert off.objective == pytest.approx(on.objective, rel=1e-9, abs=1e-9)
+
+
+def test_a_kept_leg_keeps_its_flown_duration_unless_a_constraint_needs_more():
+    """`Bounds.kept` (a re-plan's old legs): time that would lower the estimated cost goes to
+    the other legs, and a window that needs more time lengthens a kept leg only as much as it
+    must."""
+    # Leg 0 may save cost up to duration 4 (slope 1); it was flown in 2.
+    inst = make_instance(1, [(0, None), (0, None)])
+    est = make_estimates(1, 2, {(0, 0): (1.0, 5.0, 4.0, 2.0), (1, 1): (1.0, 3.0, 3.0, 1.0)})
+    asg = Assignment(routes=((0, 1),))
+    free = solve_timetable(inst, est, asg, Bounds({(0, 0, 0): 2.0}))
+    assert free.times[0][0] == pytest.approx(4.0)  # spends time where it saves cost
+    kept = solve_timetable(inst, est, asg, Bounds({(0, 0, 0): 2.0}, kept=frozenset({(0, 0, 0)})))
+    assert kept.times[0][0] == pytest.approx(2.0)
+    assert kept.times[0][1] - kept.times[0][0] == pytest.approx(3.0)  # the other leg still saves
+    # The first waypoint's window opens at 2.5: the kept leg is lengthened just that far.
+    inst = make_instance(1, [(2.5, None), (0, None)])
+    late = solve_timetable(inst, est, asg, Bounds({(0, 0, 0): 2.0}, kept=frozenset({(0, 0, 0)})))
+    assert late.times[0][0] == pytest.approx(2.5)
+    # Raising a kept leg's bound (router feedback) keeps it kept.
+    assert Bounds({(0, 0, 0): 2.0}, kept=frozenset({(0, 0, 0)})).with_bound(0, 0, 0, 3.0).kept == {(0, 0, 0)}

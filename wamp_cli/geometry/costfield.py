@@ -51,6 +51,7 @@ class Field:
     """
 
     def __init__(self, cost: CostField):
+        self.spec = cost
         self.base = float(cost.base)
         g = [x for x in cost.gaussians if x.height > 0]
         self.cx = np.array([x.center[0] for x in g], dtype=float)

@@ -9,9 +9,30 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from ..model import CostField
 from .arc_integral import arc_integral
 from .costfield import Field, line_gaussian
 from .segments import Seg
+
+# Integrals computed in this process, of the latest cost field only (the values of one field
+# mean nothing for another): a solve's assembly and its validator integrate the same written
+# segments, and a re-plan the old plan's unchanged ones. Emptied when it grows past MEMO_SIZE.
+MEMO_SIZE = 200_000
+_memo_spec: CostField | None = None
+_memo: dict[tuple[Seg, float], float] = {}
+
+
+def _integrals(field: Field) -> dict[tuple[Seg, float], float]:
+    """The memo of `field`'s cost field: the shared one when it is the latest field's."""
+    global _memo_spec, _memo
+    mine = getattr(field, "_integrals", None)
+    if mine is None:
+        if _memo_spec is None or _memo_spec != field.spec:
+            _memo_spec, _memo = field.spec, {}
+        mine = field._integrals = _memo
+    if len(mine) > MEMO_SIZE:
+        mine.clear()
+    return mine
 
 
 def segment_integral(field: Field, seg: Seg, upto: float | None = None) -> float:
@@ -26,11 +47,17 @@ def segment_integral(field: Field, seg: Seg, upto: float | None = None) -> float
     total = field.base * length
     if field.uniform:
         return total
+    memo = _integrals(field)
+    got = memo.get((seg, length))
+    if got is not None:
+        return got
     if seg.k == 0:
         for i in range(field.h.size):
             total += line_gaussian(field, i, seg, length)
-        return total
-    return total + arc_integral(field, seg, length)
+    else:
+        total += arc_integral(field, seg, length)
+    memo[(seg, length)] = total
+    return total
 
 
 def path_integral(field: Field, segs: Sequence[Seg], upto: float | None = None) -> float:

@@ -10,7 +10,7 @@ import numpy as np
 
 from ..model import Instance
 from ..parallel.fork import can_fork, forked, shared_arrays
-from ..stages import Estimates, Grid
+from ..stages import Estimates, Grid, Rows
 from . import searches
 from .grid import build_grid, choose_cell, goal_cells
 from .kept import kept
@@ -90,7 +90,7 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
     rows_of = [searched.get(key) or store.rows[key] for key in goal_keys]
     store.keep_rows({key: rows for key, rows in zip(goal_keys, rows_of, strict=True)})
     dist_to, fast_pred, fast_int_map, cost_to, cheap_pred, cheap_len_map = (
-        np.stack([r[i] for r in rows_of]) for i in range(6))  # fmt: skip
+        Rows([r[i] for r in rows_of], n, rows_of[0][i].dtype) for i in range(6))  # fmt: skip
     grid_vals = tuple(np.ascontiguousarray(x.T) for x in _node_values(
         grid, (dist_to, fast_int_map, cost_to, cheap_len_map), cand, off))  # (K, W) each
 
@@ -137,19 +137,22 @@ def _search(grid: Grid, goals: tuple[np.ndarray, ...], ks: np.ndarray, out: list
     grid_search(free, grid.cost, grid.cell, goals, ks, True, (out[3], out[4], out[5]))
 
 
-def _node_values(grid: Grid, maps: tuple[np.ndarray, ...], cand: np.ndarray, off: np.ndarray) -> tuple[np.ndarray, ...]:
+def _node_values(grid: Grid, maps: tuple[Rows, ...], cand: np.ndarray, off: np.ndarray) -> tuple[np.ndarray, ...]:
     """The grid's values at every node, (W, K) each: the fastest path's length and cost
     integral, the cheapest path's length and cost integral."""
     dist_to, fast_int, cost_to, cheap_len = maps
     costflat = grid.cost.ravel()
     cand_cost = np.where(cand >= 0, costflat[np.maximum(cand, 0)], 0.0)
-    rows = np.arange(dist_to.shape[0])[:, None]
+
+    def at(rows: Rows, cells: np.ndarray) -> np.ndarray:  # rows[w][cells[w]] for every w
+        return np.stack([rows[w][cells[w]] for w in range(len(rows))])
+
     # Fastest grid path: its length from dist_to, its cost integral summed along the search.
     fast_len_v, f_start, f_pick = _pick(dist_to, cand, off)
-    fast_int_v = np.where(f_start >= 0, fast_int[rows, np.maximum(f_start, 0)], 0.0) + (off * cand_cost)[f_pick]
+    fast_int_v = np.where(f_start >= 0, at(fast_int, np.maximum(f_start, 0)), 0.0) + (off * cand_cost)[f_pick]
     # Cheapest grid path: its cost integral from cost_to, its length summed along the search.
     cheap_int_v, c_start, c_pick = _pick(cost_to, cand, off * cand_cost)
-    cheap_len_v = np.where(c_start >= 0, cheap_len[rows, np.maximum(c_start, 0)], 0.0) + off[c_pick]
+    cheap_len_v = np.where(c_start >= 0, at(cheap_len, np.maximum(c_start, 0)), 0.0) + off[c_pick]
     return fast_len_v, fast_int_v, cheap_len_v, cheap_int_v
 
 

@@ -37,6 +37,9 @@ class LegCache:
     journal: list[tuple[LegKey, CachedLeg]] | None = None
     # Per vehicle, a hash of the sequence of its entries put so far (see `version`).
     _versions: dict[int, int] = field(default_factory=dict)
+    # (vehicle, waypoint) -> a pose inside the waypoint from which a held leg departs (a
+    # re-plan's old plan: where it arrived); see `arrival`.
+    arrivals: dict[tuple[int, int], Pose] = field(default_factory=dict)
 
     def key(self, v: int, pose: Pose, j: int, t_start: float, t_end: float) -> LegKey:
         d = self.digits
@@ -61,6 +64,17 @@ class LegCache:
         """The entry for `key`, without counting a hit or a miss."""
         return self._legs.get(key)
 
+    def arrival(self, v: int, j: int, nxt: int, t_at: float, t_next: float) -> Pose | None:
+        """Where vehicle v should arrive at waypoint j (at time t_at) for its next leg, to
+        waypoint nxt at t_next, to be found flown here: a pose of `arrivals` whose leg of that
+        duration the cache holds, or None. A leg routed to end there makes the rest of an
+        unchanged route hit the cache, where any other arrival would route it all again."""
+        pose = self.arrivals.get((v, j))
+        if pose is None:
+            return None
+        leg = self._legs.get(self.key(v, pose, nxt, t_at, t_next))
+        return pose if leg is not None and leg.pieces is not None else None
+
     def version(self, v: int) -> int:
         """Which entries vehicle v has: equal versions, equal entries (the same puts in the
         same order). Routing vehicle v reads only v's entries, so a route computed for the same
@@ -79,4 +93,5 @@ class LegCache:
     def clear(self) -> None:
         self._legs.clear()
         self._versions.clear()
+        self.arrivals.clear()
         self.hits = self.misses = 0

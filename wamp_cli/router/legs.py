@@ -281,6 +281,23 @@ class LegRouter:
             return FlownLeg(got)
         return self.failure(start, need, j, nxt, next_need, pools, clr, verify)
 
+    def leg_to(self, start: Pose, need: float, j: int, target: Pose) -> FlownLeg | None:
+        """A leg to waypoint j of length exactly `need` that ends at the pose `target` (inside
+        the waypoint, a heading in its range), or None when none found fits: the cheapest grid
+        path's candidates and the direct Dubins curves, all ending there."""
+        heading = math.degrees(target.theta) % 360.0
+        goal = LegGoal(j, target.x, target.y, 0.0, heading, heading)
+        clr = self.clearance.relaxed_for(start.x, start.y)
+        ctx = SmoothContext(self.est.grid, self.blocked, self.field, clr, self.r, self.tw)
+        start_cell = self.est.grid.cell_of(start.x, start.y)
+        cp = self.rows.cheapest.get((start_cell, j))
+        if cp is None:
+            cp = self.search.descend(start_cell, self.rows.goals_of(j), self.rows.cost_to(j), by_cost=True)
+            self.rows.cheapest[(start_cell, j)] = cp
+        smoothed = [self.smoothed(ctx, start, cp.cells)] if cp.found and cp.cells else []
+        got = self.try_pool(self.candidates(start, goal, smoothed, None, clr), start, need, clr)
+        return None if got is None else FlownLeg(got)
+
     def failure(self, start, need, j, nxt, next_need, pools, clr, verify) -> FailedLeg:
         """The smallest length above `need` at which some found candidate flies (verified)."""
         loop = TWO_PI * self.r

@@ -119,7 +119,14 @@ def route_vehicle(
                 if cached.pieces is None:
                     return FailedLeg(cached.min_length, cached.reason)
                 return FlownLeg(list(cached.pieces))
-        res = router.leg(pose, need, j, nxt, next_need - next_cut, verify=verify)
+        res = None
+        if use_cache and cache is not None and nxt is not None:
+            # Arriving where the rest of the route's legs start, as they are held flown.
+            target = cache.arrival(v, j, nxt, times_f[k], times_f[k + 1])
+            if target is not None and router.goal(j).achieved_by(target, 0.0):
+                res = router.leg_to(pose, need, j, target)
+        if res is None:
+            res = router.leg(pose, need, j, nxt, next_need - next_cut, verify=verify)
         if cache is not None and use_cache:
             cache.put(key, CachedLeg(tuple(res.pieces)) if isinstance(res, FlownLeg)
                       else CachedLeg(None, res.min_length, res.reason))

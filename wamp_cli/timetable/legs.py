@@ -37,6 +37,7 @@ class TimetableLeg:
     red_lo: float  # reduction duration bounds
     red_hi: float
     free_lo: float  # free duration lower bound (> 0 only when a bound passes the cheapest duration)
+    kept: bool = False  # its bound is a duration already flown (`Bounds.kept`)
 
     @property
     def slope(self) -> float:
@@ -76,6 +77,7 @@ def legs_of(
                     red_lo=min(t_bound, hi),
                     red_hi=hi,
                     free_lo=max(0.0, t_bound - hi),
+                    kept=(v, n, j) in bounds.kept,
                 )
             )
     return legs, ""

@@ -45,10 +45,13 @@ def solve_lp(
     if allowance is not None:
         # The allowance is time beyond the estimate t_min; a router bound is an honest minimum
         # that already includes the turning, so only what the estimate wants beyond it counts.
-        want = np.array([max(0.0, leg.est.t_min + float(allowance[leg.vehicle][leg.index]) - leg.t_bound)
+        # A kept leg's bound is a duration it was flown in: it wants nothing more.
+        want = np.array([0.0 if leg.kept else max(0.0, leg.est.t_min + float(allowance[leg.vehicle][leg.index]) - leg.t_bound)
                          for leg in legs])  # fmt: skip
     arr = leg_arrays(legs)
-    status, x, message = run_highs(*build_lp(arr, want, InstanceArrays.of(instance), rate, weight), presolve)
+    model = build_lp(arr, want, InstanceArrays.of(instance), rate, weight)
+    keep_durations(model[0], legs, rate, weight)
+    status, x, message = run_highs(*model, presolve)
     if status is TimetableStatus.INFEASIBLE:
         return Timetable(TimetableStatus.INFEASIBLE, message=f"timetable LP infeasible: {message}")
     if status is not TimetableStatus.OPTIMAL:
@@ -61,6 +64,21 @@ def build_lp(arr: LegArrays, want: np.ndarray, inst: InstanceArrays, rate: float
     return lp_model(arr.veh, arr.idx, arr.wp, arr.slope, arr.red_lo, arr.red_hi, arr.free_lo, arr.t_bound, want,
                     inst.window_start, inst.window_end, inst.rel_from, inst.rel_to, inst.rel_lo, inst.rel_hi,
                     inst.window_scale, rate, weight)  # fmt: skip
+
+
+def keep_durations(cost: np.ndarray, legs: Sequence[TimetableLeg], rate: float, weight: float) -> None:
+    """Price each unit of a kept leg's duration (`TimetableLeg.kept`: already flown at its
+    bound) above anything a unit of time can save elsewhere (every slope, the free rate, the
+    makespan weight): the LP then keeps such a leg as flown unless a window or a relative
+    constraint needs it longer, and then lengthens it as little as it can. Its bound already
+    forbids shorter. In place, on `lp_model`'s column costs."""
+    kept = [i for i, leg in enumerate(legs) if leg.kept]
+    if not kept:
+        return
+    price = 1.0 + max([1.0, rate, weight, *(leg.slope for leg in legs)])
+    for i in kept:
+        cost[2 * i] += price
+        cost[2 * i + 1] += price
 
 
 def durations(x: np.ndarray, arr: LegArrays) -> np.ndarray:
