@@ -2,8 +2,11 @@
 
 The edits and the measures are those of `scripts/experiments/replan.py` (its module doc), the
 `replan` section of `make paper`; this runs them on any folder and prints the table.
+`--shell N` also times, from spawn to exit, `wamp solve EDITED --from OLD` against a cold
+`wamp solve EDITED` for the one-waypoint edits of the first N instances (fresh processes: no
+kept searches), after one untimed warm-up solve.
 
-    .venv/bin/python scripts/replan_bench.py [--set instances/application] [--out results.json]
+    .venv/bin/python scripts/replan_bench.py [--set instances/application] [--out results.json] [--shell 10]
 """
 
 from __future__ import annotations
@@ -11,16 +14,55 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
+import subprocess
 import sys
+import tempfile
+import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 if str(HERE) not in sys.path:
     sys.path.insert(0, str(HERE))
 
-from experiments.replan import run_edits, summarize, table  # noqa: E402
+from experiments.replan import edits, run_edits, summarize, table  # noqa: E402
 
-from wamp_cli.planner import SolveParams  # noqa: E402
+from wamp_cli.files import instance_to_data, load_instance, plan_to_json  # noqa: E402
+from wamp_cli.planner import SolveParams, solve  # noqa: E402
+
+WAMP = [sys.executable, "-m", "wamp_cli"]
+
+
+def spawn(args: list[str]) -> float:
+    """Seconds from spawn to exit of `wamp ARGS` (which must succeed)."""
+    t0 = time.perf_counter()
+    subprocess.run([*WAMP, *args], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - t0
+
+
+def shell_times(files: list[Path], params: SolveParams) -> dict[str, dict[str, float]]:
+    """Per one-waypoint edit: median seconds of the shell's re-plan and of its cold solve."""
+    import yaml
+
+    out: dict[str, dict[str, list[float]]] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        spawn(["solve", str(files[0]), "-o", f"{tmp}/warm.json"])  # the one-time compile
+        for f in files:
+            inst = load_instance(f)
+            old = solve(inst, params)
+            Path(f"{tmp}/old.json").write_text(plan_to_json(old))
+            for name, edited, _touched, in_flight in edits(inst, old):
+                if in_flight is not None:
+                    continue
+                Path(f"{tmp}/ed.yaml").write_text(yaml.safe_dump(instance_to_data(edited), sort_keys=False))
+                common = ["--seed", str(params.seed), "--time-limit", f"{params.time_limit:g}"]
+                cold = spawn(["solve", f"{tmp}/ed.yaml", *common, "-o", f"{tmp}/cold.json"])
+                new = spawn(["solve", f"{tmp}/ed.yaml", "--from", f"{tmp}/old.json", *common, "-o", f"{tmp}/new.json"])
+                print(f"shell {f.stem:22s} {name:14s} re-plan {new:6.3f} s cold {cold:6.3f} s", flush=True)
+                got = out.setdefault(name, {"replan": [], "cold": []})
+                got["replan"].append(new)
+                got["cold"].append(cold)
+    return {name: {k: statistics.median(v) for k, v in t.items()} for name, t in out.items()}
 
 
 def main() -> None:
@@ -29,6 +71,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--time-limit", type=float, default=10.0)
     ap.add_argument("--out", default=None, help="rows and summary as JSON")
+    ap.add_argument("--shell", type=int, default=0, help="also time the CLI on this many instances")
     args = ap.parse_args()
     files = sorted(Path(args.set).glob("*.yaml"))
     rows = run_edits(files, SolveParams(seed=args.seed, time_limit=args.time_limit))
@@ -36,9 +79,16 @@ def main() -> None:
     load = os.getloadavg()[0]
     print(f"\nload average {load:.2f} (1 min), seed {args.seed}, {len(files)} instances\n")
     print(table(summary))
+    shell = {}
+    if args.shell:
+        shell = shell_times(files[: args.shell], SolveParams(seed=args.seed, time_limit=args.time_limit))
+        print(f"\nfrom the shell (spawn to exit, medians over {min(args.shell, len(files))} instances, "
+              f"load {os.getloadavg()[0]:.2f}):")
+        for name, t in shell.items():
+            print(f"  {name:14s} re-plan {t['replan']:.3f} s, cold {t['cold']:.3f} s")
     if args.out:
-        Path(args.out).write_text(json.dumps({"load": load, "seed": args.seed, "rows": rows, "summary": summary},
-                                             indent=1) + "\n")  # fmt: skip
+        Path(args.out).write_text(json.dumps({"load": load, "seed": args.seed, "rows": rows, "summary": summary,
+                                              "shell": shell}, indent=1) + "\n")  # fmt: skip
 
 
 if __name__ == "__main__":
