@@ -14,55 +14,16 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import statistics
-import subprocess
 import sys
-import tempfile
-import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 if str(HERE) not in sys.path:
     sys.path.insert(0, str(HERE))
 
-from experiments.replan import edits, run_edits, summarize, table  # noqa: E402
+from experiments.replan import run_edits, shell_times, summarize, table  # noqa: E402
 
-from wamp_cli.files import instance_to_data, load_instance, plan_to_json  # noqa: E402
-from wamp_cli.planner import SolveParams, solve  # noqa: E402
-
-WAMP = [sys.executable, "-m", "wamp_cli"]
-
-
-def spawn(args: list[str]) -> float:
-    """Seconds from spawn to exit of `wamp ARGS` (which must succeed)."""
-    t0 = time.perf_counter()
-    subprocess.run([*WAMP, *args], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return time.perf_counter() - t0
-
-
-def shell_times(files: list[Path], params: SolveParams) -> dict[str, dict[str, float]]:
-    """Per one-waypoint edit: median seconds of the shell's re-plan and of its cold solve."""
-    import yaml
-
-    out: dict[str, dict[str, list[float]]] = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        spawn(["solve", str(files[0]), "-o", f"{tmp}/warm.json"])  # the one-time compile
-        for f in files:
-            inst = load_instance(f)
-            old = solve(inst, params)
-            Path(f"{tmp}/old.json").write_text(plan_to_json(old))
-            for name, edited, _touched, in_flight in edits(inst, old):
-                if in_flight is not None:
-                    continue
-                Path(f"{tmp}/ed.yaml").write_text(yaml.safe_dump(instance_to_data(edited), sort_keys=False))
-                common = ["--seed", str(params.seed), "--time-limit", f"{params.time_limit:g}"]
-                cold = spawn(["solve", f"{tmp}/ed.yaml", *common, "-o", f"{tmp}/cold.json"])
-                new = spawn(["solve", f"{tmp}/ed.yaml", "--from", f"{tmp}/old.json", *common, "-o", f"{tmp}/new.json"])
-                print(f"shell {f.stem:22s} {name:14s} re-plan {new:6.3f} s cold {cold:6.3f} s", flush=True)
-                got = out.setdefault(name, {"replan": [], "cold": []})
-                got["replan"].append(new)
-                got["cold"].append(cold)
-    return {name: {k: statistics.median(v) for k, v in t.items()} for name, t in out.items()}
+from wamp_cli.planner import SolveParams  # noqa: E402
 
 
 def main() -> None:

@@ -15,12 +15,15 @@ the vehicle cost, not how good the re-plan is.
 from __future__ import annotations
 
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from wamp_cli.files import load_instance
+from wamp_cli.files import instance_to_data, load_instance, plan_to_json
 from wamp_cli.inflight import solve_in_flight
 from wamp_cli.model import Instance, Plan, Waypoint
 from wamp_cli.planner import SolveParams, solve
@@ -97,6 +100,44 @@ def run_edits(files: list[Path], params: SolveParams, progress: bool = True) -> 
     return rows
 
 
+WAMP = [sys.executable, "-m", "wamp_cli"]
+
+
+def spawn(args: list[str]) -> float:
+    """Seconds from spawn to exit of `wamp ARGS` (which must succeed)."""
+    t0 = time.perf_counter()
+    subprocess.run([*WAMP, *args], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - t0
+
+
+def shell_times(files: list[Path], params: SolveParams, progress: bool = True) -> dict[str, dict[str, float]]:
+    """Per one-waypoint edit: median seconds, from spawn to exit, of `wamp solve EDITED --from
+    OLD` and of a cold `wamp solve EDITED` (fresh processes: nothing kept), after one untimed
+    warm-up solve (the one-time compile)."""
+    import yaml
+
+    out: dict[str, dict[str, list[float]]] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        spawn(["solve", str(files[0]), "-o", f"{tmp}/warm.json"])  # the one-time compile
+        for f in files:
+            inst = load_instance(f)
+            old = solve(inst, params)
+            Path(f"{tmp}/old.json").write_text(plan_to_json(old))
+            for name, edited, _touched, in_flight in edits(inst, old):
+                if in_flight is not None:
+                    continue
+                Path(f"{tmp}/ed.yaml").write_text(yaml.safe_dump(instance_to_data(edited), sort_keys=False))
+                common = ["--seed", str(params.seed), "--time-limit", f"{params.time_limit:g}"]
+                cold = spawn(["solve", f"{tmp}/ed.yaml", *common, "-o", f"{tmp}/cold.json"])
+                new = spawn(["solve", f"{tmp}/ed.yaml", "--from", f"{tmp}/old.json", *common, "-o", f"{tmp}/new.json"])
+                if progress:
+                    print(f"shell {f.stem:22s} {name:14s} re-plan {new:6.3f} s cold {cold:6.3f} s", flush=True)
+                got = out.setdefault(name, {"replan": [], "cold": []})
+                got["replan"].append(new)
+                got["cold"].append(cold)
+    return {name: {k: statistics.median(v) for k, v in t.items()} for name, t in out.items()}
+
+
 def summarize(rows: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
     out = {}
     for name in dict.fromkeys(r["edit"] for r in rows):
@@ -136,7 +177,8 @@ def sec_replan(cfg: Config) -> Section:
     rows = run_edits(files, params, progress=cfg.progress)
     summary = summarize(rows)
     write_csv(cfg.fig_dir / "replan.csv", list(rows[0]), [list(r.values()) for r in rows])
-    sec.headline = summary
+    shell = {} if cfg.quick else shell_times(files, params, progress=cfg.progress)  # fresh processes: slow
+    sec.headline = {**summary, "shell": shell}
     sec.body = f"""
 Command: `.venv/bin/python scripts/paper.py --sections replan`, or on any folder
 `.venv/bin/python scripts/replan_bench.py --set FOLDER` (the same code). Instances:
@@ -150,5 +192,13 @@ solve is of the unedited instance, so its objective ratio is what losing the veh
 Rows: {data_link(cfg, "replan.csv")}.
 
 {table(summary)}
+
+From the shell, spawn to exit, fresh processes (nothing kept from an earlier solve; the old
+plan solved in this process and written to a file), after one untimed warm-up solve: medians
+over the same instances.
+
+{md_table(["edit", "`wamp solve EDITED --from OLD` s", "`wamp solve EDITED` s"],
+          [[name, fmt(t["replan"], ".3f"), fmt(t["cold"], ".3f")] for name, t in shell.items()])
+ if shell else "(Not run in quick mode.)"}
 """
     return sec
