@@ -113,6 +113,18 @@ def summary(cfg: Config, done: dict[str, Section]) -> str:
         if h["ratios"]:
             lines.append(f"- **Maze router**: flown leg cost / cheapest grid path: median {median(h['ratios']):.3f}, "
                          f"range {min(h['ratios']):.3f}-{max(h['ratios']):.3f} over {len(h['ratios'])} legs.")
+    if "replan" in done:
+        h = done["replan"].headline
+        one = [k for k in ("add", "remove", "shift-window") if k in h]
+        if one:
+            shell = h.get("shell") or {}
+            lines.append("- **Re-planning** (application set, one-waypoint edits " + ", ".join(one) + "): median re-plan "
+                         + ", ".join(fmt(h[k]["replan_seconds_median"], ".3f") for k in one) + " s in a warm process against "
+                         + ", ".join(fmt(h[k]["cold_seconds_median"], ".3f") for k in one) + " s cold; objective / cold "
+                         + ", ".join(fmt(h[k]["objective_ratio_median"], ".4f") for k in one)
+                         + (("; from the shell " + ", ".join(fmt(shell[k]["replan"], ".2f") for k in one if k in shell)
+                             + " s against " + ", ".join(fmt(shell[k]["cold"], ".2f") for k in one if k in shell) + " s")
+                            if shell else "") + ".")
     if "feedback" in done and done["feedback"].headline:
         h = done["feedback"].headline
         lines.append(f"- **Feedback**: {h['with_failure']}/{h['plans']} solves had a router failure; final objective / "
