@@ -5,7 +5,12 @@ BIN    := $(VENV)/bin
 WAMP   := $(BIN)/wamp
 OUT    := out
 
-.PHONY: run test lint bench paper fuzz clean
+.PHONY: run test lint bench paper fuzz clean bytecode
+
+# Byte-compile the package: a process then reads .pyc files instead of compiling every module
+# (about 0.3 s of each start-up) where PYTHONDONTWRITEBYTECODE keeps Python from writing them.
+bytecode: | $(BIN)/python
+	$(BIN)/python -m compileall -q wamp_cli
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -32,12 +37,12 @@ test: $(VENV)/.installed-dev
 lint: $(VENV)/.installed-dev
 	$(BIN)/ruff check wamp_cli tests scripts
 
-bench: $(VENV)/.installed
+bench: $(VENV)/.installed bytecode
 	$(BIN)/python scripts/bench_application.py
 
 # The paper's experiments: docs/results.md and docs/results/ (about half an hour, one job).
 # The optional peers (OR-Tools, PyVRP) come from the bench extra.
-paper: $(VENV)/.installed
+paper: $(VENV)/.installed bytecode
 	$(BIN)/python -c "import ortools, pyvrp" 2>/dev/null || $(BIN)/pip install -q -e '.[bench]'
 	$(BIN)/python scripts/paper.py --jobs 1
 
