@@ -184,6 +184,7 @@ def solve(
                 if interrupt.requested() is not None:
                     raise interrupt.Interrupted(interrupt.requested(), "loading")
                 old_plan = load_plan(previous) if previous is not None else None
+                compiled.skip_blas_check()
                 loaded = compiled.load()
                 if loaded.compiled:  # the first run on this machine; the time limit starts after it
                     typer.echo(f"wamp: compiled its Numba kernels in {loaded.seconds:.1f} s "

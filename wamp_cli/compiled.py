@@ -17,10 +17,14 @@ types the solver passes). They cost twice, once each, apart from any solve:
 `load()` warms every module before the pre-computation forks, so the children inherit the
 compiled code. The planner calls it first and, when it had to compile, starts the solve's
 clock afterwards: the time limit is never spent on compiling.
+
+`skip_blas_check()`, which `wamp solve` calls first, keeps Numba's set-up from importing
+scipy.linalg (docs/design.md, "Start-up").
 """
 
 from __future__ import annotations
 
+import sys
 import time
 from dataclasses import dataclass
 from types import ModuleType
@@ -49,6 +53,25 @@ def dispatchers() -> list:
 
 
 _loaded: list[Load] = []
+
+BLAS = "scipy.linalg.cython_blas"
+
+
+def skip_blas_check() -> None:
+    """Import Numba's array maths with its BLAS check failing, once, in a process that has not
+    imported them yet: the check imports scipy.linalg (a quarter of a second of start-up) only
+    to offer np.dot and np.linalg to compiled code, and no kernel here calls them. The import
+    is blocked for that moment only, so a later `import scipy.linalg` works as ever; Numba code
+    of this process's own that calls np.dot would need scipy.linalg imported first. For `wamp
+    solve`'s own process, not for the Python API (whose caller's process it is)."""
+    if "numba.np.arraymath" in sys.modules or "scipy.linalg" in sys.modules:
+        return
+    sys.modules[BLAS] = None  # makes `import scipy.linalg.cython_blas` raise ImportError
+    try:
+        import numba.np.arraymath  # noqa: F401
+    finally:
+        if BLAS in sys.modules and sys.modules[BLAS] is None:
+            del sys.modules[BLAS]
 
 
 def load() -> Load:
