@@ -301,3 +301,28 @@ def test_solves_do_not_keep_each_others_grids_alive():
         inst, _ = planted(1, 4, 30 + seed)
         assert solve(inst, SolveParams(max_iterations=20, parallel=False)).status == "complete"
     assert alive() <= before + 1
+
+
+def test_an_open_field_leg_is_the_shortest_dubins_curve():
+    """Without Gaussians or keep-outs a leg flown in its shortest time is one Dubins word from
+    the start pose to the waypoint, of exactly the scheduled length; across a Gaussian the
+    same leg, given more time, still flies."""
+    from wamp_cli.geometry.dubins import dubins_shortest
+
+    start, goal = (5.0, 5.0), (30.0, 22.0)
+    inst = Instance(
+        size=(40.0, 40.0),
+        vehicles=(Vehicle(id="a", start=start, heading=90.0, speed=2.0, turn_radius=1.5),),
+        waypoints=(Waypoint(id="p", center=goal, radius=0.0, heading=(0.0, 0.0)),),
+        cost=CostField(base=1.0),
+    )
+    t = float(dubins_shortest(*start, math.pi / 2, *goal, 0.0, 1.5).length) / 2.0
+    res = route_vehicle(inst, estimates_for(inst), 0, [0], [t])
+    assert isinstance(res, VehicleRoute), res
+    assert len(res.segs) <= 3 and sum(s.length for s in res.segs) == pytest.approx(2.0 * t, rel=1e-9)
+    assert violations(plan_for(inst, {0: ([0], [t], res)})) == []
+    hilly = inst.model_copy(update={"cost": CostField(
+        base=1.0, gaussians=(Gaussian(center=(18.0, 14.0), height=3.0, sigma=(4.0, 4.0)),))})
+    res = route_vehicle(hilly, estimates_for(hilly), 0, [0], [1.2 * t])
+    assert isinstance(res, VehicleRoute), res
+    assert violations(plan_for(hilly, {0: ([0], [1.2 * t], res)})) == []

@@ -103,6 +103,9 @@ class LegRouter:
         self.cap = int(params.max_expansions * est.grid.nx * est.grid.ny)
         self._smoothed: dict[tuple, Smoothed] = {}
         self._pools: dict[tuple, CandidateSet] = {}
+        # A uniform cost rate and no keep-outs: a leg's best candidates are direct Dubins curves
+        # (a grid path only approximates a straight line there), so `leg` tries them first.
+        self.open_field = not instance.cost.gaussians and not instance.keepouts
 
     # ------------------------------------------------------------------ pieces of a leg
 
@@ -229,6 +232,10 @@ class LegRouter:
             pools.append(cs)
             return cs
 
+        if self.open_field:
+            got = self.try_pool(pool_for(None), start, need, clr)
+            if got is not None:
+                return FlownLeg(got)
         # 1. Time-constrained A* with the leg's length budget; tighter budgets if smoothing
         #    made the leg late.
         budget = need
