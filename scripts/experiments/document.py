@@ -87,6 +87,10 @@ def summary(cfg: Config, done: dict[str, Section]) -> str:
         parts = [f"{m} {fmt(v['median'], '.4f')}" for m, v in h.items()]
         lines.append(f"- **TSP** (TSPLIB, 40-105 cities): median flown cost / optimal tour: **{', '.join(parts)}** "
                      f"(target: within 1.05 for min and greedy; paper: about 1.2).")
+    if "tsp-large" in done:
+        h = done["tsp-large"].headline
+        lines.append(f"- **TSPLIB at scale** (200-1,002 cities): median flown / optimal **{fmt(h['median'], '.4f')}**, "
+                     f"worst {fmt(h['max'], '.4f')}, {h['complete']} of {h['n']} complete.")
     if "vrptw" in done:
         h = done["vrptw"].headline
         parts = []
