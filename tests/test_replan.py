@@ -110,3 +110,22 @@ def test_a_re_plan_flies_the_rest_of_a_route_as_before(cold):
     for a, b in zip(new.visits[k:], was[k:], strict=True):
         assert a.pose[:2] == pytest.approx(b.pose[:2], abs=1e-6)
         assert abs((a.pose[2] - b.pose[2] + 180.0) % 360.0 - 180.0) < 1e-6
+
+
+def test_legs_from_or_to_a_moved_waypoint_are_not_reused(cold):
+    """An old leg is held (cached, its duration kept) only when both its waypoints are as they
+    were: one that starts at a moved waypoint started from a pose that means nothing now."""
+    inst, old = cold
+    vp = max(old.vehicles, key=lambda v: len(v.visits))
+    moved = vp.visits[1].waypoint
+    j = inst.waypoint_index()[moved]
+    w = inst.waypoints[j]
+    waypoints = list(inst.waypoints)
+    waypoints[j] = w.model_copy(update={"center": (w.center[0] + 1.0, w.center[1])})
+    edited = inst.model_copy(update={"waypoints": tuple(waypoints)})
+    n_vehicles = len(inst.vehicles)
+    before = Previous.of(old, inst).legs
+    after = Previous.of(old, edited).legs
+    assert any(leg.node == n_vehicles + j for leg in before) and any(leg.waypoint == j for leg in before)
+    assert not any(leg.node == n_vehicles + j or leg.waypoint == j for leg in after)
+    assert len(after) == len(before) - 2

@@ -287,8 +287,10 @@ class Planner:
             stop = {"time_limit": min(self.budget.remaining(), p.time_limit), "max_iterations": max_iterations,
                     "stall_iterations": stall, "vrp_iterations": vrp}
         if self.previous is not None and "stall_iterations" in stop:
-            # A re-plan's searches start from the old plan's orders: a local optimum, but for
-            # the edit.
+            # A re-plan's searches start from the old plan's orders (a local optimum but for the
+            # edit), its restarts from the last schedule: repairs, not searches afresh. (So
+            # short a search rarely stands STEADY_ITERATIONS long enough for the second core to
+            # route ahead; the re-plan's legs are mostly in the cache anyway.)
             stop["stall_iterations"] = max(1, round(REPLAN_STALL * stop["stall_iterations"]))
         return SequencerParams(
             surrogate=p.surrogate,

@@ -104,7 +104,7 @@ class OldLeg:
 
 def _old_legs(plan: Plan, instance: Instance) -> tuple[OldLeg, ...]:
     """The old plan's legs that are still flyable as they were: same map, keep-outs and cost
-    field, same vehicle, a target waypoint unchanged (circle and heading range). A leg is
+    field, same vehicle, both its waypoints unchanged (circle and heading range). A leg is
     re-used only from the very pose it started at (the cache's key), so a leg after a change
     in its route is simply never looked up."""
     old = plan.instance
@@ -131,9 +131,12 @@ def _old_legs(plan: Plan, instance: Instance) -> tuple[OldLeg, ...]:
             w_old = old_waypoints.get(visit.waypoint)
             piece = geom.between(veh.speed * t_prev, veh.speed * visit.time)
             end = geom.pose_at(veh.speed * visit.time)
-            if j is not None and w_old is not None and node is not None and piece and _same_target(w_old, instance.waypoints[j]):
+            same = j is not None and w_old is not None and _same_target(w_old, instance.waypoints[j])
+            if same and node is not None and piece:
                 out.append(OldLeg(v, node, j, t_prev, visit.time, pose, tuple(pieces_of(piece))))
-            node = None if j is None else n_vehicles + j
+            # A leg from a waypoint that moved (or went) starts from a pose that means nothing
+            # now: it is neither re-used nor kept.
+            node = n_vehicles + j if same else None
             t_prev, pose = visit.time, end
     return tuple(out)
 

@@ -104,8 +104,9 @@ class Grid:
 
 
 class Rows:
-    """Per-waypoint rows over the grid's cells, indexed as a (W, n_cells) array would be
-    (`rows[j]`, `rows[j, cells]`, `rows[:, cells]`, `.shape`), but kept as separate rows: the
+    """Per-waypoint rows over the grid's cells, indexed as a (W, n_cells) array would be in
+    the forms `rows[j]`, `rows[j, cells]`, `rows[:, cells]`, `rows[[j, ...]]` and `.shape`
+    (others, such as a boolean mask of rows, need `np.asarray(rows)`), but kept as separate rows: the
     pre-computation takes the rows of waypoints searched before (`precompute.kept`) as they
     are, instead of copying every row into one block on every solve."""
 

@@ -17,7 +17,7 @@ from .segments import Seg
 # Integrals computed in this process, of the latest cost field only (the values of one field
 # mean nothing for another): a solve's assembly and its validator integrate the same written
 # segments, and a re-plan the old plan's unchanged ones. Emptied when it grows past MEMO_SIZE.
-MEMO_SIZE = 200_000
+MEMO_SIZE = 50_000  # about 300 bytes each
 _memo_spec: CostField | None = None
 _memo: dict[tuple[Seg, float], float] = {}
 
