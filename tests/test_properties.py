@@ -42,7 +42,9 @@ from .strategies import (
     to_yaml,
 )
 
-EXAMPLES = int(os.environ.get("WAMP_PROPERTY_EXAMPLES", "120"))
+# 80 keeps the suite inside CI's 10 minutes on 2 cores (this file was 4 of its 8-9.5 minutes at
+# 120); `make fuzz` runs thousands of random instances, and WAMP_PROPERTY_EXAMPLES raises it.
+EXAMPLES = int(os.environ.get("WAMP_PROPERTY_EXAMPLES", "80"))
 
 _V = {"id": "uav1", "start": [10, 10], "heading": 0, "speed": 10, "turn_radius": 1}
 
