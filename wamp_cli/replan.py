@@ -59,9 +59,10 @@ class Previous:
         return cls(tuple(tuple(r) for r in routes), vehicle_of, tuple(removed), added, _old_legs(plan, instance))
 
     def bounds(self) -> Bounds:
-        """Each old leg's flown duration as its minimum: the timetable then gives a leg the
-        old plan kept its old duration, which the leg cache (`seed`) holds flown, instead of a
-        shorter one the router would first have to fail."""
+        """Each old leg's flown duration as its minimum, and kept (`Bounds.kept`): the timetable
+        then gives a leg the old plan kept its old duration, which the leg cache (`seed`) holds
+        flown, instead of a shorter one the router would first have to fail or a longer one it
+        would route again."""
         durations = {(leg.vehicle, leg.node, leg.waypoint): leg.t_end - leg.t_start for leg in self.legs}
         return Bounds(durations, kept=frozenset(durations))
 

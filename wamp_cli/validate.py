@@ -23,7 +23,7 @@ from .geometry import (
     segment_hits_triangle,
 )
 from .geometry.angles import heading_in_range_deg, norm_deg
-from .geometry.keepout import segment_bbox
+from .geometry.keepout import box_in_map, segment_bbox, triangle_bbox
 from .model import Instance, Plan, status_for
 
 HEADING_TOL = 1e-3  # degrees
@@ -165,8 +165,7 @@ def _check_vehicle(inst: Instance, field: Field, vi: int, vp: Any, vehicle: Any,
     ttol = inst.time_tol
     wps = {w.id: w for w in inst.waypoints}
     segs = [from_model(s) for s in vp.path]
-    boxes = [(min(x for x, _ in tri), min(y for _, y in tri), max(x for x, _ in tri), max(y for _, y in tri))
-             for tri in inst.keepouts]  # fmt: skip
+    boxes = [triangle_bbox(tri) for tri in inst.keepouts]
 
     # Headings as written must be normalised.
     for k, s in enumerate(vp.path):
@@ -192,12 +191,13 @@ def _check_vehicle(inst: Instance, field: Field, vi: int, vp: Any, vehicle: Any,
             out.append(Violation("heading-jump", where, f"heading differs by {turn:.6g} deg from {what}"))
         if s.type == "arc" and s.radius < vehicle.turn_radius * (1.0 - 1e-9):
             out.append(Violation("turn-radius", where, f"arc radius {s.radius:g} is below the turn radius {vehicle.turn_radius:g}"))
-        x0, y0, x1, y1 = segment_bbox(seg)
+        box = segment_bbox(seg)
+        x0, y0, x1, y1 = box
         for t, (tri, (tx0, ty0, tx1, ty1)) in enumerate(zip(inst.keepouts, boxes, strict=True)):
             # A segment whose bounding box misses the triangle's cannot pass inside it.
             if x1 > tx0 and x0 < tx1 and y1 > ty0 and y0 < ty1 and segment_hits_triangle(seg, tri, ptol):
                 out.append(Violation("keepout", where, f"{s.type} passes inside keepouts[{t}]"))
-        if not (x0 >= -ptol and y0 >= -ptol and x1 <= inst.size[0] + ptol and y1 <= inst.size[1] + ptol):
+        if not box_in_map(box, inst.size, ptol):
             out.append(Violation("map", where, f"{s.type} leaves the map [0, {inst.size[0]:g}] x [0, {inst.size[1]:g}]"))
         end = seg.end()
         prev = (end.x, end.y, math.degrees(end.theta))

@@ -23,7 +23,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from wamp_cli.files import instance_to_data, load_instance, plan_to_json
+from wamp_cli.files import load_instance, plan_to_json
 from wamp_cli.inflight import solve_in_flight
 from wamp_cli.model import Instance, Plan, Waypoint
 from wamp_cli.planner import SolveParams, solve
@@ -114,7 +114,7 @@ def shell_times(files: list[Path], params: SolveParams, progress: bool = True) -
     """Per one-waypoint edit: median seconds, from spawn to exit, of `wamp solve EDITED --from
     OLD` and of a cold `wamp solve EDITED` (fresh processes: nothing kept), after one untimed
     warm-up solve (the one-time compile)."""
-    import yaml
+    from wamp_cli.generate.common import instance_yaml
 
     out: dict[str, dict[str, list[float]]] = {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -126,7 +126,7 @@ def shell_times(files: list[Path], params: SolveParams, progress: bool = True) -
             for name, edited, _touched, in_flight in edits(inst, old):
                 if in_flight is not None:
                     continue
-                Path(f"{tmp}/ed.yaml").write_text(yaml.safe_dump(instance_to_data(edited), sort_keys=False))
+                Path(f"{tmp}/ed.yaml").write_text(instance_yaml(edited))
                 common = ["--seed", str(params.seed), "--time-limit", f"{params.time_limit:g}"]
                 cold = spawn(["solve", f"{tmp}/ed.yaml", *common, "-o", f"{tmp}/cold.json"])
                 new = spawn(["solve", f"{tmp}/ed.yaml", "--from", f"{tmp}/old.json", *common, "-o", f"{tmp}/new.json"])

@@ -149,9 +149,22 @@ def segment_bbox(seg: Seg) -> tuple[float, float, float, float]:
     return min(xs), min(ys), max(xs), max(ys)
 
 
-def segment_in_map(seg: Seg, size: Sequence[float], tol: float) -> bool:
-    x0, y0, x1, y1 = segment_bbox(seg)
+def triangle_bbox(tri: Tri, grow: float = 0.0) -> tuple[float, float, float, float]:
+    """Bounding box (xmin, ymin, xmax, ymax) of a triangle, grown by `grow` on every side: a
+    segment whose box misses it cannot pass inside the triangle (grown that much)."""
+    xs = [float(p[0]) for p in tri]
+    ys = [float(p[1]) for p in tri]
+    return min(xs) - grow, min(ys) - grow, max(xs) + grow, max(ys) + grow
+
+
+def box_in_map(box: tuple[float, float, float, float], size: Sequence[float], tol: float) -> bool:
+    """Does the box (xmin, ymin, xmax, ymax) lie in the map [0, W] x [0, H] grown by `tol`?"""
+    x0, y0, x1, y1 = box
     return x0 >= -tol and y0 >= -tol and x1 <= size[0] + tol and y1 <= size[1] + tol
+
+
+def segment_in_map(seg: Seg, size: Sequence[float], tol: float) -> bool:
+    return box_in_map(segment_bbox(seg), size, tol)
 
 
 def point_in_triangle(x: float, y: float, tri: Tri, tol: float = 0.0) -> bool:

@@ -4,8 +4,8 @@ A re-plan (`solve(edited, previous=old)`) usually keeps the map, the cost field 
 keep-outs, and most waypoints: their grid searches are the same arrays again (a search depends
 only on the grid and the waypoint's goal cells), so the pre-computation takes them from here
 and searches only for waypoints it has not seen. One map is kept at a time, and only the
-waypoints of its latest solve (the rows of one instance's `Estimates`); `forget()` frees them. A search taken from here is the array the search
-would have computed, so plans do not change.
+waypoints of its latest solve (the rows of one instance's `Estimates`); `forget()` frees them.
+A search taken from here is the array the search would have computed, so plans do not change.
 """
 
 from __future__ import annotations

@@ -264,10 +264,7 @@ class LegRouter:
                 break
         # 2. The cheapest grid path (cost_to downhill): what A* looks for, when its label cap
         #    stopped it first (a budget at the path's exact length makes it search widely).
-        cp = self.rows.cheapest.get((start_cell, j))
-        if cp is None:
-            cp = self.search.descend(start_cell, goals, cost_j, by_cost=True)
-            self.rows.cheapest[(start_cell, j)] = cp
+        cp = self.cheapest_path(start_cell, j)
         if cp.found and cp.cells not in seen:
             seen.add(cp.cells)
             got = self.try_pool(pool_for(cp.cells), start, need, clr)
@@ -288,6 +285,14 @@ class LegRouter:
             return FlownLeg(got)
         return self.failure(start, need, j, nxt, next_need, pools, clr, verify)
 
+    def cheapest_path(self, start_cell: int, j: int):
+        """The cheapest grid path from a cell to waypoint j (cost_to downhill), kept per cell."""
+        cp = self.rows.cheapest.get((start_cell, j))
+        if cp is None:
+            cp = self.search.descend(start_cell, self.rows.goals_of(j), self.rows.cost_to(j), by_cost=True)
+            self.rows.cheapest[(start_cell, j)] = cp
+        return cp
+
     def leg_to(self, start: Pose, need: float, j: int, target: Pose) -> FlownLeg | None:
         """A leg to waypoint j of length exactly `need` that ends at the pose `target` (inside
         the waypoint, a heading in its range), or None when none found fits: the cheapest grid
@@ -296,11 +301,7 @@ class LegRouter:
         goal = LegGoal(j, target.x, target.y, 0.0, heading, heading)
         clr = self.clearance.relaxed_for(start.x, start.y)
         ctx = SmoothContext(self.est.grid, self.blocked, self.field, clr, self.r, self.tw)
-        start_cell = self.est.grid.cell_of(start.x, start.y)
-        cp = self.rows.cheapest.get((start_cell, j))
-        if cp is None:
-            cp = self.search.descend(start_cell, self.rows.goals_of(j), self.rows.cost_to(j), by_cost=True)
-            self.rows.cheapest[(start_cell, j)] = cp
+        cp = self.cheapest_path(self.est.grid.cell_of(start.x, start.y), j)
         smoothed = [self.smoothed(ctx, start, cp.cells)] if cp.found and cp.cells else []
         got = self.try_pool(self.candidates(start, goal, smoothed, None, clr), start, need, clr)
         return None if got is None else FlownLeg(got)

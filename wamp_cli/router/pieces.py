@@ -14,7 +14,7 @@ from typing import Protocol
 
 import numpy as np
 
-from ..geometry.keepout import segment_bbox, segment_hits_triangle
+from ..geometry.keepout import box_in_map, segment_bbox, segment_hits_triangle, triangle_bbox
 from ..geometry.segments import Pose, Seg
 from ..model import Instance
 
@@ -130,12 +130,6 @@ class ChainGeom:
         return out
 
 
-def _tri_bbox(tri, grow: float) -> tuple[float, float, float, float]:
-    xs = [p[0] for p in tri]
-    ys = [p[1] for p in tri]
-    return min(xs) - grow, min(ys) - grow, max(xs) + grow, max(ys) + grow
-
-
 def _point_tri_distance(x: float, y: float, tri) -> float:
     """Signed-ish test helper: 0 inside, else Euclidean distance to the triangle."""
     best = math.inf
@@ -169,7 +163,7 @@ class Clearance:
         self.size = (float(instance.size[0]), float(instance.size[1]))
         self.margin = float(margin)
         self.tris = [tuple((float(p[0]), float(p[1])) for p in t) for t in instance.keepouts]
-        self.boxes = [_tri_bbox(t, self.margin) for t in self.tris]
+        self.boxes = [triangle_bbox(t, self.margin) for t in self.tris]
         self.tols = [-self.margin] * len(self.tris)
         self.map_tol = -self.margin
         self.checks = 0
@@ -194,10 +188,10 @@ class Clearance:
 
     def seg_ok(self, seg: Seg) -> bool:
         self.checks += 1
-        x0, y0, x1, y1 = segment_bbox(seg)
-        t = self.map_tol
-        if x0 < -t or y0 < -t or x1 > self.size[0] + t or y1 > self.size[1] + t:
+        box = segment_bbox(seg)
+        if not box_in_map(box, self.size, self.map_tol):
             return False
+        x0, y0, x1, y1 = box
         for tri, (bx0, by0, bx1, by1), tol in zip(self.tris, self.boxes, self.tols, strict=True):
             if x1 < bx0 or x0 > bx1 or y1 < by0 or y0 > by1:
                 continue
