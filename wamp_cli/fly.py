@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol
 
 from .assemble import FlownVehicle
@@ -100,10 +100,19 @@ class RoutingHelper(Protocol):
         """Every vehicle with a route, routed (None: not reached before a stop)."""
 
 
+def waiting_priced(estimates: Estimates, free_rate: FreeRate | str) -> Estimates:
+    """The estimates as `free_rate` prices waiting: with their `loiter` factors for
+    `FreeRate.LOCAL`, without them (every leg at the free rate itself) otherwise."""
+    if FreeRate(free_rate) is FreeRate.LOCAL or estimates.loiter is None:
+        return estimates
+    return replace(estimates, loiter=None)
+
+
 class Flyer:
     """Flies assignments of one instance (see the module doc).
 
-    `free_rate` prices waiting in the timetable (`FreeRate.BASE`: the cost field's base rate);
+    `free_rate` prices waiting in the timetable (`FreeRate.LOCAL`: the cheapest rate a loop near
+    each leg flies at, `Estimates.loiter`; `BASE`: the cost field's base rate on every leg);
     `should_stop()` is asked before each vehicle is routed (a vehicle not routed is None in the
     flight) and before each leg (a route stopped there fails that leg, `router.STOPPED`); `timetable` is the timetable method.
     """
@@ -116,15 +125,15 @@ class Flyer:
         cache: LegCache | None = None,
         router: RouterParams = RouterParams(),
         timetable: TimetableMethod | str = TimetableMethod.LP,
-        free_rate: FreeRate | str = FreeRate.BASE,
+        free_rate: FreeRate | str = FreeRate.LOCAL,
         should_stop: Callable[[], bool] = never,
         helper: RoutingHelper | None = None,
     ):
-        self.instance, self.estimates = instance, estimates
+        self.instance, self.estimates = instance, waiting_priced(estimates, free_rate)
         self.cache = LegCache() if cache is None else cache
         self.router = router
         self.method = TimetableMethod(timetable)
-        self.free_rate = instance.cost.base if FreeRate(free_rate) is FreeRate.BASE else 0.0
+        self.free_rate = FreeRate(free_rate).rate(instance.cost.base)
         self.should_stop = should_stop
         self.helper = helper
         self.log = FlightLog()

@@ -62,10 +62,17 @@ class Stopped(StrEnum):
 
 
 class FreeRate(StrEnum):
-    """What waiting costs: the cost field's base rate, or nothing (the paper's free time)."""
+    """What waiting costs: the cheapest cost rate a loop near the leg flies at
+    (`Estimates.loiter`), the cost field's base rate on every leg, or nothing (the paper's
+    free time)."""
 
+    LOCAL = "local"
     BASE = "base"
     ZERO = "zero"
+
+    def rate(self, base: float) -> float:
+        """The free rate the stages multiply by each leg's wait factor."""
+        return 0.0 if self is FreeRate.ZERO else float(base)
 
 
 def one_of(enum: type[StrEnum]) -> str:

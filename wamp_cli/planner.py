@@ -24,7 +24,7 @@ from .budget import TimeBudget
 from .diagnose import explain_unassigned
 from .errors import ParamError
 from .feedback import BoundRule, every_failure, twins_of
-from .fly import Flight, Flyer, flown_vehicles
+from .fly import Flight, Flyer, flown_vehicles, waiting_priced
 from .model import MAX_ABS, Instance, Objective, Plan, Unassigned
 from .options import (
     FreeRate,
@@ -79,7 +79,7 @@ class SolveParams:
     makespan_weight: float | None = None
     cell_size: float | None = None
     max_replans: int = 30
-    free_rate: FreeRate | str = FreeRate.BASE  # what waiting costs: the base rate, or nothing
+    free_rate: FreeRate | str = FreeRate.LOCAL  # what waiting costs: the rate where it loiters, the base rate, or nothing
     parallel: bool = True  # use a free second core (pre-computation, routing); never changes the plan
     effort: float = 1.0  # scales the sequencer's work budget (sequencer.work_budget)
     stop: StopRule | str = StopRule.WORK  # the sequencer stops on work done, or on the paper's clock
@@ -139,7 +139,8 @@ def precompute_params(instance: Instance, params: SolveParams) -> PrecomputePara
 
 def estimates_for(instance: Instance, params: SolveParams = SolveParams()) -> Estimates:
     """The estimates `solve(instance, params)` plans with (the same grid)."""
-    return precompute(_with_weight(instance, params.makespan_weight), precompute_params(instance, params))
+    est = precompute(_with_weight(instance, params.makespan_weight), precompute_params(instance, params))
+    return waiting_priced(est, params.free_rate)
 
 
 def _with_weight(instance: Instance, weight: float | None) -> Instance:
@@ -226,7 +227,7 @@ class Planner:
 
     def _precompute(self) -> Estimates:
         t0 = time.perf_counter()
-        est = precompute(self.instance, precompute_params(self.instance, self.params))
+        est = waiting_priced(precompute(self.instance, precompute_params(self.instance, self.params)), self.params.free_rate)
         self.stats.precompute_seconds += time.perf_counter() - t0
         g = est.grid
         self.stats.precompute_info = {"cells": g.n_cells, "cell_size": g.cell, "warnings": list(est.warnings)}
@@ -296,7 +297,7 @@ class Planner:
             surrogate=p.surrogate,
             method=choose_method(self.instance, p.sequencer),
             seed=p.seed + self.stats.sequencer_runs,
-            free_rate=self.instance.cost.base if p.free_rate is FreeRate.BASE else 0.0,
+            free_rate=p.free_rate.rate(self.instance.cost.base),
             **stop,
         )
 

@@ -38,6 +38,9 @@ class LegEstimate:
     c_fast: float  # its cost
     t_cheap: float  # duration of the cheapest path (>= t_min)
     c_cheap: float  # its cost (<= c_fast)
+    # What a unit of waiting on this leg costs, as a multiple of the free rate: the cheapest
+    # rate a loop near either end of the leg flies at, over the base rate (`Estimates.loiter`).
+    wait_factor: float = 1.0
 
     @functools.cached_property
     def slope(self) -> float:
@@ -48,10 +51,11 @@ class LegEstimate:
         return max(0.0, (self.c_fast - self.c_cheap) / span)
 
     def cost_at(self, duration: float, free_rate: float = 0.0) -> float:
-        """Estimated cost when the leg is given `duration` (>= t_min)."""
+        """Estimated cost when the leg is given `duration` (>= t_min): time beyond the cheapest
+        path costs `free_rate * wait_factor` per unit."""
         d = max(duration, self.t_min)
         reduced = min(d, self.t_cheap) - self.t_min
-        return self.c_fast - self.slope * reduced + free_rate * max(0.0, d - self.t_cheap)
+        return self.c_fast - self.slope * reduced + free_rate * self.wait_factor * max(0.0, d - self.t_cheap)
 
     @property
     def reachable(self) -> bool:
@@ -156,6 +160,10 @@ class Estimates:
     # grid path from c to j's goal cells; -1 at goal cells and where j is unreachable.
     fast_pred: np.ndarray | Rows | None = field(default=None, repr=False)  # (W, n_cells) int32
     cheap_pred: np.ndarray | Rows | None = field(default=None, repr=False)  # (W, n_cells) int32
+    # Per node (V + W): the cheapest cost rate of a loop of the smallest turn radius near it
+    # (`precompute.loiter`), as a multiple of the field's base rate; None: waiting costs the
+    # free rate alike on every leg (`LegEstimate.wait_factor` 1).
+    loiter: np.ndarray | None = field(default=None, repr=False)
 
     def leg(self, v: int, n: int, j: int) -> LegEstimate:
         """Estimate for vehicle v flying from node n (see docs/design.md) to waypoint j
@@ -171,6 +179,7 @@ class Estimates:
                 c_fast=float(self.fast_int[n, j]) / s,
                 t_cheap=float(self.cheap_len[n, j]) / s,
                 c_cheap=float(self.cheap_int[n, j]) / s,
+                wait_factor=1.0 if self.loiter is None else float(min(self.loiter[n], self.loiter[self.n_vehicles + j])),
             )
         return got
 

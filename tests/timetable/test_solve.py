@@ -224,6 +224,30 @@ def test_waiting_goes_on_the_earliest_leg_it_can():
     assert tt.times[0] == pytest.approx((27.0, 28.0, 29.0, 30.0))
 
 
+def test_waiting_goes_where_loitering_is_cheapest():
+    """With `Estimates.loiter`, a unit of waiting on a leg costs the free rate times the lower of
+    its ends' factors: the LP waits on the cheapest leg, and the objective prices it so; the
+    `lp` surrogate (RouteLP) agrees."""
+    from dataclasses import replace
+
+    from wamp_cli.timetable import RouteLP
+
+    inst = make_instance(1, [(0, 1e6), (0, 1e6), (0, 1e6), (30.0, 1e6)])
+    est = make_estimates(1, 4, {(n, n): (1.0, 1.0, 1.0, 1.0) for n in range(4)})
+    # Nodes: start, w0..w3. Loitering is dear everywhere but near w2: the legs into and out of
+    # it wait cheaply, and the tie-break picks the earlier.
+    priced = replace(est, loiter=np.array([5.0, 5.0, 5.0, 1.5, 5.0]))
+    asg = Assignment(((0, 1, 2, 3),), ())
+    tt = solve_timetable(inst, priced, asg, free_rate=1.0)
+    assert tt.status is TimetableStatus.OPTIMAL
+    assert tt.times[0] == pytest.approx((1.0, 2.0, 29.0, 30.0))  # the 26 h wait on w1 -> w2
+    assert tt.objective == pytest.approx(4.0 + 1.5 * 26.0)
+    assert RouteLP(inst, priced, free_rate=1.0).objective([(0, 1, 2, 3)]) == pytest.approx(tt.objective)
+    # Without the factors every leg waits at the free rate itself, on the earliest leg.
+    flat = solve_timetable(inst, est, asg, free_rate=1.0)
+    assert flat.objective == pytest.approx(4.0 + 26.0)
+
+
 @pytest.mark.parametrize("seed", range(30))
 def test_without_presolve_the_same_status_and_objective(seed):
     # The `lp` surrogate solves its LPs without HiGHS's presolve: only the objective is used,

@@ -15,6 +15,7 @@ from . import searches
 from .grid import build_grid, choose_cell, goal_cells
 from .kept import kept
 from .line_of_sight import correct, geometric_paths
+from .loiter import loiter_factors
 from .params import PrecomputeParams
 from .searches import grid_search
 
@@ -118,6 +119,7 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
         cost_to=cost_to,
         goal_cells=goals,
         warnings=tuple(notes),
+        loiter=loiter_factors(instance, grid),
         fast_pred=fast_pred,
         cheap_pred=cheap_pred,
     )

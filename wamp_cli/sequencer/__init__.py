@@ -55,6 +55,11 @@ STEADY_ITERATIONS = 10
 # more than its estimate, and 1 took its restarts from 29 to 6, but cost 8.8 % of the
 # application set's objective; off until it is given per leg rather than to every leg alike.
 TURN_PAD = 0.0
+# The share of each leg's forced turn (`sequencer.turns`) added to its minimum duration in the
+# STN (docs/design.md, "Turns the legs force"): at 1 it halved the restarts over 68 fresh and
+# shipped instances, but changed the objectives by noise alone (pooled 0.991, the application
+# set 1.015 worse); off until it buys more than fewer restarts.
+TURN_SHARE = 0.0
 
 
 @dataclass(frozen=True)
@@ -85,6 +90,9 @@ class SequencerParams:
     # straight-line estimates leave out (0: the paper's bare estimates); not on legs with a
     # router bound, which include it.
     turn_pad: float = TURN_PAD
+    # Share of the turn each leg forces (sequencer.turns: leaving a start's heading, out of and
+    # into heading ranges) added to its minimum duration in the STN; not on legs with a bound.
+    turn_share: float = TURN_SHARE
 
     def __post_init__(self) -> None:
         def bad(name: str, rule: str) -> ParamError:
@@ -110,6 +118,8 @@ class SequencerParams:
             raise bad("free_rate", "must be a finite number >= 0")
         if not (self.turn_pad >= 0 and math.isfinite(self.turn_pad)):
             raise bad("turn_pad", "must be a finite number >= 0")
+        if not (self.turn_share >= 0 and math.isfinite(self.turn_share)):
+            raise bad("turn_share", "must be a finite number >= 0")
 
 
 def choose_method(instance: Instance, method: SequencerMethod | str) -> SequencerMethod:
@@ -193,7 +203,8 @@ def sequence(
     """
     t0 = time.perf_counter()
     params = replace(params, method=choose_method(instance, params.method))
-    problem = build_problem(instance, estimates, bounds, free_rate=params.free_rate, turn_pad=params.turn_pad)
+    problem = build_problem(instance, estimates, bounds, free_rate=params.free_rate, turn_pad=params.turn_pad,
+                            turn_share=params.turn_share)
     surrogate = SurrogateObjective(params.surrogate, problem, instance=instance, estimates=estimates, bounds=bounds)
     V, W = problem.n_vehicles, problem.n_waypoints
     start = State.empty(V, W) if initial is None else repair(problem, State.from_assignment(initial, W))

@@ -23,6 +23,7 @@ from ..model import Instance
 from ..numeric import InstanceArrays
 from ..priority import Priorities
 from ..stages import Bounds, Estimates
+from .turns import turn_lengths
 
 # Absolute slack on time comparisons, so that sums computed in different orders agree.
 TIME_TOL = 1e-9
@@ -60,8 +61,10 @@ class Problem:
     rel_of: tuple[tuple[int, ...], ...]  # per waypoint, indices into `relative`
     makespan_weight: float
     free_rate: float
+    loiter: np.ndarray  # (N,) per node, what waiting near it costs as a multiple of free_rate (Estimates.loiter)
     priorities: Priorities  # the plan order's weights (uniform without priorities)
     turn_pad: float = 0.0  # turn radii added to t_min of the legs without a router bound
+    turn_share: float = 0.0  # share of each leg's forced turn (turns.py) added to its t_min
 
     @cached_property
     def rel_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -110,6 +113,7 @@ def build_problem(
     free_rate: float = 0.0,
     makespan_weight: float | None = None,
     turn_pad: float = 0.0,
+    turn_share: float = 0.0,
 ) -> Problem:
     """Gather the sequencer's arrays from an instance, its estimates and the router's bounds.
 
@@ -141,10 +145,13 @@ def build_problem(
     if turn_pad > 0.0:  # time to turn, which the straight-line estimates leave out
         radii = np.array([float(veh.turn_radius) for veh in instance.vehicles])
         t_min[:, : V + W, V : V + W] += (turn_pad * radii / speeds)[:, None, None]
+    if turn_share > 0.0:
+        t_min[:, : V + W, V : V + W] += turn_share * turn_lengths(instance) / speeds[:, None, None]
+    reach = t_min_est.copy()  # what `allowed` is judged on: bounds, no pads
     for (v, n, j), d in bounds.min_duration.items():
         if 0 <= v < V and 0 <= n < V + W and 0 <= j < W:
             # A router bound is an honest minimum that includes the turn: no pad on top of it.
-            t_min[v, n, V + j] = max(t_min_est[v, n, V + j], float(d))
+            t_min[v, n, V + j] = reach[v, n, V + j] = max(t_min_est[v, n, V + j], float(d))
     t_cheap = np.maximum(t_cheap_est, t_min)
     with np.errstate(invalid="ignore", divide="ignore"):
         span = t_cheap_est - t_min_est
@@ -160,7 +167,7 @@ def build_problem(
 
     allowed = arrays.allowed.copy()
     for v in range(V):
-        earliest = _earliest_from(t_min[v, : V + W, : V + W], v)
+        earliest = _earliest_from(reach[v, : V + W, : V + W], v)
         allowed[v] &= earliest[V:] <= window_end[V : V + W] + TIME_TOL
     # A vehicle that starts strictly inside a keep-out cannot fly at all (no point of a path may
     # lie inside one, its first included); diagnose says so for the waypoints this leaves out.
@@ -175,6 +182,9 @@ def build_problem(
         rel_of[r.b].append(i)
     pinned = _pinned(W, rels, possible)
     mw = instance.objective.makespan_weight if makespan_weight is None else makespan_weight
+    loiter = np.ones(N)
+    if estimates.loiter is not None:
+        loiter[: V + W] = estimates.loiter
     if not (free_rate >= 0.0 and math.isfinite(free_rate)):
         raise ParamError("free_rate", free_rate, "must be a finite number >= 0")
     return Problem(
@@ -196,8 +206,10 @@ def build_problem(
         rel_of=tuple(tuple(x) for x in rel_of),
         makespan_weight=float(mw),
         free_rate=float(free_rate),
+        loiter=loiter,
         priorities=Priorities.of(instance),
         turn_pad=float(turn_pad),
+        turn_share=float(turn_share),
     )
 
 

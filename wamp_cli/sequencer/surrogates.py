@@ -56,7 +56,7 @@ def min_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue:
         t += tc[prev, n]
         cost += cc[prev, n]
         if t < s[n]:
-            cost += problem.free_rate * (s[n] - t)
+            cost += problem.free_rate * (s[n] - t)  # at the free rate itself (segments.finish)
             t = s[n]
         prev = n
     return cost, t
@@ -68,7 +68,7 @@ def greedy_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue
         return 0.0, 0.0
     p = problem
     return _greedy(np.array(route, dtype=np.int64) + p.n_vehicles, v, p.window_start, p.window_end, p.t_min, p.t_cheap, p.slope,
-                   p.t_min_est, p.t_cheap_est, p.c_fast, p.makespan_weight, p.free_rate, TIME_TOL)
+                   p.t_min_est, p.t_cheap_est, p.c_fast, p.makespan_weight, p.free_rate, p.loiter, TIME_TOL)
 
 
 @njit(cache=True)
@@ -82,10 +82,11 @@ def _min(a: float, b: float) -> float:
 
 
 @njit(cache=True)
-def _greedy(nodes, v, s_all, e_all, tmin, tcheap, slope, tmin_est, tcheap_est, cfast, mw, rate, tol):
+def _greedy(nodes, v, s_all, e_all, tmin, tcheap, slope, tmin_est, tcheap_est, cfast, mw, rate, loiter, tol):
     """The greedy allocation of one route (nodes: its waypoints' node indices), compiled: a loop
     over legs that the sequencer runs for thousands of candidate routes. Position 0 is the
-    vehicle's start; leg k (1..m) ends at position k."""
+    vehicle's start; leg k (1..m) ends at position k. Waiting on a leg costs `rate` times the
+    lower of its ends' `loiter` factors."""
     m = nodes.size
     inf = np.inf
     s, e, d, cap, sl = np.zeros(m + 1), np.zeros(m + 1), np.zeros(m + 1), np.zeros(m + 1), np.zeros(m + 1)
@@ -135,7 +136,7 @@ def _greedy(nodes, v, s_all, e_all, tmin, tcheap, slope, tmin_est, tcheap_est, c
         b = nodes[k - 1]
         t0, t1 = tmin_est[v, prev, b], tcheap_est[v, prev, b]
         dur = _max(E[k] - E[k - 1], t0)
-        cost += cfast[v, prev, b] - sl[k] * (_min(dur, t1) - t0) + rate * _max(0.0, dur - t1)
+        cost += cfast[v, prev, b] - sl[k] * (_min(dur, t1) - t0) + rate * _min(loiter[prev], loiter[b]) * _max(0.0, dur - t1)
         prev = b
     return cost, E[m]
 
@@ -270,4 +271,4 @@ def warm() -> None:
     """Compile (or load) the `greedy` surrogate on tiny inputs of the sequencer's types."""
     legs = np.ones((1, 3, 3))
     win = np.array([0.0, 0.0, 10.0])
-    _greedy(np.array([1], np.int64), 0, win * 0, win, legs, legs, legs * 0, legs, legs, legs, 0.0, 0.0, 1e-9)
+    _greedy(np.array([1], np.int64), 0, win * 0, win, legs, legs, legs * 0, legs, legs, legs, 0.0, 0.0, win + 1.0, 1e-9)

@@ -105,26 +105,28 @@ class LegArrays(NamedTuple):
     red_hi: np.ndarray
     free_lo: np.ndarray
     t_bound: np.ndarray
+    wait: np.ndarray  # what waiting costs on the leg, as a multiple of the free rate
 
 
 def leg_arrays(legs: Sequence[TimetableLeg]) -> LegArrays:
     ints = np.array([(leg.vehicle, leg.index, leg.waypoint) for leg in legs], dtype=np.int64).reshape(-1, 3)
     floats = np.array(
         [(leg.est.t_min, leg.est.c_fast, leg.est.t_cheap, leg.est.c_cheap, leg.slope, leg.red_lo, leg.red_hi,
-          leg.free_lo, leg.t_bound) for leg in legs], dtype=float).reshape(-1, 9)  # fmt: skip
+          leg.free_lo, leg.t_bound, leg.est.wait_factor) for leg in legs], dtype=float).reshape(-1, 10)  # fmt: skip
     return LegArrays(*(np.ascontiguousarray(ints[:, k]) for k in range(3)),
-                     *(np.ascontiguousarray(floats[:, k]) for k in range(9)))  # fmt: skip
+                     *(np.ascontiguousarray(floats[:, k]) for k in range(10)))  # fmt: skip
 
 
 @njit(cache=True)
-def route_legs(flat, starts, V, fast_len, fast_int, cheap_len, cheap_int, speeds, t_bound):
+def route_legs(flat, starts, V, fast_len, fast_int, cheap_len, cheap_int, speeds, t_bound, loiter):
     """`legs_of` and `leg_arrays` of the routes flat[starts[v]:starts[v + 1]], compiled: the
-    twelve arrays of a `LegArrays`, each value computed as `Estimates.leg` and `LegEstimate`
+    thirteen arrays of a `LegArrays`, each value computed as `Estimates.leg` and `LegEstimate`
     compute it; all empty when some leg is unreachable."""
     n = flat.size
     veh, idx, wp = np.empty(n, np.int64), np.empty(n, np.int64), np.empty(n, np.int64)
     t_min, c_fast, t_cheap, c_cheap = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
     slope, red_lo, red_hi, free_lo, tb = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    wait = np.empty(n)
     for v in range(starts.size - 1):
         s = speeds[v]
         for i in range(starts[v], starts[v + 1]):
@@ -142,10 +144,11 @@ def route_legs(flat, starts, V, fast_len, fast_int, cheap_len, cheap_int, speeds
             else:
                 slope[i] = 0.0
             tb[i] = t_bound[v, node, j]
+            wait[i] = min(loiter[node], loiter[V + j])
             if not (math.isfinite(t_min[i]) and math.isfinite(tb[i])):
                 e = np.empty(0, np.int64)
                 f = np.empty(0)
-                return e, e, e, f, f, f, f, f, f, f, f, f
+                return e, e, e, f, f, f, f, f, f, f, f, f, f
             hi = t_min[i]
             if math.isfinite(t_cheap[i]) and t_cheap[i] > hi:
                 hi = t_cheap[i]
@@ -153,7 +156,7 @@ def route_legs(flat, starts, V, fast_len, fast_int, cheap_len, cheap_int, speeds
             red_hi[i] = hi
             over = tb[i] - hi
             free_lo[i] = over if over > 0.0 else 0.0
-    return veh, idx, wp, t_min, c_fast, t_cheap, c_cheap, slope, red_lo, red_hi, free_lo, tb
+    return veh, idx, wp, t_min, c_fast, t_cheap, c_cheap, slope, red_lo, red_hi, free_lo, tb, wait
 
 
 def timetable_from(
@@ -167,7 +170,7 @@ def timetable_from(
 ) -> Timetable:
     """Times from durations, and the estimated objective from `LegEstimate.cost_at`."""
     arr = leg_arrays(legs) if arr is None else arr
-    clock, objective = arrivals(arr.veh, arr.t_min, arr.c_fast, arr.t_cheap, arr.slope,
+    clock, objective = arrivals(arr.veh, arr.t_min, arr.c_fast, arr.t_cheap, arr.slope, arr.wait,
                                   np.asarray(durations, dtype=float), rate, weight)  # fmt: skip
     times: list[list[float]] = [[] for _ in assignment.routes]
     for leg, t in zip(legs, clock.tolist(), strict=True):
@@ -176,9 +179,9 @@ def timetable_from(
 
 
 @njit(cache=True)
-def arrivals(veh, t_min, c_fast, t_cheap, slope, durations, rate, weight):
+def arrivals(veh, t_min, c_fast, t_cheap, slope, wait, durations, rate, weight):
     """Arrival times (the running sum of each vehicle's durations) and the estimated objective:
-    the sum of `LegEstimate.cost_at(duration, rate)` in leg order plus weight times the latest
+    the sum of `LegEstimate.cost_at(duration, rate)` (`wait` the legs' wait factors) in leg order plus weight times the latest
     arrival. Compiled: the `lp` surrogate asks for it for every candidate."""
     n = veh.size
     clock = np.empty(n)
@@ -192,7 +195,7 @@ def arrivals(veh, t_min, c_fast, t_cheap, slope, durations, rate, weight):
         dd = t_min[i] if t_min[i] > d else d  # LegEstimate.cost_at
         reduced = (dd if dd < t_cheap[i] else t_cheap[i]) - t_min[i]
         over = dd - t_cheap[i]
-        cost += c_fast[i] - slope[i] * reduced + rate * (over if over > 0.0 else 0.0)
+        cost += c_fast[i] - slope[i] * reduced + rate * wait[i] * (over if over > 0.0 else 0.0)
     return clock, cost + weight * makespan
 
 
@@ -203,5 +206,5 @@ def warm() -> None:
     """Compile (or load) the kernels on tiny inputs of the types the solver passes."""
     tables = (np.ones((2, 1)),) * 4
     arr = LegArrays(*route_legs(np.zeros(1, np.int64), np.array([0, 1], np.int64), 1, *tables, np.ones(1),
-                                np.ones((1, 2, 1))))  # fmt: skip
-    arrivals(arr.veh, arr.t_min, arr.c_fast, arr.t_cheap, arr.slope, np.ones(1), 0.0, 1.0)
+                                np.ones((1, 2, 1)), np.ones(2)))  # fmt: skip
+    arrivals(arr.veh, arr.t_min, arr.c_fast, arr.t_cheap, arr.slope, arr.wait, np.ones(1), 0.0, 1.0)

@@ -61,7 +61,7 @@ def solve_lp(
 
 def build_lp(arr: LegArrays, want: np.ndarray, inst: InstanceArrays, rate: float, weight: float) -> tuple:
     """`lp_model` of these legs: the arguments of `run_highs` (less presolve)."""
-    return lp_model(arr.veh, arr.idx, arr.wp, arr.slope, arr.red_lo, arr.red_hi, arr.free_lo, arr.t_bound, want,
+    return lp_model(arr.veh, arr.idx, arr.wp, arr.slope, arr.red_lo, arr.red_hi, arr.free_lo, arr.wait, arr.t_bound, want,
                     inst.window_start, inst.window_end, inst.rel_from, inst.rel_to, inst.rel_lo, inst.rel_hi,
                     inst.window_scale, rate, weight)  # fmt: skip
 
@@ -75,7 +75,7 @@ def keep_durations(cost: np.ndarray, legs: Sequence[TimetableLeg], rate: float, 
     kept = [i for i, leg in enumerate(legs) if leg.kept]
     if not kept:
         return
-    price = 1.0 + max([1.0, rate, weight, *(leg.slope for leg in legs)])
+    price = 1.0 + max([1.0, weight, *(rate * leg.est.wait_factor for leg in legs), *(leg.slope for leg in legs)])
     for i in kept:
         cost[2 * i] += price
         cost[2 * i + 1] += price
@@ -88,13 +88,15 @@ def durations(x: np.ndarray, arr: LegArrays) -> np.ndarray:
 
 
 @njit(cache=True)
-def lp_model(veh, idx, wp, slope, red_lo, red_hi, free_lo, t_bound, want, w_start, w_end, rel_a, rel_b,
+def lp_model(veh, idx, wp, slope, red_lo, red_hi, free_lo, wait, t_bound, want, w_start, w_end, rel_a, rel_b,
              rel_lo, rel_hi, scale, rate, weight):  # fmt: skip
     """The timetable LP of legs given as arrays (a vehicle's legs consecutive, in route order),
     as HiGHS takes it: column costs and bounds, row upper bounds (every row is `A x <= b`), the
     column-wise matrix and the primal feasibility tolerance (`scale` is the instance's
     `window_scale`).
     Compiled: the `lp` surrogate builds one for every candidate the sequencer scores.
+
+    A unit of leg i's free duration costs `rate * wait[i]` (`LegEstimate.wait_factor`).
 
     Columns: red_0, free_0, red_1, free_1, ..., then a shortfall per leg that wants more time
     (`want` > 0, the soft allowance), then the makespan M when `weight` > 0.
@@ -107,7 +109,10 @@ def lp_model(veh, idx, wp, slope, red_lo, red_hi, free_lo, t_bound, want, w_star
     use_m = weight > 0.0
     n_base = 2 * n_legs + n_soft
     n_var = n_base + (1 if use_m else 0)
-    top = weight if weight > rate else rate
+    top = weight
+    for i in range(n_legs):
+        if rate * wait[i] > top:
+            top = rate * wait[i]
     tie = top if top > 1.0 else 1.0
     for i in range(n_legs):
         if 0.0 < slope[i] < tie:
@@ -140,10 +145,10 @@ def lp_model(veh, idx, wp, slope, red_lo, red_hi, free_lo, t_bound, want, w_star
             s_i += 1
     for i in range(n_legs):
         c[2 * i] = -slope[i] + tie
-        # Waiting costs the same on every leg before a window, so the LP's choice among them is
-        # arbitrary and moves between re-solves, and every leg whose duration moves is routed
-        # again. The tie-break, rising along the route, puts it on the earliest leg it can go.
-        c[2 * i + 1] = rate + tie * (1.0 + idx[i] / route_len[i])
+        # Waiting may cost the same on several legs before a window, so the LP's choice among
+        # them is arbitrary and moves between re-solves, and every leg whose duration moves is
+        # routed again. The tie-break, rising along the route, puts it on the earliest such leg.
+        c[2 * i + 1] = rate * wait[i] + tie * (1.0 + idx[i] / route_len[i])
         lb[2 * i], ub[2 * i] = red_lo[i], red_hi[i]
         lb[2 * i + 1] = free_lo[i]
     if use_m:
@@ -238,8 +243,8 @@ KERNELS = (lp_model,)
 def warm() -> None:
     """Compile (or load) `lp_model` on one tiny leg, of the types the solver passes."""
     i8 = np.int64
-    arr = LegArrays(np.zeros(1, i8), np.zeros(1, i8), np.zeros(1, i8), *(np.ones(1) for _ in range(9)))
+    arr = LegArrays(np.zeros(1, i8), np.zeros(1, i8), np.zeros(1, i8), *(np.ones(1) for _ in range(10)))
     ints = np.zeros(0, i8)
     win = np.zeros(1)
-    lp_model(arr.veh, arr.idx, arr.wp, arr.slope, arr.red_lo, arr.red_hi, arr.free_lo, arr.t_bound, np.zeros(1),
+    lp_model(arr.veh, arr.idx, arr.wp, arr.slope, arr.red_lo, arr.red_hi, arr.free_lo, arr.wait, arr.t_bound, np.zeros(1),
              win, win, ints, ints, win[:0], win[:0], 1.0, 0.0, 1.0)  # fmt: skip

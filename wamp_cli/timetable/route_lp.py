@@ -43,6 +43,7 @@ class RouteLP:
             if 0 <= v < V and 0 <= n < V + W and 0 <= j < W:
                 t_bound[v, n, j] = max(float(t_bound[v, n, j]), float(d))
         self.t_bound = np.ascontiguousarray(t_bound)
+        self.loiter = np.ones(V + W) if estimates.loiter is None else np.ascontiguousarray(estimates.loiter, dtype=float)
         self.inst = InstanceArrays.of(instance)
         self.n_vehicles, self.n_waypoints = V, W
 
@@ -59,12 +60,12 @@ class RouteLP:
             return math.inf
         starts = np.zeros(len(lengths) + 1, dtype=np.int64)
         starts[1:] = np.cumsum(lengths)
-        arr = LegArrays(*route_legs(flat, starts, self.n_vehicles, *self.tables, self.speeds, self.t_bound))
+        arr = LegArrays(*route_legs(flat, starts, self.n_vehicles, *self.tables, self.speeds, self.t_bound, self.loiter))
         if arr.veh.size == 0:  # a leg no vehicle can fly
             return math.inf
         model = build_lp(arr, np.zeros(flat.size), self.inst, self.rate, self.weight)
         status, x, _ = run_highs(*model, presolve=False)
         if status is not TimetableStatus.OPTIMAL:
             return math.inf
-        return float(arrivals(arr.veh, arr.t_min, arr.c_fast, arr.t_cheap, arr.slope, durations(x, arr),
+        return float(arrivals(arr.veh, arr.t_min, arr.c_fast, arr.t_cheap, arr.slope, arr.wait, durations(x, arr),
                               self.rate, self.weight)[1])  # fmt: skip

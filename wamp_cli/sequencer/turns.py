@@ -1,0 +1,87 @@
+"""The turn each leg forces, which the straight-line estimates leave out (the sequencer's STN).
+
+The estimates run straight from circle to circle; the router flies Dubins curves of the
+vehicle's turn radius, and a visit must pass with a heading inside the waypoint's range. Two
+turns on a leg follow from the leg alone, whatever comes before or after it: leaving a vehicle's
+start (its heading is given) or a waypoint with a heading range (the vehicle passes it with a
+heading inside the range) towards the next waypoint, and arriving at a waypoint with a heading
+range from the direction of the leg. `turn_lengths` gives, per vehicle and leg, how much longer
+than the straight line between the two centres the shortest Dubins curve is that leaves at the
+nearest allowed heading to that line and arrives at the nearest allowed heading to it. Where both
+ends allow any heading it is zero: the turn at a waypoint between two such legs depends on the
+waypoints on both sides of it, and the router takes most of it inside the circle.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..geometry.angles import range_width_deg
+from ..geometry.dubins import dubins_shortest
+from ..model import Instance
+
+_LATEST: list = []  # [instance, lengths]: the lengths of the latest instance asked for
+
+
+def clip_headings(h: np.ndarray, lo_deg: np.ndarray, width_deg: np.ndarray) -> np.ndarray:
+    """Each heading h (radians) moved to the nearest end of its range when outside it; a range
+    is its counter-clockwise start `lo_deg` and its width (360: any heading)."""
+    off = np.mod(np.degrees(h) - lo_deg, 360.0)
+    inside = (width_deg >= 360.0) | (off <= width_deg)
+    to_hi, to_lo = off - width_deg, 360.0 - off
+    end = np.where(to_hi <= to_lo, lo_deg + width_deg, lo_deg)
+    return np.where(inside, h, np.radians(end))
+
+
+def turn_lengths(instance: Instance) -> np.ndarray:
+    """(V, V + W, W) extra length each vehicle flies turning on the leg from node n (its own
+    start, or a waypoint) to waypoint j, beyond the straight line between them; 0 on legs
+    from other vehicles' starts (see the module doc). Kept for the latest instance asked for."""
+    if _LATEST and _LATEST[0] is instance:
+        return _LATEST[1]
+    out = _make(instance)
+    _LATEST[:] = [instance, out]
+    return out
+
+
+def _make(instance: Instance) -> np.ndarray:
+    vehicles, wps = instance.vehicles, instance.waypoints
+    V, W = len(vehicles), len(wps)
+    out = np.zeros((V, V + W, W))
+    if W == 0:
+        return out
+    cx = np.array([float(w.center[0]) for w in wps])
+    cy = np.array([float(w.center[1]) for w in wps])
+    lo = np.array([float(w.heading[0]) for w in wps])
+    width = np.array([range_width_deg(*map(float, w.heading)) for w in wps])
+    ranged = width < 360.0
+    for v, veh in enumerate(vehicles):
+        # From the vehicle's own start: its heading is given.
+        x0, y0 = float(veh.start[0]), float(veh.start[1])
+        direct = np.arctan2(cy - y0, cx - x0)
+        arrive = clip_headings(direct, lo, width)
+        out[v, v] = _extra(x0, y0, math.radians(float(veh.heading)), cx, cy, arrive, float(veh.turn_radius))
+    if not ranged.any():
+        return out
+    # Between waypoints, where either end has a heading range; vehicles of one turn radius alike.
+    n, j = np.nonzero(ranged[:, None] | ranged[None, :])
+    keep = n != j
+    n, j = n[keep], j[keep]
+    direct = np.arctan2(cy[j] - cy[n], cx[j] - cx[n])
+    leave = clip_headings(direct, lo[n], width[n])
+    arrive = clip_headings(direct, lo[j], width[j])
+    by_radius: dict[float, np.ndarray] = {}
+    for v, veh in enumerate(vehicles):
+        r = float(veh.turn_radius)
+        if r not in by_radius:
+            by_radius[r] = _extra(cx[n], cy[n], leave, cx[j], cy[j], arrive, r)
+        out[v, V + n, j] = by_radius[r]
+    return out
+
+
+def _extra(x0, y0, t0, x1, y1, t1, radius: float) -> np.ndarray:
+    """Dubins length less the straight distance, at least 0."""
+    length = dubins_shortest(x0, y0, t0, x1, y1, t1, radius).length
+    return np.maximum(0.0, length - np.hypot(np.asarray(x1) - x0, np.asarray(y1) - y0))
