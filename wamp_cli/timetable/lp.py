@@ -2,8 +2,8 @@
 
 Each leg i has a reduction duration `dur_red_i` between its fastest and its cheapest path's
 durations, priced at minus its improvement slope, and a free duration `dur_free_i >= 0` beyond
-the cheapest path, priced at `free_rate` (0 in the paper: "additional time can be added for
-free"; the planner may pass the base cost rate instead). Arrival times are the running sums of
+the cheapest path, priced at `free_rate` times the leg's wait factor (`LegEstimate.wait_factor`:
+what loitering near it costs; 0 in the paper: "additional time can be added for free"). Arrival times are the running sums of
 the durations; windows and relative constraints bound them; a makespan variable
 `M >= t_last(v)` carries the objective's makespan weight. The LP is built by a compiled kernel
 (`lp_model`) straight into HiGHS's column-wise arrays, because the `lp` surrogate builds one

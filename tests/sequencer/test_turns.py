@@ -1,0 +1,58 @@
+"""The turns the legs force (`sequencer.turns`) and the STN's `turn_share`."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from wamp_cli.model import Instance
+from wamp_cli.precompute import precompute
+from wamp_cli.sequencer.problem import build_problem
+from wamp_cli.sequencer.turns import clip_headings, turn_lengths
+
+
+def _instance(start_heading: float, ahead_range: list[float], behind_range: list[float]) -> Instance:
+    return Instance.model_validate({
+        "size": [100.0, 100.0],
+        "vehicles": [{"id": "a", "start": [50.0, 50.0], "heading": start_heading, "speed": 10.0, "turn_radius": 2.0}],
+        "waypoints": [{"id": "ahead", "center": [80.0, 50.0], "radius": 1.0, "heading": ahead_range},
+                      {"id": "behind", "center": [20.0, 50.0], "radius": 1.0, "heading": behind_range}],
+        "cost": {"base": 1.0},
+    })  # fmt: skip
+
+
+def test_clip_headings_moves_only_what_is_outside_to_the_nearer_end():
+    h = np.radians([10.0, 100.0, 200.0])
+    out = np.degrees(clip_headings(h, np.array([0.0, 0.0, 0.0]), np.array([90.0, 90.0, 360.0])))
+    assert out == pytest.approx([10.0, 90.0, 200.0])
+
+
+def test_a_start_facing_away_must_turn_and_open_ranges_need_nothing():
+    inst = _instance(0.0, [0.0, 360.0], [0.0, 360.0])
+    lengths = turn_lengths(inst)
+    assert lengths.shape == (1, 3, 2)
+    assert lengths[0, 0, 0] == pytest.approx(0.0, abs=1e-9)  # straight ahead
+    assert lengths[0, 0, 1] > 2.0  # behind: a half turn at least, pi r less what it saves
+    assert lengths[0, 1:, :] == pytest.approx(0.0)  # between waypoints that allow any heading
+
+
+def test_a_heading_range_across_the_leg_forces_a_turn():
+    # `behind` must be passed heading north: the leg from `ahead` (flying west) turns into it.
+    inst = _instance(0.0, [0.0, 360.0], [80.0, 100.0])
+    lengths = turn_lengths(inst)
+    assert lengths[0, 1, 1] > 0.5
+    assert lengths[0, 2, 0] > 0.5  # and leaving it heading north towards `ahead`, due east
+
+
+def test_turn_share_lengthens_the_stn_durations_but_not_what_is_reachable():
+    inst = _instance(0.0, [0.0, 360.0], [0.0, 360.0])
+    est = precompute(inst)
+    bare = build_problem(inst, est)
+    turned = build_problem(inst, est, turn_share=1.0)
+    extra = turned.t_min[0, 0, 1 + 1] - bare.t_min[0, 0, 1 + 1]
+    assert extra == pytest.approx(turn_lengths(inst)[0, 0, 1] / 10.0)
+    assert turned.t_min[0, 0, 1] == pytest.approx(bare.t_min[0, 0, 1])
+    assert (turned.allowed == bare.allowed).all()
+    assert math.isfinite(extra)
