@@ -36,3 +36,13 @@ def test_a_bump_on_a_waypoint_makes_waiting_there_dear():
     # at the start, and between the two waypoints cheap at `cool`.
     assert est.leg(0, 0, 0).wait_factor == pytest.approx(start)
     assert est.leg(0, 1 + 1, 0).wait_factor == pytest.approx(cool)
+
+
+def test_the_sequencer_waits_at_the_leg_factors_and_min_at_the_lowest():
+    from wamp_cli.sequencer.problem import build_problem
+
+    inst = _instance([{"center": [50.0, 50.0], "sigma": 10.0, "height": 6.0}])
+    est = precompute(inst)
+    problem = build_problem(inst, est, free_rate=2.0)
+    assert problem.loiter[:3] == pytest.approx(est.loiter)
+    assert problem.min_wait_rate == pytest.approx(2.0 * min(est.loiter[1:]))

@@ -77,6 +77,17 @@ class Problem:
             np.array([x.hi for x in r], dtype=float),
         )
 
+    @cached_property
+    def min_wait_rate(self) -> float:
+        """What a unit of waiting costs in the `min` surrogate, whose route-piece summaries
+        (segments.py) add waiting up without knowing on which leg it falls: the free rate times
+        the lowest waypoint `loiter` factor. Optimistic, as the `min` surrogate is, so never
+        above what the `greedy` one charges on any leg into a waypoint."""
+        W, V = self.n_waypoints, self.n_vehicles
+        if W == 0:
+            return self.free_rate
+        return self.free_rate * float(np.min(self.loiter[V : V + W]))
+
     @property
     def end_node(self) -> int:
         return self.n_vehicles + self.n_waypoints
@@ -101,7 +112,7 @@ class Problem:
     def needs_end_time(self) -> bool:
         """Route end times matter to the `min` surrogate: a makespan weight, or paid waiting."""
         V = self.n_vehicles
-        waits = self.free_rate > 0.0 and bool(np.any(self.window_start[V : V + self.n_waypoints] > 0.0))
+        waits = self.min_wait_rate > 0.0 and bool(np.any(self.window_start[V : V + self.n_waypoints] > 0.0))
         return self.makespan_weight > 0.0 or waits
 
 

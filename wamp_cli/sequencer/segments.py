@@ -230,12 +230,12 @@ def finish(problem: Problem, flags: Flags, whole: Summary) -> tuple[np.ndarray, 
     """`min` surrogate (cost, end time) of whole routes (start ... END); cost inf if infeasible.
 
     Paper, "Sequencer": the min estimate flies every leg on its cheapest path; a vehicle that
-    arrives before a window opens waits, which costs `free_rate` per unit of time.
+    arrives before a window opens waits, which costs `min_wait_rate` per unit of time.
     """
     cost = np.asarray(whole.C, dtype=float)
     if flags.end:
         end = np.asarray(whole.Ac, dtype=float)
-        cost = cost + problem.free_rate * (end - whole.Dc)
+        cost = cost + problem.min_wait_rate * (end - whole.Dc)
     else:
         end = np.zeros_like(cost)
     ok = np.broadcast_to(whole.ok, cost.shape)

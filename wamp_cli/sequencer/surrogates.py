@@ -6,7 +6,8 @@ different legs of each route ... we can use one of three techniques."
 
 - `min`: "optimistic and assumes that each leg will always use a path with the cost and duration
   of the minimum cost grid path"; a vehicle that arrives before a window opens waits (at
-  `free_rate` per unit of time).
+  `Problem.min_wait_rate` per unit of time: the free rate at the cheapest waypoint's loiter
+  factor).
 - `greedy`: "assigns time to each leg greedily ... allocates more time to legs for which
   additional navigation time is likely to reduce cost the most". Per vehicle, legs start at
   their minimum durations and, in order of decreasing improvement slope, each leg gets as much
@@ -14,7 +15,8 @@ different legs of each route ... we can use one of three techniques."
   pseudo-leg with slope `makespan_weight` after the vehicle's last visit: legs with a steeper
   slope may push the end later, the others only use slack before it. Optimal for a vehicle
   without relative constraints (Theorem 2); with several vehicles each vehicle's own end is
-  charged, an estimate of the shared makespan.
+  charged, an estimate of the shared makespan. Waiting on a leg costs the free rate times the
+  leg's wait factor (`LegEstimate.wait_factor`), as in the timetable.
 - `lp`: the timetable LP itself (`timetable.RouteLP`, equal to
   `solve_timetable(..., method="lp").objective`), the most accurate and by far the slowest.
 
@@ -56,7 +58,7 @@ def min_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue:
         t += tc[prev, n]
         cost += cc[prev, n]
         if t < s[n]:
-            cost += problem.free_rate * (s[n] - t)  # at the free rate itself (segments.finish)
+            cost += problem.min_wait_rate * (s[n] - t)  # one rate on every leg (segments.finish)
             t = s[n]
         prev = n
     return cost, t
