@@ -65,3 +65,31 @@ def test_a_stop_leaves_vehicles_unrouted():
     assert flight.timetable.status is TimetableStatus.OPTIMAL
     assert all(r is None for r, route in zip(flight.routes, flight.assignment.routes, strict=True) if route)
     assert not flight.flown and flight.failures == ()
+
+
+def test_a_route_stopped_part_way_counts_the_legs_it_flew():
+    """A stop between two legs fails the route there (router.STOPPED), and the legs flown
+    before it still count in the log, as on a route that succeeds."""
+    from wamp_cli.router import STOPPED
+
+    inst, proof = planted(1, 6, 3)
+    est = estimates_for(inst)
+    asg = _planted_assignment(inst, proof)
+    rule, bounds = BoundRule(), Bounds()
+    for _ in range(30):  # bounds under which the whole route flies
+        flight = fly(inst, est, asg, bounds)
+        if flight.flown:
+            break
+        bounds = rule.learn(bounds, flight.failures)
+    assert flight.flown
+    asks = []
+
+    def stop_at_the_fourth_ask() -> bool:  # one ask before the vehicle, then one per leg
+        asks.append(1)
+        return len(asks) > 3
+
+    flyer = Flyer(inst, est, should_stop=stop_at_the_fourth_ask)
+    flight = flyer.fly(asg, bounds)
+    assert [f.reason for f in flight.failures] == [STOPPED]
+    assert flight.failures[0].leg == 2 and flight.failures[0].legs_routed == 2
+    assert flyer.log.legs == 2 and flyer.log.failures == 1

@@ -227,6 +227,7 @@ class Flyer:
             res = results.get(v) if route else VehicleRoute(segs=(), visit_times=(), legs_routed=0, cache_hits=0)
             if isinstance(res, RouteFailure):
                 self.log.failures += 1
+                self.log.legs += res.legs_routed
                 failures.append(res)
                 res = None
             elif res is not None and route:

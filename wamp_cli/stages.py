@@ -289,6 +289,9 @@ class RouteFailure:
     # A route stopped before leg `leg` (router.STOPPED): the legs flown before it.
     late_segs: tuple[Seg, ...] = ()
     late_times: tuple[float, ...] = ()
+    # Legs the router flew or found in its cache on this route before it gave up (the look-ahead
+    # included), as `VehicleRoute.legs_routed` counts them on a route that succeeds.
+    legs_routed: int = 0
 
 
 # (vehicle, from-node, to-waypoint) -> minimum duration learned from the router.

@@ -147,7 +147,7 @@ def route_vehicle(
             node = v if k == 0 else V + int(route[k - 1])
             return RouteFailure(vehicle=v, leg=k, node=node, waypoint=int(route[k]), min_duration=math.nan,
                                 reason=STOPPED, late_segs=tuple(sg for leg in legs for sg in leg[3]),
-                                late_times=tuple(times_f[:k]))  # fmt: skip
+                                late_times=tuple(times_f[:k]), legs_routed=len(legs))  # fmt: skip
         # After a failure the rest is look-ahead, flown on shifted times that the next
         # timetable will change anyway: its failures are reported unverified.
         res = fly(k, verify=not fails)
@@ -229,5 +229,5 @@ def route_vehicle(
     if fails:
         whole = len(legs) == n  # the look-ahead flew every leg
         return replace(fails[0], later=tuple(fails[1:]), late_segs=segs_all if whole else (),
-                       late_times=tuple(times_f) if whole else ())  # fmt: skip
+                       late_times=tuple(times_f) if whole else (), legs_routed=len(legs))  # fmt: skip
     return VehicleRoute(segs_all, tuple(times_f), n, hits)
