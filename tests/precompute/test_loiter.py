@@ -46,3 +46,13 @@ def test_the_sequencer_waits_at_the_leg_factors_and_min_at_the_lowest():
     problem = build_problem(inst, est, free_rate=2.0)
     assert problem.loiter[:3] == pytest.approx(est.loiter)
     assert problem.min_wait_rate == pytest.approx(2.0 * min(est.loiter[1:]))
+
+
+def test_the_free_rate_option_keeps_or_drops_the_factors():
+    from wamp_cli.planner import SolveParams, estimates_for
+
+    inst = _instance([{"center": [50.0, 50.0], "sigma": 10.0, "height": 6.0}])
+    assert estimates_for(inst).loiter is not None  # FreeRate.LOCAL, the default
+    for other in ("base", "zero"):
+        est = estimates_for(inst, SolveParams(free_rate=other))
+        assert est.loiter is None and est.leg(0, 0, 0).wait_factor == 1.0
