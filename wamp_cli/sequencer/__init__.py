@@ -56,9 +56,8 @@ STEADY_ITERATIONS = 10
 # application set's objective; off until it is given per leg rather than to every leg alike.
 TURN_PAD = 0.0
 # The share of each leg's forced turn (`sequencer.turns`) added to its minimum duration in the
-# STN (docs/design.md, "Turns the legs force"): at 1 it halved the restarts over 68 fresh and
-# shipped instances, but changed the objectives by noise alone (pooled 0.991, the application
-# set 1.015 worse); off until it buys more than fewer restarts.
+# STN: off, because it buys fewer restarts but no better plans, and costs completeness on some
+# missions (docs/design.md, "Turns the legs force, measured but off").
 TURN_SHARE = 0.0
 
 
