@@ -145,7 +145,8 @@ class Flyer:
         """The turn allowances of `assignment` (a function of its routes alone: the rounds of
         one assignment share them)."""
         if self._allowance_of is None or self._allowance_of[0] != assignment.routes:
-            self._allowance_of = (assignment.routes, turn_allowances(self.instance, self.estimates, assignment))
+            allowance = turn_allowances(self.instance, self.estimates, assignment, self.cache.arrivals)
+            self._allowance_of = (assignment.routes, allowance)
         return self._allowance_of[1]
 
     def use_allowances(self, assignment: Assignment, allowance: Allowance) -> None:

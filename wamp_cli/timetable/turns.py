@@ -8,11 +8,13 @@ leg, so that fewer legs come back from the router as too short.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 
 import numpy as np
 
 from ..geometry.angles import clip_heading_rad
 from ..geometry.dubins import dubins_shortest
+from ..geometry.segments import Pose
 from ..model import Instance
 from ..stages import Assignment, Estimates
 
@@ -20,7 +22,7 @@ ARRIVAL_OFFSETS = np.radians([0.0, -30.0, 30.0, -60.0, 60.0, -90.0, 90.0, 180.0]
 
 
 def turn_allowances(
-    instance: Instance, estimates: Estimates, assignment: Assignment
+    instance: Instance, estimates: Estimates, assignment: Assignment, arrivals: Mapping[tuple[int, int], Pose] | None = None
 ) -> tuple[tuple[float, ...], ...]:
     """Extra time each leg likely needs to turn, beyond the straight-line estimate `t_min`.
 
@@ -34,6 +36,11 @@ def turn_allowances(
     twice, once on arriving and once on leaving. Half a radius, not the whole: where the
     schedule allows, the router arrives at points on the way to the next waypoint (docs/design.md,
     "Turn allowances").
+
+    `arrivals` (a re-plan's `LegCache.arrivals`: per (vehicle, waypoint), the pose an old leg
+    out of it starts from): a leg into such a waypoint, from the vehicle's start or from
+    another such waypoint, asks for at least the Dubins curve between those poses, so that the
+    router can arrive as before and find the rest of the old route in its cache.
     """
     n_v = estimates.n_vehicles
     out = []
@@ -50,7 +57,15 @@ def turn_allowances(
             best = int(np.argmin(lengths))
             flown = float(lengths[best]) - w.radius
             t_min = estimates.leg(v, assignment.node_before(v, k, n_v), j).t_min
-            row.append(max(0.0, flown / veh.speed - t_min) if math.isfinite(t_min) else 0.0)
+            want = max(0.0, flown / veh.speed - t_min) if math.isfinite(t_min) else 0.0
+            target = arrivals.get((v, j)) if arrivals else None
+            start = (Pose(*veh.start, math.radians(veh.heading)) if k == 0
+                     else arrivals.get((v, route[k - 1])) if target is not None else None)  # fmt: skip
+            if target is not None and start is not None and math.isfinite(t_min):
+                exact = dubins_shortest(start.x, start.y, start.theta, target.x, target.y, target.theta,
+                                        veh.turn_radius).length  # fmt: skip
+                want = max(want, float(exact) / veh.speed - t_min)
+            row.append(want)
             heading = float(finals[best])
             back = min(0.5 * float(w.radius), float(lengths[best]))
             x, y = w.center[0] - back * math.cos(heading), w.center[1] - back * math.sin(heading)
