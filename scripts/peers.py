@@ -272,9 +272,10 @@ def solve_pyvrp(p: VRPTW, time_limit: float, seed: int = 0) -> PeerResult:
     return PeerResult("PyVRP", ver, "solved", routes, secs)
 
 
-def fly(instance: Any, routes: list[list[int]], time_limit: float) -> tuple[Any | None, str]:
+def fly(instance: Any, routes: list[list[int]], time_limit: float, estimates: Any = None) -> tuple[Any | None, str]:
     """Fly the given routes (waypoint indices per vehicle) with WAMP's own stages: the same
-    pre-computation as `wamp solve --time-limit time_limit`, then rounds of `wamp_cli.fly.fly`
+    pre-computation as `wamp solve --time-limit time_limit` (or `estimates`, made so once for
+    many orders of one instance), then rounds of `wamp_cli.fly.fly`
     (the timetable LP and the router) with the planner's feedback rule (`feedback.BoundRule`:
     true minimum leg durations, padded for a leg that fails again) until every leg flies, then
     the validator. Returns (plan, "") or (None, why). The order is never changed (no sequencer)."""
@@ -289,7 +290,7 @@ def fly(instance: Any, routes: list[list[int]], time_limit: float) -> tuple[Any 
     if len(routes) != len(instance.vehicles) or sum(map(len, routes)) != len(instance.waypoints):
         return None, "no complete set of routes to fly"
     params = SolveParams(time_limit=time_limit)
-    est = estimates_for(instance, params)  # the same grid as `wamp solve`
+    est = estimates_for(instance, params) if estimates is None else estimates  # the same grid as `wamp solve`
     asg = Assignment(tuple(tuple(r) for r in routes), ())
     cache, rule, bounds = LegCache(), BoundRule(twins_of(instance)), Bounds()
     for _ in range(params.max_replans + 1):

@@ -4,9 +4,10 @@ One vehicle (speed 1, turn radius 1) and W small waypoint circles (radius 0.25),
 to 4 turn radii from an earlier one and at least 2 from every other, any heading, no windows,
 a uniform cost field: an open route whose cost is its length, where the order matters mostly
 through the turns. For each instance the default `wamp solve` plan is compared with the best
-of all W! visiting orders, each flown by the planner's own timetable and router
-(`wamp_cli.fly.fly`, with router feedback until it flies), so "best" is what the router can do
-with the best order, not an estimate. Brute force is W! flights: W up to 7 is minutes.
+of all W! visiting orders, each flown by the planner's own timetable and router with its
+feedback and then validated (`peers.fly`, as the m-VRPTW comparison flies a peer's routes), so
+"best" is what the router can do with the best order, not an estimate. Brute force is W!
+flights: W up to 7 is minutes.
 
     .venv/bin/python scripts/turns_bench.py [--sizes 4,5,6] [--count 5] [--seed 0] [--out results.json]
 """
@@ -19,19 +20,23 @@ import json
 import math
 import os
 import statistics
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
-from wamp_cli.assemble import assemble_plan
-from wamp_cli.feedback import BoundRule
-from wamp_cli.fly import fly
-from wamp_cli.model import Instance
-from wamp_cli.planner import SolveParams, estimates_for, solve
-from wamp_cli.router import LegCache
-from wamp_cli.stages import Assignment, Bounds
+HERE = Path(__file__).resolve().parent
+if str(HERE) not in sys.path:
+    sys.path.insert(0, str(HERE))
 
-ROUNDS = 10  # feedback rounds for one order before it counts as unflyable
+import peers  # noqa: E402
+
+from wamp_cli.model import Instance  # noqa: E402
+from wamp_cli.planner import SolveParams, estimates_for, solve  # noqa: E402
+from wamp_cli.validate import validate_plan  # noqa: E402
+
+TIME_LIMIT = 10.0  # the solve's, and the grid the orders are flown on
 
 
 def instance(n_waypoints: int, seed: int) -> Instance:
@@ -60,18 +65,9 @@ def instance(n_waypoints: int, seed: int) -> Instance:
 
 
 def flown_cost(inst: Instance, est, order: tuple[int, ...]) -> float:
-    """The cost of one visiting order as the planner's timetable and router fly it (inf if they
-    cannot within ROUNDS rounds of feedback)."""
-    cache, rule, bounds = LegCache(), BoundRule(), Bounds()
-    asg = Assignment((order,), ())
-    for _ in range(ROUNDS):
-        flight = fly(inst, est, asg, bounds, cache)
-        if flight.flown:
-            return float(assemble_plan(inst, flight.vehicles(inst)).cost)
-        if not flight.failures:
-            return math.inf
-        bounds = rule.learn(bounds, flight.failures)
-    return math.inf
+    """The cost of one visiting order as the planner's stages fly it (inf where they cannot)."""
+    plan, _why = peers.fly(inst, [list(order)], TIME_LIMIT, est)
+    return math.inf if plan is None else float(plan.cost)
 
 
 def main() -> None:
@@ -86,18 +82,20 @@ def main() -> None:
         for k in range(args.count):
             inst = instance(n, args.seed + 1000 * n + k)
             t0 = time.perf_counter()
-            plan = solve(inst, SolveParams(seed=0))
+            params = SolveParams(seed=0, time_limit=TIME_LIMIT)
+            plan = solve(inst, params)
             solve_s = time.perf_counter() - t0
-            est = estimates_for(inst)
+            est = estimates_for(inst, params)
             t0 = time.perf_counter()
             best = min(flown_cost(inst, est, order) for order in itertools.permutations(range(n)))
             brute_s = time.perf_counter() - t0
-            ratio = plan.cost / best if plan.status == "complete" else math.inf
-            rows.append({"instance": inst.name, "waypoints": n, "status": plan.status, "plan": plan.cost,
+            valid = not validate_plan(plan)
+            ratio = plan.cost / best if plan.status == "complete" and valid else math.inf
+            rows.append({"instance": inst.name, "waypoints": n, "status": plan.status, "valid": valid, "plan": plan.cost,
                          "best": best, "ratio": ratio, "solve_s": solve_s, "brute_s": brute_s})
-            print(f"{inst.name}: plan {plan.cost:.3f} ({plan.status}), best order flown {best:.3f}, "
+            print(f"{inst.name}: plan {plan.cost:.3f} ({plan.status}, {'valid' if valid else 'INVALID'}), best order flown {best:.3f}, "
                   f"ratio {ratio:.4f}  [{solve_s:.2f} s; brute force {brute_s:.1f} s]", flush=True)
-    print(f"\nload average {os.getloadavg()[0]:.2f}")
+    print(f"\nload average {os.getloadavg()[0]:.2f}; {sum(r['valid'] for r in rows)}/{len(rows)} plans valid")
     for n in sorted({r["waypoints"] for r in rows}):
         rs = [r["ratio"] for r in rows if r["waypoints"] == n]
         print(f"{n} waypoints: plan / best order, median {statistics.median(rs):.4f}, worst {max(rs):.4f}, "

@@ -9,6 +9,7 @@ import pytest
 
 from wamp_cli.geometry.angles import (
     TWO_PI,
+    clip_headings_rad,
     heading_distance_to_range_deg,
     heading_in_range_deg,
     heading_offset_deg,
@@ -172,3 +173,9 @@ def test_range_samples_properties() -> None:
             )
     # Zero width: every sample is the one allowed heading.
     assert set(range_samples_deg(10, 10, 3)) == {10.0}
+
+
+def test_clip_headings_moves_only_what_is_outside_to_the_nearer_end():
+    h = np.radians([10.0, 100.0, 200.0])
+    out = np.degrees(clip_headings_rad(h, np.array([0.0, 0.0, 0.0]), np.array([90.0, 90.0, 360.0])))
+    assert out == pytest.approx([10.0, 90.0, 200.0])

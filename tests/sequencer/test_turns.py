@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 import pytest
 
 from wamp_cli.model import Instance
 from wamp_cli.precompute import precompute
 from wamp_cli.sequencer.problem import build_problem
-from wamp_cli.sequencer.turns import clip_headings, turn_lengths
+from wamp_cli.sequencer.turns import turn_lengths
 
 
 def _instance(start_heading: float, ahead_range: list[float], behind_range: list[float]) -> Instance:
@@ -21,12 +20,6 @@ def _instance(start_heading: float, ahead_range: list[float], behind_range: list
                       {"id": "behind", "center": [20.0, 50.0], "radius": 1.0, "heading": behind_range}],
         "cost": {"base": 1.0},
     })  # fmt: skip
-
-
-def test_clip_headings_moves_only_what_is_outside_to_the_nearer_end():
-    h = np.radians([10.0, 100.0, 200.0])
-    out = np.degrees(clip_headings(h, np.array([0.0, 0.0, 0.0]), np.array([90.0, 90.0, 360.0])))
-    assert out == pytest.approx([10.0, 90.0, 200.0])
 
 
 def test_a_start_facing_away_must_turn_and_open_ranges_need_nothing():

@@ -83,3 +83,14 @@ def clip_heading_rad(h: float, lo_deg: float, hi_deg: float) -> float:
         return h
     to_hi, to_lo = off - width, 360.0 - off
     return math.radians(hi_deg if to_hi <= to_lo else lo_deg)
+
+
+def clip_headings_rad(h: np.ndarray, lo_deg: np.ndarray, width_deg: np.ndarray) -> np.ndarray:
+    """`clip_heading_rad` over arrays: each heading h (radians) moved to the nearer end of its
+    range when outside it; a range is its counter-clockwise start `lo_deg` and its width
+    (`range_width_deg`; 360: any heading)."""
+    off = np.mod(np.degrees(h) - lo_deg, 360.0)
+    inside = (width_deg >= 360.0) | (off <= width_deg)
+    to_hi, to_lo = off - width_deg, 360.0 - off
+    end = np.where(to_hi <= to_lo, lo_deg + width_deg, lo_deg)
+    return np.where(inside, h, np.radians(end))

@@ -158,7 +158,8 @@ def build_problem(
         t_min[:, : V + W, V : V + W] += (turn_pad * radii / speeds)[:, None, None]
     if turn_share > 0.0:
         t_min[:, : V + W, V : V + W] += turn_share * turn_lengths(instance) / speeds[:, None, None]
-    reach = t_min_est.copy()  # what `allowed` is judged on: bounds, no pads
+    # What `allowed` is judged on: the router's bounds, never a pad.
+    reach = t_min_est.copy() if turn_pad > 0.0 or turn_share > 0.0 else t_min
     for (v, n, j), d in bounds.min_duration.items():
         if 0 <= v < V and 0 <= n < V + W and 0 <= j < W:
             # A router bound is an honest minimum that includes the turn: no pad on top of it.

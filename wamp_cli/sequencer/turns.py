@@ -18,21 +18,11 @@ import math
 
 import numpy as np
 
-from ..geometry.angles import range_width_deg
+from ..geometry.angles import clip_headings_rad, range_width_deg
 from ..geometry.dubins import dubins_shortest
 from ..model import Instance
 
 _LATEST: list = []  # [instance, lengths]: the lengths of the latest instance asked for
-
-
-def clip_headings(h: np.ndarray, lo_deg: np.ndarray, width_deg: np.ndarray) -> np.ndarray:
-    """Each heading h (radians) moved to the nearest end of its range when outside it; a range
-    is its counter-clockwise start `lo_deg` and its width (360: any heading)."""
-    off = np.mod(np.degrees(h) - lo_deg, 360.0)
-    inside = (width_deg >= 360.0) | (off <= width_deg)
-    to_hi, to_lo = off - width_deg, 360.0 - off
-    end = np.where(to_hi <= to_lo, lo_deg + width_deg, lo_deg)
-    return np.where(inside, h, np.radians(end))
 
 
 def turn_lengths(instance: Instance) -> np.ndarray:
@@ -61,7 +51,7 @@ def _make(instance: Instance) -> np.ndarray:
         # From the vehicle's own start: its heading is given.
         x0, y0 = float(veh.start[0]), float(veh.start[1])
         direct = np.arctan2(cy - y0, cx - x0)
-        arrive = clip_headings(direct, lo, width)
+        arrive = clip_headings_rad(direct, lo, width)
         out[v, v] = _extra(x0, y0, math.radians(float(veh.heading)), cx, cy, arrive, float(veh.turn_radius))
     if not ranged.any():
         return out
@@ -70,8 +60,8 @@ def _make(instance: Instance) -> np.ndarray:
     keep = n != j
     n, j = n[keep], j[keep]
     direct = np.arctan2(cy[j] - cy[n], cx[j] - cx[n])
-    leave = clip_headings(direct, lo[n], width[n])
-    arrive = clip_headings(direct, lo[j], width[j])
+    leave = clip_headings_rad(direct, lo[n], width[n])
+    arrive = clip_headings_rad(direct, lo[j], width[j])
     by_radius: dict[float, np.ndarray] = {}
     for v, veh in enumerate(vehicles):
         r = float(veh.turn_radius)

@@ -8,7 +8,7 @@ leg, so that fewer legs come back from the router as too short.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
@@ -58,16 +58,27 @@ def turn_allowances(
             flown = float(lengths[best]) - w.radius
             t_min = estimates.leg(v, assignment.node_before(v, k, n_v), j).t_min
             want = max(0.0, flown / veh.speed - t_min) if math.isfinite(t_min) else 0.0
-            target = arrivals.get((v, j)) if arrivals else None
-            start = (Pose(*veh.start, math.radians(veh.heading)) if k == 0
-                     else arrivals.get((v, route[k - 1])) if target is not None else None)  # fmt: skip
-            if target is not None and start is not None and math.isfinite(t_min):
-                exact = dubins_shortest(start.x, start.y, start.theta, target.x, target.y, target.theta,
-                                        veh.turn_radius).length  # fmt: skip
-                want = max(want, float(exact) / veh.speed - t_min)
+            held = _held_length(instance, v, route, k, arrivals) if arrivals else None
+            if held is not None and math.isfinite(t_min):
+                want = max(want, held / veh.speed - t_min)
             row.append(want)
             heading = float(finals[best])
             back = min(0.5 * float(w.radius), float(lengths[best]))
             x, y = w.center[0] - back * math.cos(heading), w.center[1] - back * math.sin(heading)
         out.append(tuple(row))
     return tuple(out)
+
+
+def _held_length(instance: Instance, v: int, route: Sequence[int], k: int,
+                 arrivals: Mapping[tuple[int, int], Pose]) -> float | None:  # fmt: skip
+    """The Dubins curve from where leg k of vehicle v starts (its start pose, or the pose held
+    at the waypoint before) to the pose held at its waypoint; None unless both are known."""
+    target = arrivals.get((v, route[k]))
+    if target is None:
+        return None
+    veh = instance.vehicles[v]
+    start = Pose(*veh.start, math.radians(veh.heading)) if k == 0 else arrivals.get((v, route[k - 1]))
+    if start is None:
+        return None
+    return float(dubins_shortest(start.x, start.y, start.theta, target.x, target.y, target.theta,
+                                 veh.turn_radius).length)  # fmt: skip
