@@ -1,7 +1,8 @@
 """The Numba-compiled kernels, made ready up front so that their one-time costs stay out of solves.
 
 Hot loops run compiled where a measurement showed it pays (docs/design.md): the grid searches
-of the pre-computation (`precompute.searches`), the Dubins words (`geometry.dubins`), the STN
+of the pre-computation (`precompute.searches`), the error functions of its line integrals
+(`geometry.normal`), the Dubins words (`geometry.dubins`), the STN
 check, the `greedy` surrogate and the tours' local search of the sequencer (`sequencer.stn`,
 `sequencer.surrogates`, `sequencer.tour`),
 and the timetable's legs and LP (`timetable.legs`, `timetable.lp`). Each of those modules
@@ -39,12 +40,12 @@ class Load:
 def modules() -> list[ModuleType]:
     """The modules that hold compiled kernels, in pipeline order (imported here, not at the top:
     `wamp_cli.compiled` stays cheap to import)."""
-    from .geometry import dubins
+    from .geometry import dubins, normal
     from .precompute import searches
     from .sequencer import stn, surrogates, tour
     from .timetable import legs, lp
 
-    return [searches, dubins, stn, surrogates, tour, legs, lp]
+    return [searches, normal, dubins, stn, surrogates, tour, legs, lp]
 
 
 def dispatchers() -> list:

@@ -172,8 +172,8 @@ class Field:
         out = self.base * length
         if self.uniform or length.size == 0:
             return out
-        # Imported here: scipy.special costs ~0.1 s, and every command line start loads this module.
-        from scipy.special import erf, erfc
+        # Imported here: it starts Numba, which the commands that never integrate lines do not need.
+        from .normal import erf_difference
         with np.errstate(all="ignore"):
             c = np.where(length > 0, (x1 - x0) / length, 1.0)
             s = np.where(length > 0, (y1 - y0) / length, 0.0)
@@ -196,8 +196,7 @@ class Field:
                 q_min = w1 * w1 + w2 * w2
                 z0 = -s_star / (_SQRT2 * sig_line)
                 z1 = (length - s_star) / (_SQRT2 * sig_line)
-                mass = np.where(z0 >= 0.0, erfc(z0) - erfc(z1),
-                                np.where(z1 <= 0.0, erfc(-z1) - erfc(-z0), erf(z1) - erf(z0)))
+                mass = erf_difference(z0, z1)
                 add = self.h[i] * np.exp(-0.5 * q_min) * _SQRT_HALF_PI * sig_line * np.maximum(mass, 0.0)
                 ok = (length > 0) & (sig_line > 0) & np.isfinite(s_star) & (q_min < Q_ZERO) & np.isfinite(add)
                 out = out + np.where(ok, add, 0.0)
