@@ -87,7 +87,9 @@ def precompute(instance: Instance, params: PrecomputeParams = PrecomputeParams()
     else:
         block(slice(0, todo.size))
         geo = geometric_paths(instance, px, py)
-    searched = {goal_keys[j]: tuple(np.array(a[r]) for a in parts) for r, j in enumerate(todo.tolist())}
+    # Rows are views: each keeps its block (shared memory, when a child wrote half) alive,
+    # and copying them would move tens of megabytes for nothing. Nothing writes to them.
+    searched = {goal_keys[j]: tuple(a[r] for a in parts) for r, j in enumerate(todo.tolist())}
     rows_of = [searched.get(key) or store.rows[key] for key in goal_keys]
     store.keep_rows({key: rows for key, rows in zip(goal_keys, rows_of, strict=True)})
     dist_to, fast_pred, fast_int_map, cost_to, cheap_pred, cheap_len_map = (
