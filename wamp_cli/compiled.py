@@ -5,7 +5,8 @@ of the pre-computation (`precompute.searches`), the error functions of its line 
 (`geometry.normal`), the Dubins words (`geometry.dubins`), the STN
 check, the `greedy` surrogate and the tours' local search of the sequencer (`sequencer.stn`,
 `sequencer.surrogates`, `sequencer.tour`),
-and the timetable's legs and LP (`timetable.legs`, `timetable.lp`). Each of those modules
+and the timetable's legs, LP and turn allowances (`timetable.legs`, `timetable.lp`,
+`timetable.turns`). Each of those modules
 lists its kernels (`KERNELS`) and warms them (`warm()`: one call on tiny inputs of exactly the
 types the solver passes). They cost twice, once each, apart from any solve:
 
@@ -43,9 +44,9 @@ def modules() -> list[ModuleType]:
     from .geometry import dubins, normal
     from .precompute import searches
     from .sequencer import stn, surrogates, tour
-    from .timetable import legs, lp
+    from .timetable import legs, lp, turns
 
-    return [searches, normal, dubins, stn, surrogates, tour, legs, lp]
+    return [searches, normal, dubins, stn, surrogates, tour, legs, lp, turns]
 
 
 def dispatchers() -> list:

@@ -250,6 +250,11 @@ def dubins_path(start: Pose, end: Pose, radius: float) -> list[Seg]:
     return _to_segs(start, float(radius), int(b.word), b.seg_lengths)
 
 
+# The compiled loop of `_all_words_normalised` (offsets in radii, headings and their sines and
+# cosines, one pair per index; out (n, 6, 3)), for other compiled loops that need Dubins
+# curves one at a time (`timetable.turns`).
+words_into = _words
+
 KERNELS = (_words, _turn)
 
 

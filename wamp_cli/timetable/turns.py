@@ -3,6 +3,10 @@
 The estimates are straight lines between circles; the router flies Dubins curves with the
 vehicle's turn radius. The planner asks the timetable LP (softly) for this much more time on each
 leg, so that fewer legs come back from the router as too short.
+
+The legs of a route are chained (each starts where the one before arrived), so a route is one
+call of a compiled loop (`_chain`); eight Dubins curves per leg through NumPy cost a quarter of
+a millisecond each in call overhead alone, more than the arithmetic.
 """
 
 from __future__ import annotations
@@ -11,9 +15,10 @@ import math
 from collections.abc import Mapping, Sequence
 
 import numpy as np
+from numba import njit
 
-from ..geometry.angles import clip_heading_rad
-from ..geometry.dubins import dubins_shortest
+from ..geometry.angles import range_width_deg
+from ..geometry.dubins import dubins_shortest, words_into
 from ..geometry.segments import Pose
 from ..model import Instance
 from ..stages import Assignment, Estimates
@@ -43,42 +48,99 @@ def turn_allowances(
     router can arrive as before and find the rest of the old route in its cache.
     """
     n_v = estimates.n_vehicles
+    wps = instance.waypoints
     out = []
     for v, route in enumerate(assignment.routes):
+        if not route:
+            out.append(())
+            continue
         veh = instance.vehicles[v]
-        x, y = veh.start
-        heading = math.radians(veh.heading)
+        js = list(route)
+        lo = np.array([float(wps[j].heading[0]) for j in js])
+        hi = np.array([float(wps[j].heading[1]) for j in js])
+        width = np.array([range_width_deg(float(wps[j].heading[0]), float(wps[j].heading[1])) for j in js])
+        flown = _chain(float(veh.start[0]), float(veh.start[1]), math.radians(veh.heading),
+                       np.array([float(wps[j].center[0]) for j in js]), np.array([float(wps[j].center[1]) for j in js]),
+                       np.array([float(wps[j].radius) for j in js]), lo, hi, width, ARRIVAL_OFFSETS,
+                       float(veh.turn_radius), np.empty(len(js)))  # fmt: skip
+        held = _held_lengths(instance, v, route, arrivals) if arrivals else None
         row = []
         for k, j in enumerate(route):
-            w = instance.waypoints[j]
-            direct = math.atan2(w.center[1] - y, w.center[0] - x)
-            finals = np.array([clip_heading_rad(direct + o, *w.heading) for o in ARRIVAL_OFFSETS])
-            lengths = dubins_shortest(x, y, heading, w.center[0], w.center[1], finals, veh.turn_radius).length
-            best = int(np.argmin(lengths))
-            flown = float(lengths[best]) - w.radius
             t_min = estimates.leg(v, assignment.node_before(v, k, n_v), j).t_min
-            want = max(0.0, flown / veh.speed - t_min) if math.isfinite(t_min) else 0.0
-            held = _held_length(instance, v, route, k, arrivals) if arrivals else None
-            if held is not None and math.isfinite(t_min):
-                want = max(want, held / veh.speed - t_min)
+            if not math.isfinite(t_min):
+                row.append(0.0)
+                continue
+            want = max(0.0, float(flown[k]) / veh.speed - t_min)
+            if held is not None and math.isfinite(held[k]):
+                want = max(want, float(held[k]) / veh.speed - t_min)
             row.append(want)
-            heading = float(finals[best])
-            back = min(0.5 * float(w.radius), float(lengths[best]))
-            x, y = w.center[0] - back * math.cos(heading), w.center[1] - back * math.sin(heading)
         out.append(tuple(row))
     return tuple(out)
 
 
-def _held_length(instance: Instance, v: int, route: Sequence[int], k: int,
-                 arrivals: Mapping[tuple[int, int], Pose]) -> float | None:  # fmt: skip
-    """The Dubins curve from where leg k of vehicle v starts (its start pose, or the pose held
-    at the waypoint before) to the pose held at its waypoint; None unless both are known."""
-    target = arrivals.get((v, route[k]))
-    if target is None:
-        return None
+@njit(cache=True)
+def _chain(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, flown):
+    """Into flown[k]: the Dubins curve of leg k of one route (see `turn_allowances`) less the
+    circle's radius. Headings outside a range go to its nearer end, as `clip_heading_rad`."""
+    m = offsets.size
+    dx, dy, t0, t1 = np.empty(m), np.empty(m), np.empty(m), np.empty(m)
+    s0, c0, s1, c1 = np.empty(m), np.empty(m), np.empty(m), np.empty(m)
+    finals = np.empty(m)
+    words = np.empty((m, 6, 3))
+    r = turn_radius
+    for k in range(cx.size):
+        direct = math.atan2(cy[k] - y, cx[k] - x)
+        for i in range(m):
+            h = direct + offsets[i]
+            if width[k] < 360.0:
+                off = (math.degrees(h) - lo[k]) % 360.0
+                if off > width[k]:
+                    h = math.radians(hi[k]) if off - width[k] <= 360.0 - off else math.radians(lo[k])
+            finals[i] = h
+            dx[i], dy[i] = (cx[k] - x) / r, (cy[k] - y) / r
+            t0[i], t1[i] = heading, h
+            s0[i], c0[i], s1[i], c1[i] = math.sin(heading), math.cos(heading), math.sin(h), math.cos(h)
+        words_into(dx, dy, t0, t1, s0, c0, s1, c1, words)
+        best, best_len = 0, np.inf
+        for i in range(m):
+            shortest = np.inf
+            for w in range(6):
+                length = words[i, w, 0] * r + words[i, w, 1] * r + words[i, w, 2] * r
+                if length < shortest:
+                    shortest = length
+            if shortest < best_len:
+                best, best_len = i, shortest
+        flown[k] = best_len - radius[k]
+        heading = finals[best]
+        back = min(0.5 * radius[k], best_len)
+        x, y = cx[k] - back * math.cos(heading), cy[k] - back * math.sin(heading)
+    return flown
+
+
+def _held_lengths(instance: Instance, v: int, route: Sequence[int],
+                  arrivals: Mapping[tuple[int, int], Pose]) -> np.ndarray:  # fmt: skip
+    """Per leg k of vehicle v: the Dubins curve from where it starts (its start pose, or the
+    pose held at the waypoint before) to the pose held at its waypoint; inf unless both are
+    known. One batch of Dubins curves for the route."""
     veh = instance.vehicles[v]
-    start = Pose(*veh.start, math.radians(veh.heading)) if k == 0 else arrivals.get((v, route[k - 1]))
-    if start is None:
-        return None
-    return float(dubins_shortest(start.x, start.y, start.theta, target.x, target.y, target.theta,
-                                 veh.turn_radius).length)  # fmt: skip
+    start = Pose(*veh.start, math.radians(veh.heading))
+    pairs = []
+    for k, j in enumerate(route):
+        target = arrivals.get((v, j))
+        begin = start if k == 0 else arrivals.get((v, route[k - 1]))
+        if target is not None and begin is not None:
+            pairs.append((k, begin, target))
+    held = np.full(len(route), np.inf)
+    if pairs:
+        a = np.array([(b.x, b.y, b.theta, t.x, t.y, t.theta) for _k, b, t in pairs])
+        held[[k for k, _b, _t in pairs]] = dubins_shortest(*a.T, veh.turn_radius).length
+    return held
+
+
+KERNELS = (_chain,)
+
+
+def warm() -> None:
+    """Compile (or load) the chain on a one-leg route."""
+    one = np.ones(1)
+    _chain(0.0, 0.0, 0.0, one * 5.0, one, one, one * 0.0, one * 90.0, one * 90.0, ARRIVAL_OFFSETS, 1.0, np.empty(1))
