@@ -119,8 +119,11 @@ def _cached(name: str) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
 
 def route_grid(t: RouteTable, whole: Summary, shape: tuple[int, ...], valid: np.ndarray | None = None) -> RouteGrid:
     cost, end = finish(t.problem, t.flags, whole)
-    cost = np.broadcast_to(cost, shape)
-    end = np.broadcast_to(end, shape)
+    # Most grids come out whole: np.broadcast_to costs more than the arithmetic here.
+    if cost.shape != shape:
+        cost = np.broadcast_to(cost, shape)
+    if end.shape != shape:
+        end = np.broadcast_to(end, shape)
     ok = np.isfinite(cost)
     if valid is not None:
         ok = ok & valid

@@ -238,5 +238,5 @@ def finish(problem: Problem, flags: Flags, whole: Summary) -> tuple[np.ndarray, 
         cost = cost + problem.min_wait_rate * (end - whole.Dc)
     else:
         end = np.zeros_like(cost)
-    ok = np.broadcast_to(whole.ok, cost.shape)
-    return np.where(ok, cost, np.inf), end
+    # `ok` broadcasts to the shape of `cost` (or is True): np.where broadcasts it.
+    return np.where(whole.ok, cost, np.inf), end
