@@ -85,31 +85,36 @@ class Relocate(Move):
     name = "relocate"
 
     def candidates(self, nb: Neighbourhood) -> list[Batch]:
+        # One batch per receiving vehicle u, its rows every waypoint of the other routes that u
+        # may fly: with many vehicles, a batch per pair of routes costs more in NumPy's per-call
+        # overhead than in arithmetic.
         p = nb.problem
         if p.n_vehicles < 2:
             return []
+        given = [(v, t) for v, t in enumerate(nb.tables) if t.m > 0]
+        if not given:
+            return []
+        owner = np.concatenate([np.full(t.m, v, dtype=np.intp) for v, t in given])
+        index = np.concatenate([np.arange(t.m) for _v, t in given])
+        waypoint = np.concatenate([route_array(t) for _v, t in given])
+        rcost, rend, rok = (np.concatenate(parts) for parts in zip(*(removal(t) for _v, t in given)))
+        lookup = np.full(p.n_waypoints, -1, dtype=np.intp)
         out = []
-        for v, t in enumerate(nb.tables):
-            if t.m == 0:
+        for u, tu in enumerate(nb.tables):
+            xs, (icost, iend, iok) = insertion(tu)
+            if len(xs) == 0:
                 continue
-            rcost, rend, rok = removal(t)
-            route = route_array(t)
-            for u, tu in enumerate(nb.tables):
-                if u == v:
-                    continue
-                xs, (icost, iend, iok) = insertion(tu)
-                if len(xs) == 0:
-                    continue
-                lookup = np.full(p.n_waypoints, -1, dtype=np.intp)
-                lookup[xs] = np.arange(len(xs))
-                rows = lookup[route]  # row of each of v's waypoints in u's table; -1: not allowed
-                ks = np.flatnonzero(rows >= 0)
-                if len(ks) == 0:
-                    continue
-                R = rows[ks]
-                value = nb.value_two(v, rcost[ks, None], rend[ks, None], u, icost[R], iend[R])
-                ok = rok[ks, None] & iok[R]
-                out.append(Batch(self, value, ok, lambda r, c, v=v, u=u, ks=ks: (v, int(ks[r]), u, c), route[ks][:, None]))
+            lookup[xs] = np.arange(len(xs))
+            rows = lookup[waypoint]  # row of each given waypoint in u's table; -1: not allowed or on u
+            lookup[xs] = -1
+            ks = np.flatnonzero(rows >= 0)
+            if len(ks) == 0:
+                continue
+            R = rows[ks]
+            value = nb.value_two(owner[ks, None], rcost[ks, None], rend[ks, None], u, icost[R], iend[R])
+            ok = rok[ks, None] & iok[R]
+            decode = lambda r, c, u=u, ks=ks: (int(owner[ks[r]]), int(index[ks[r]]), u, c)  # noqa: E731
+            out.append(Batch(self, value, ok, decode, waypoint[ks][:, None]))
         return out
 
     def apply(self, state: State, args: tuple[int, ...]) -> State:

@@ -86,7 +86,9 @@ class Neighbourhood:
             val = val + self.mw * np.maximum(end, self.others1[v])
         return val
 
-    def value_two(self, v: int, cv: np.ndarray, ev: np.ndarray, u: int, cu: np.ndarray, eu: np.ndarray) -> np.ndarray:
+    def value_two(self, v: int | np.ndarray, cv: np.ndarray, ev: np.ndarray, u: int, cu: np.ndarray, eu: np.ndarray) -> np.ndarray:
+        """Surrogate of neighbours that change routes v and u (v may be a column of vehicles,
+        one per row of `cv`)."""
         val = (self.total - self.cost[v] - self.cost[u]) + cv + cu
         if self.mw > 0.0:
             val = val + self.mw * np.maximum(np.maximum(ev, eu), self.others2[v, u])
