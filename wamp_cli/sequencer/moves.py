@@ -97,7 +97,7 @@ class Relocate(Move):
         owner = np.concatenate([np.full(t.m, v, dtype=np.intp) for v, t in given])
         index = np.concatenate([np.arange(t.m) for _v, t in given])
         waypoint = np.concatenate([route_array(t) for _v, t in given])
-        rcost, rend, rok = (np.concatenate(parts) for parts in zip(*(removal(t) for _v, t in given)))
+        rcost, rend, rok = (np.concatenate(parts) for parts in zip(*(removal(t) for _v, t in given), strict=True))
         lookup = np.full(p.n_waypoints, -1, dtype=np.intp)
         out = []
         for u, tu in enumerate(nb.tables):
