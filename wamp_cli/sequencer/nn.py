@@ -33,28 +33,26 @@ def nearest_neighbour(problem: Problem, start: State | None = None) -> tuple[Sta
         t, _, failed = stn.route_earliest(problem, v, r)
         return float(t[-1]) if failed < 0 else 0.0
 
-    times = [finish(v, r) for v, r in enumerate(state.routes)]
+    times = np.array([finish(v, r) for v, r in enumerate(state.routes)])
+    vehicles = np.arange(V)
     while True:
         held = np.asarray(state.holding, dtype=np.int64)
         if held.size == 0:
             return state, steps, evaluations
-        keys_p, keys_t, keys_j, keys_v = [], [], [], []
+        # Every vehicle's next options at once: (vehicle, held waypoint) grids.
+        open_ = np.array([not (r and pinned[r[-1]]) for r in state.routes])
+        here = np.array([v if not r else V + r[-1] for v, r in enumerate(state.routes)], dtype=np.int64)
         s_h, e_h = problem.window_start[V + held], problem.window_end[V + held]
-        for v, r in enumerate(state.routes):
-            if r and pinned[r[-1]]:
-                continue
-            here = v if not r else V + r[-1]
-            d = problem.t_min[v, here, V + held]
-            with np.errstate(invalid="ignore"):
-                arrive = np.maximum(times[v] + d, s_h)
-                ok = problem.allowed[v, held] & np.isfinite(d) & (arrive <= e_h + TIME_TOL)
-            keys_p.append(pinned[held[ok]])
-            keys_t.append(arrive[ok])
-            keys_j.append(held[ok])
-            keys_v.append(np.full(int(ok.sum()), v))
-        if not keys_t:
+        d = problem.t_min[vehicles[:, None], here[:, None], (V + held)[None, :]]
+        with np.errstate(invalid="ignore"):
+            arrive = np.maximum(times[:, None] + d, s_h[None, :])
+            ok = (problem.allowed[:, held] & np.isfinite(d) & (arrive <= e_h[None, :] + TIME_TOL)
+                  & open_[:, None])  # fmt: skip
+        kv, col = np.nonzero(ok)
+        if kv.size == 0:
             return state, steps, evaluations
-        kp, kt, kj, kv = (np.concatenate(k) for k in (keys_p, keys_t, keys_j, keys_v))
+        kj = held[col]
+        kp, kt = pinned[kj], arrive[kv, col]
         order = np.lexsort((kv, kj, kt, kp))
         for i in order:
             j, v = int(kj[i]), int(kv[i])
