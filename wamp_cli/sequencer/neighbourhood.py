@@ -20,8 +20,9 @@ from typing import Any
 
 import numpy as np
 
+from .grids import insertion_grid
 from .problem import Problem
-from .segments import Flags, Legs, RouteTable, Summary, cat, chain, finish, single
+from .segments import Flags, Legs, RouteTable, Summary, cat, chain, finish
 from .state import State
 
 RouteGrid = tuple[np.ndarray, np.ndarray, np.ndarray]  # (cost, end, ok) of one route, same shape
@@ -147,28 +148,15 @@ def outside_legs(t: RouteTable, xs: np.ndarray) -> tuple[Legs, Legs]:
 def insertion(t: RouteTable) -> tuple[np.ndarray, RouteGrid]:
     """Each allowed waypoint not on the route, inserted at each route index 0..m.
 
-    Returns `xs` and the route's (cost, end, ok), shape (len(xs), m + 1).
+    Returns `xs` and the route's (cost, end, ok), shape (len(xs), m + 1): the concatenation
+    start..q-1, x, q..END for q = 1..m+1, a pinned waypoint (a final return) only last and
+    nothing after one, compiled (`grids.insertion_grid`).
     """
-    p, f, u, m = t.problem, t.flags, t.v, t.m
+    p, u = t.problem, t.v
     on = np.zeros(p.n_waypoints, dtype=bool)
     on[list(t.route)] = True
     xs = np.flatnonzero(p.allowed[u] & ~on)
-    q = np.arange(1, m + 2)
-    into, back = outside_legs(t, xs)
-    X = p.n_vehicles + xs
-    whole = chain(
-        f,
-        t.fwd(np.zeros_like(q), q - 1).row(),
-        into.map(lambda a: a[: m + 1].T),
-        single(f, p.window_start[X], p.window_end[X]).col(),
-        back.map(lambda a: a[:, 1 : m + 2]),
-        t.fwd(q, np.full_like(q, m + 1)).row(),
-    )
-    # A pinned waypoint (a final return) goes last; nothing goes after one.
-    pinned_x = p.pinned[xs][:, None]
-    last = (q == m + 1)[None, :]
-    valid = (~last & ~pinned_x) if t.pin else (~pinned_x | last)
-    return xs, route_grid(t, whole, (len(xs), m + 1), valid)
+    return xs, insertion_grid(t, xs)
 
 
 @_cached("removal")
