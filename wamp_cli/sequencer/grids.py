@@ -79,6 +79,200 @@ def _insertion(Cp, P, Pc, A, L, OK, Ac, nodes, X, s_x, e_x, pinned_x, tm, tc, cc
     return 0
 
 
+# -- pieces of one route, as scalars: (C, ok, D, A, L, Dc, Ac), segments.Summary's fields ----------
+# `tab` is `_arrays(t)`: (Cp, P, Pc, A, L, OK, Ac, Cq, Q, Qc, Ar, Lr, OKr, Acr, rinf, s, e, Tm, Tc, Cc).
+
+
+@njit(cache=True, inline="always")
+def _fwd(tab, i, j, use_time, use_end):
+    """RouteTable.fwd(i, j): positions i..j flown forward."""
+    Cp, P, Pc, A, L, OK, Ac = tab[0], tab[1], tab[2], tab[3], tab[4], tab[5], tab[6]
+    ok = True
+    D = AA = LL = Dc = Acc = 0.0
+    if use_time:
+        ok = OK[i, j]
+        D, AA, LL = P[j] - P[i], A[i, j], L[i, j]
+    if use_end:
+        Dc, Acc = Pc[j] - Pc[i], Ac[i, j]
+    return (Cp[j] - Cp[i], ok, D, AA, LL, Dc, Acc)
+
+
+@njit(cache=True, inline="always")
+def _rev(tab, i, j, use_time, use_end):
+    """RouteTable.rev(i, j): positions i..j flown backwards."""
+    Cq, Q, Qc, Ar, Lr, OKr, Acr, rinf = tab[7], tab[8], tab[9], tab[10], tab[11], tab[12], tab[13], tab[14]
+    ok = (rinf[j] - rinf[i]) == 0
+    D = AA = LL = Dc = Acc = 0.0
+    if use_time:
+        ok = ok and OKr[i, j]
+        D, AA, LL = Q[j] - Q[i], Ar[i, j], Lr[i, j]
+    if use_end:
+        Dc, Acc = Qc[j] - Qc[i], Acr[i, j]
+    return (Cq[j] - Cq[i], ok, D, AA, LL, Dc, Acc)
+
+
+@njit(cache=True, inline="always")
+def _node(tab, k):
+    """RouteTable.node(k): the single waypoint at position k."""
+    s, e = tab[15], tab[16]
+    return (0.0, True, 0.0, s[k], e[k], 0.0, s[k])
+
+
+@njit(cache=True, inline="always")
+def _cat(a, tab, i, j, b, use_time, use_end, finite, tol):
+    """segments.cat(a, leg, b) with the route's leg from position i to position j."""
+    lt, ltc, lc = tab[17][i, j], tab[18][i, j], tab[19][i, j]
+    aC, aok, aD, aA, aL, aDc, aAc = a
+    bC, bok, bD, bA, bL, bDc, bAc = b
+    fin = finite or np.isfinite(lt)
+    C = aC + (lc if fin else 0.0) + bC
+    ok = fin and aok and bok
+    D = AA = LL = Dc = Acc = 0.0
+    if use_time:
+        l0 = lt if fin else 0.0
+        ok = ok and (aA + l0 <= bL + tol)
+        D = aD + l0 + bD
+        AA = np.maximum(aA + l0 + bD, bA)
+        LL = np.minimum(aL, bL - l0 - aD)
+    if use_end:
+        l1 = ltc if fin else 0.0
+        Dc = aDc + l1 + bDc
+        Acc = np.maximum(aAc + l1 + bDc, bAc)
+    return (C, ok, D, AA, LL, Dc, Acc)
+
+
+@njit(cache=True, inline="always")
+def _put(w, use_end, wait_rate, valid, r, c, cost_out, end_out, ok_out):
+    """segments.finish and route_grid for one cell."""
+    cost, end = w[0], 0.0
+    if use_end:
+        end = w[6]
+        cost = cost + wait_rate * (end - w[5])
+    if not w[1]:
+        cost = np.inf
+    cost_out[r, c] = cost
+    end_out[r, c] = end
+    ok_out[r, c] = np.isfinite(cost) and valid
+
+
+@njit(cache=True)
+def _two_opt(tab, mov, m, use_time, use_end, finite, wait_rate, tol, cost_out, end_out, ok_out):
+    """Reverse positions a..b (a = r + 1, b = c + 1, b >= a + 2): see `two_opt`."""
+    for r in range(mov):
+        head = _fwd(tab, 0, r, use_time, use_end)
+        for c in range(mov):
+            w = _cat(head, tab, r, c + 1, _rev(tab, r + 1, c + 1, use_time, use_end), use_time, use_end, finite, tol)
+            w = _cat(w, tab, r + 1, c + 2, _fwd(tab, c + 2, m + 1, use_time, use_end), use_time, use_end, finite, tol)
+            _put(w, use_end, wait_rate, c >= r + 2, r, c, cost_out, end_out, ok_out)
+    return 0
+
+
+@njit(cache=True)
+def _exchange(tab, mov, m, use_time, use_end, finite, wait_rate, tol, adj_cost, adj_end, adj_ok, cost_out,
+              end_out, ok_out):  # fmt: skip
+    """Swap the waypoints at positions a and b: adjacent (b = a + 1, a = r + 1) into the adj_
+    column, a < b - 1 (a = r + 1, b = c + 1) on the grid: see `exchange`."""
+    for r in range(mov - 1):
+        a = r + 1
+        w = _cat(_fwd(tab, 0, a - 1, use_time, use_end), tab, a - 1, a + 1, _node(tab, a + 1), use_time, use_end, finite, tol)
+        w = _cat(w, tab, a + 1, a, _node(tab, a), use_time, use_end, finite, tol)
+        w = _cat(w, tab, a, a + 2, _fwd(tab, a + 2, m + 1, use_time, use_end), use_time, use_end, finite, tol)
+        _put(w, use_end, wait_rate, True, r, 0, adj_cost, adj_end, adj_ok)
+    if mov < 3:
+        return 0
+    for r in range(mov):
+        a = r + 1
+        head = _fwd(tab, 0, r, use_time, use_end)
+        for c in range(mov):
+            b = c + 1
+            w = _cat(head, tab, r, b, _node(tab, b), use_time, use_end, finite, tol)
+            w = _cat(w, tab, b, r + 2, _fwd(tab, r + 2, c, use_time, use_end), use_time, use_end, finite, tol)
+            w = _cat(w, tab, c, a, _node(tab, a), use_time, use_end, finite, tol)
+            w = _cat(w, tab, a, c + 2, _fwd(tab, c + 2, m + 1, use_time, use_end), use_time, use_end, finite, tol)
+            _put(w, use_end, wait_rate, c >= r + 2, r, c, cost_out, end_out, ok_out)
+    return 0
+
+
+@njit(cache=True)
+def _or_opt(tab, mov, m, n, flip, use_time, use_end, finite, wait_rate, tol, cost_out, end_out, ok_out):
+    """Move the piece at positions a..b = a+n-1 (a = r + 1; reversed if `flip`) to after gap
+    position c: see `or_opt`."""
+    for r in range(mov - n + 1):
+        a = r + 1
+        b = a + n - 1
+        piece = _rev(tab, a, b, use_time, use_end) if flip else _fwd(tab, a, b, use_time, use_end)
+        first, last = (b, a) if flip else (a, b)  # the piece's first and last position flown
+        for c in range(mov + 1):
+            forward = c > b
+            valid = forward or c < a - 1
+            if n == 1:
+                valid = valid and c != a + 1 and c != a - 2
+            if forward:  # start..a-1, b+1..c, the piece, c+1..END
+                w = _cat(_fwd(tab, 0, a - 1, use_time, use_end), tab, a - 1, b + 1, _fwd(tab, b + 1, c, use_time, use_end),
+                         use_time, use_end, finite, tol)  # fmt: skip
+                w = _cat(w, tab, c, first, piece, use_time, use_end, finite, tol)
+                w = _cat(w, tab, last, c + 1, _fwd(tab, c + 1, m + 1, use_time, use_end), use_time, use_end, finite, tol)
+            else:  # start..c, the piece, c+1..a-1, b+1..END
+                tail = _cat(_fwd(tab, c + 1, a - 1, use_time, use_end), tab, a - 1, b + 1,
+                            _fwd(tab, b + 1, m + 1, use_time, use_end), use_time, use_end, finite, tol)  # fmt: skip
+                w = _cat(_fwd(tab, 0, c, use_time, use_end), tab, c, first, piece, use_time, use_end, finite, tol)
+                w = _cat(w, tab, last, c + 1, tail, use_time, use_end, finite, tol)
+            _put(w, use_end, wait_rate, valid, r, c, cost_out, end_out, ok_out)
+    return 0
+
+
+def _arrays(t: RouteTable) -> tuple:
+    """The route table's arrays in the order the kernels read them (cached on the table)."""
+    hit = t.cache.get("grids.arrays")
+    if hit is None:
+        f = t.flags
+        time_ = (t.A, t.L, t.ok) if f.time else (_UNUSED, _UNUSED, _UNUSED_BOOL)
+        time_r = (t.Ar, t.Lr, t.okr) if f.time else (_UNUSED, _UNUSED, _UNUSED_BOOL)
+        hit = t.cache["grids.arrays"] = tuple(np.ascontiguousarray(a) for a in (
+            t.Cp, t.P, t.Pc if f.end else _UNUSED_1D, *time_, t.Ac if f.end else _UNUSED,
+            t.Cq, t.Q, t.Qc if f.end else _UNUSED_1D, *time_r, t.Acr if f.end else _UNUSED,
+            t.rinf.astype(np.int64), np.asarray(t.s_pos, dtype=float), np.asarray(t.e_pos, dtype=float),
+            t.legs.t, t.legs.tc, t.legs.c,
+        ))  # fmt: skip
+    return hit
+
+
+def _grid(shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    return np.empty(shape), np.empty(shape), np.empty(shape, dtype=np.bool_)
+
+
+def two_opt(t: RouteTable) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Reverse positions a..b, b >= a + 2, on the grid a, b = 1..mov (t.mov >= 3): (cost, end,
+    ok), the concatenation start..a-1, b..a reversed, b+1..END."""
+    f, p = t.flags, t.problem
+    out = _grid((t.mov, t.mov))
+    _two_opt(_arrays(t), t.mov, t.m, f.time, f.end, f.finite, float(p.min_wait_rate), TIME_TOL, *out)
+    return out
+
+
+def exchange(t: RouteTable) -> tuple[tuple[np.ndarray, ...] | None, tuple[np.ndarray, ...] | None]:
+    """Swap the waypoints at positions a and b: adjacent pairs (a, a + 1), a = 1..mov-1, as a
+    column (t.mov >= 2, else None), and a < b - 1 on the grid a, b = 1..mov (t.mov >= 3, else
+    None); (cost, end, ok) each."""
+    f, p, mov = t.flags, t.problem, t.mov
+    adj = _grid((max(mov - 1, 0), 1))
+    grid = _grid((mov, mov) if mov >= 3 else (0, 0))
+    if mov >= 2:
+        _exchange(_arrays(t), mov, t.m, f.time, f.end, f.finite, float(p.min_wait_rate), TIME_TOL, *adj, *grid)
+    return (adj if mov >= 2 else None), (grid if mov >= 3 else None)
+
+
+def or_opt(t: RouteTable, n: int, flip: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Move the piece of n waypoints at positions a..a+n-1 (reversed if `flip`) to after gap
+    position c, on the grid of piece starts a = 1..mov-n+1 and gaps c = 0..mov: (cost, end, ok),
+    ok only where the move is one (not where it is the piece's own place or an adjacent
+    exchange)."""
+    f, p, mov = t.flags, t.problem, t.mov
+    out = _grid((mov - n + 1, mov + 1))
+    _or_opt(_arrays(t), mov, t.m, n, flip, f.time, f.end, f.finite, float(p.min_wait_rate), TIME_TOL, *out)
+    return out
+
+
 def insertion_grid(t: RouteTable, xs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Waypoints `xs` inserted at each route index 0..m of route table `t`: (cost, end, ok),
     each of shape (len(xs), m + 1), as `neighbourhood.insertion` defines them."""
@@ -93,7 +287,7 @@ def insertion_grid(t: RouteTable, xs: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return cost, end, ok
 
 
-KERNELS = (_insertion,)
+KERNELS = (_insertion, _two_opt, _exchange, _or_opt)
 
 
 def warm() -> None:
@@ -106,3 +300,9 @@ def warm() -> None:
                    np.array([1], np.int64), np.zeros(1), np.ones(1), np.zeros(1, np.bool_), legs, legs, legs,
                    flag, flag, flag, 1.0, TIME_TOL, flag, np.empty((1, 1)), np.empty((1, 1)),
                    np.empty((1, 1), np.bool_))  # fmt: skip
+    tab = (one, one, one, sq, sq, np.ones((2, 2), np.bool_), sq, one, one, one, sq, sq, np.ones((2, 2), np.bool_),
+           sq, np.zeros(2, np.int64), one, one, sq, sq, sq)  # fmt: skip
+    for flag in (True, False):
+        _two_opt(tab, 0, 0, flag, flag, flag, 1.0, TIME_TOL, *_grid((0, 0)))
+        _exchange(tab, 0, 0, flag, flag, flag, 1.0, TIME_TOL, *_grid((0, 1)), *_grid((0, 0)))
+        _or_opt(tab, 0, 0, 1, flag, flag, flag, flag, 1.0, TIME_TOL, *_grid((0, 0)))

@@ -20,12 +20,16 @@ from typing import Any
 
 import numpy as np
 
-from .grids import insertion_grid
+from .grids import exchange, insertion_grid, or_opt, two_opt
 from .problem import Problem
 from .segments import Flags, Legs, RouteTable, Summary, cat, chain, finish
 from .state import State
 
 RouteGrid = tuple[np.ndarray, np.ndarray, np.ndarray]  # (cost, end, ok) of one route, same shape
+# Routes of at most this many waypoints have their exchange, 2-opt and or-opt grids computed by
+# the compiled loops of grids.py, longer ones by the array algebra of segments.py: per call the
+# loops win on short routes (call overhead), the arrays on long ones (docs/design.md).
+COMPILED_UP_TO = 24
 
 
 @dataclass
@@ -168,6 +172,20 @@ def removal(t: RouteTable) -> RouteGrid:
     return route_grid(t, whole, (t.m,))
 
 
+@_cached("exchange")
+def exchange_grids(t: RouteTable) -> tuple[RouteGrid | None, RouteGrid | None]:
+    """Adjacent pairs (a, a+1) as a column; pairs a < b - 1 on the grid a, b = 1..mov."""
+    return exchange(t) if t.m <= COMPILED_UP_TO else _exchange_arrays(t)
+
+
+@_cached("2-opt")
+def two_opt_grid(t: RouteTable) -> RouteGrid | None:
+    """Reverse positions a..b, b >= a + 2, on the grid a, b = 1..mov."""
+    if t.mov < 3:
+        return None
+    return two_opt(t) if t.m <= COMPILED_UP_TO else _two_opt_arrays(t)
+
+
 @lru_cache(maxsize=256)
 def _upper(n: int, k: int) -> np.ndarray:
     out = np.triu(np.ones((n, n), dtype=bool), k=k)
@@ -175,9 +193,8 @@ def _upper(n: int, k: int) -> np.ndarray:
     return out
 
 
-@_cached("exchange")
-def exchange_grids(t: RouteTable) -> tuple[RouteGrid | None, RouteGrid | None]:
-    """Adjacent pairs (a, a+1) as a column; pairs a < b - 1 on the grid a, b = 1..mov."""
+def _exchange_arrays(t: RouteTable) -> tuple[RouteGrid | None, RouteGrid | None]:
+    """`exchange_grids` with the array algebra."""
     f, mov, end, L = t.flags, t.mov, t.m + 1, t.legs
     adj = grid = None
     if mov >= 2:
@@ -208,9 +225,8 @@ def exchange_grids(t: RouteTable) -> tuple[RouteGrid | None, RouteGrid | None]:
     return adj, grid
 
 
-@_cached("2-opt")
-def two_opt_grid(t: RouteTable) -> RouteGrid | None:
-    """Reverse positions a..b, b >= a + 2, on the grid a, b = 1..mov."""
+def _two_opt_arrays(t: RouteTable) -> RouteGrid | None:
+    """`two_opt_grid` with the array algebra."""
     f, mov, L = t.flags, t.mov, t.legs
     if mov < 3:
         return None
@@ -246,6 +262,16 @@ def or_opt_grids(t: RouteTable, n: int, flips: tuple[bool, ...]) -> list[RouteGr
 
     One grid per entry of `flips`, over piece starts a = 1..mov-n+1 and gaps c = 0..mov.
     """
+    mov = t.mov
+    if mov - n + 1 < 1 or mov < n + 1 or not _or_masks(mov, n)[0].any():
+        return []
+    if t.m <= COMPILED_UP_TO:
+        return [or_opt(t, n, flip) for flip in flips]
+    return _or_opt_arrays(t, n, flips)
+
+
+def _or_opt_arrays(t: RouteTable, n: int, flips: tuple[bool, ...]) -> list[RouteGrid]:
+    """`or_opt_grids` with the array algebra."""
     f, mov, end, L = t.flags, t.mov, t.m + 1, t.legs
     na = mov - n + 1
     if na < 1 or mov < n + 1:
