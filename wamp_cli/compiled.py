@@ -2,9 +2,10 @@
 
 Hot loops run compiled where a measurement showed it pays (docs/design.md): the grid searches
 of the pre-computation (`precompute.searches`), the error functions of its line integrals
-(`geometry.normal`), the Dubins words (`geometry.dubins`), the route
-grids, the STN check, the `greedy` surrogate and the tours' local search of the sequencer (`sequencer.grids`, `sequencer.stn`,
-`sequencer.surrogates`, `sequencer.tour`),
+(`geometry.normal`), the Dubins words (`geometry.dubins`), the route tables and grids, the
+STN check, the `greedy` surrogate and the tours' local search of the sequencer
+(`sequencer.segments`, `sequencer.grids`, `sequencer.stn`, `sequencer.surrogates`,
+`sequencer.tour`),
 and the timetable's legs, LP and turn allowances (`timetable.legs`, `timetable.lp`,
 `timetable.turns`). Each of those modules
 lists its kernels (`KERNELS`) and warms them (`warm()`: one call on tiny inputs of exactly the
@@ -43,10 +44,10 @@ def modules() -> list[ModuleType]:
     `wamp_cli.compiled` stays cheap to import)."""
     from .geometry import dubins, normal
     from .precompute import searches
-    from .sequencer import grids, stn, surrogates, tour
+    from .sequencer import grids, segments, stn, surrogates, tour
     from .timetable import legs, lp, turns
 
-    return [searches, normal, dubins, grids, stn, surrogates, tour, legs, lp, turns]
+    return [searches, normal, dubins, segments, grids, stn, surrogates, tour, legs, lp, turns]
 
 
 def dispatchers() -> list:

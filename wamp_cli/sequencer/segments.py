@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numba import njit
 
 from .problem import TIME_TOL, Problem
 
@@ -84,17 +85,61 @@ class Legs:
         return self.map(lambda x: x.T)
 
 
-def _range_max(x: np.ndarray) -> np.ndarray:
-    """R[i, j] = max(x[i..j]) for i <= j (entries with j < i are meaningless)."""
-    n = len(x)
-    m = np.where(np.arange(n)[None, :] >= np.arange(n)[:, None], x[None, :], -np.inf)
-    return np.maximum.accumulate(m, axis=1)
+@njit(cache=True)
+def _matrices(s, e, P, Q, Pc, Qc, use_time, use_end, tol, A, L, OK, Ar, Lr, OKr, Ac, Acr):
+    """The summaries of every forward and reversed piece i..j of a route, written into the
+    (M, M) matrices (see RouteTable): with x_k = s_k - P_k, A[i, j] = max(x_i..x_j) + P_j, and
+    so on, each entry exactly as the running maxima and minima of NumPy over the upper
+    triangle would make it (below the diagonal, j < i, -inf or inf plus the prefix, and True)."""
+    M = s.size
+    inf = np.inf
+    for i in range(M):
+        ra, rl, rar, rlr, rac, racr = -inf, inf, -inf, inf, -inf, -inf
+        run = True
+        for j in range(M):
+            if j < i:
+                if use_time:
+                    A[i, j], L[i, j], OK[i, j] = -inf + P[j], inf + P[i], True
+                    Ar[i, j], Lr[i, j] = -inf - Q[i], inf - Q[j]
+                if use_end:
+                    Ac[i, j], Acr[i, j] = -inf + Pc[j], -inf - Qc[i]
+                continue
+            if use_time:
+                ra = np.maximum(ra, s[j] - P[j])
+                A[i, j] = ra + P[j]
+                rl = np.minimum(rl, e[j] - P[j])
+                L[i, j] = rl + P[i]
+                run = run and A[i, j] <= e[j] + tol
+                OK[i, j] = run
+                rar = np.maximum(rar, s[j] + Q[j])
+                Ar[i, j] = rar - Q[i]
+                rlr = np.minimum(rlr, e[j] + Q[j])
+                Lr[i, j] = rlr - Q[j]
+            if use_end:
+                rac = np.maximum(rac, s[j] - Pc[j])
+                Ac[i, j] = rac + Pc[j]
+                racr = np.maximum(racr, s[j] + Qc[j])
+                Acr[i, j] = racr - Qc[i]
+    if use_time:  # OKr[i, j]: every k in i..j reaches its window end on the reversed piece k..j
+        for j in range(M):
+            for i in range(M - 1, j, -1):
+                OKr[i, j] = True
+            run = True
+            for i in range(j, -1, -1):
+                run = run and Ar[i, j] <= e[i] + tol
+                OKr[i, j] = run
+    return 0
 
 
-def _range_min(x: np.ndarray) -> np.ndarray:
-    n = len(x)
-    m = np.where(np.arange(n)[None, :] >= np.arange(n)[:, None], x[None, :], np.inf)
-    return np.minimum.accumulate(m, axis=1)
+KERNELS = (_matrices,)
+
+
+def warm() -> None:
+    """Compile (or load) the matrices on a two-position route, every flag set and unset."""
+    one, sq = np.zeros(2), np.zeros((2, 2))
+    for flag in (True, False):
+        _matrices(one, one, one, one, one, one, flag, flag, TIME_TOL, sq, sq, np.zeros((2, 2), np.bool_), sq, sq,
+                  np.zeros((2, 2), np.bool_), sq, sq)  # fmt: skip
 
 
 class RouteTable:
@@ -124,21 +169,20 @@ class RouteTable:
         self.Cq = np.concatenate([zero, np.cumsum(np.where(rfin, rev_c, 0.0))])
         s, e = problem.window_start[nodes], problem.window_end[nodes]
         self.s_pos, self.e_pos = s, e
-        lower = np.arange(M)[None, :] < np.arange(M)[:, None]
-        if flags.time:
-            P, Q = self.P, self.Q
-            self.A = _range_max(s - P) + P[None, :]
-            self.L = _range_min(e - P) + P[:, None]
-            self.ok = np.logical_and.accumulate((self.A <= e[None, :] + TIME_TOL) | lower, axis=1)
-            self.Ar = _range_max(s + Q) - Q[:, None]
-            self.Lr = _range_min(e + Q) - Q[None, :]
-            zr = (self.Ar <= e[:, None] + TIME_TOL) | lower  # rows k > j do not count
-            self.okr = np.logical_and.accumulate(zr[::-1], axis=0)[::-1]
         if flags.end:
             self.Pc = np.concatenate([zero, np.cumsum(np.diagonal(Tc, 1))])
-            self.Ac = _range_max(s - self.Pc) + self.Pc[None, :]
             self.Qc = np.concatenate([zero, np.cumsum(np.where(rfin, np.diagonal(Tc, -1), 0.0))])
-            self.Acr = _range_max(s + self.Qc) - self.Qc[:, None]
+        if flags.time or flags.end:
+            # The matrices over pairs of positions, in one compiled pass (`_matrices`).
+            sq = lambda dtype=float: np.empty((M, M), dtype=dtype)  # noqa: E731
+            unused = np.empty((0, 0))
+            self.A, self.L, self.ok, self.Ar, self.Lr, self.okr = (
+                (sq(), sq(), sq(bool), sq(), sq(), sq(bool)) if flags.time
+                else (unused, unused, unused.astype(bool), unused, unused, unused.astype(bool)))  # fmt: skip
+            self.Ac, self.Acr = (sq(), sq()) if flags.end else (unused, unused)
+            _matrices(s, e, self.P, self.Q, self.Pc if flags.end else zero, self.Qc if flags.end else zero,
+                      flags.time, flags.end, TIME_TOL, self.A, self.L, self.ok, self.Ar, self.Lr, self.okr,
+                      self.Ac, self.Acr)  # fmt: skip
         whole = self.fwd(np.array([0]), np.array([M - 1]))
         cost, end = finish(problem, flags, whole)
         self.cost, self.end = float(cost[0]), float(end[0])
