@@ -61,8 +61,9 @@ def route_earliest(problem: Problem, v: int, route: tuple[int, ...]) -> tuple[li
     return t[:n].tolist(), p[:n].tolist(), failed
 
 
-def check(problem: Problem, state: State) -> StnResult:
-    """Full STN consistency of `state` (see the module doc)."""
+def _run(problem: Problem, state: State) -> tuple[bool, int, np.ndarray, np.ndarray]:
+    """The compiled check of `state`: (consistent, culprit or -1, earliest times of the
+    flattened routes, where each route starts in them)."""
     lengths = [len(r) for r in state.routes]
     flat = np.fromiter(itertools.chain.from_iterable(state.routes), dtype=np.int64, count=sum(lengths))
     starts = np.zeros(len(lengths) + 1, dtype=np.int64)
@@ -71,14 +72,21 @@ def check(problem: Problem, state: State) -> StnResult:
     times = np.empty(flat.size)
     ok, culprit = _check(flat, starts, problem.n_vehicles, problem.n_waypoints, problem.t_min, problem.window_start,
                          problem.window_end, ra, rb, lo, hi, TIME_TOL, times)
+    return bool(ok), int(culprit), times, starts
+
+
+def check(problem: Problem, state: State) -> StnResult:
+    """Full STN consistency of `state` (see the module doc)."""
+    ok, culprit, times, starts = _run(problem, state)
     if not ok:
-        return StnResult(False, int(culprit))
+        return StnResult(False, culprit)
     out = times.tolist()
-    return StnResult(True, None, tuple(tuple(out[starts[v] : starts[v + 1]]) for v in range(len(lengths))))
+    return StnResult(True, None, tuple(tuple(out[starts[v] : starts[v + 1]]) for v in range(len(state.routes))))
 
 
 def consistent(problem: Problem, state: State) -> bool:
-    return check(problem, state).consistent
+    """Whether `state` is consistent (`check` without its earliest times)."""
+    return _run(problem, state)[0]
 
 
 @njit(cache=True)

@@ -73,7 +73,7 @@ class TabuSearch:
         self.rng = np.random.default_rng(seed)
         self.lazy = 1 if surrogate.exact_score else LAZY_CANDIDATES[surrogate.kind]
         self.check_stn = bool(problem.relative)
-        self.related = np.array([bool(r) for r in problem.rel_of] + [False])  # in some relative constraint
+        self.related = frozenset(j for j, r in enumerate(problem.rel_of) if r)  # in some relative constraint
         self._tables: OrderedDict[tuple[int, tuple[int, ...]], RouteTable] = OrderedDict()
         self.evaluations = 0
         self.priorities = problem.priorities
@@ -106,7 +106,7 @@ class TabuSearch:
         if not self.check_stn:
             return False
         for old, new in zip(state.routes, cand.routes, strict=True):
-            if new is not old and new and self.related[list(new)].any():
+            if new is not old and new and not self.related.isdisjoint(new):
                 return True
         return False
 
