@@ -32,6 +32,12 @@ def insertion_reference(t: RouteTable, xs: np.ndarray):
     return _grid(t, whole, (len(xs), m + 1), (~last & ~pinned_x) if t.pin else (~pinned_x | last))
 
 
+def removal_reference(t: RouteTable):
+    k = np.arange(1, t.m + 1)
+    skip = t.legs.map(lambda a: np.diagonal(a, 2))
+    return _grid(t, chain(t.flags, t.fwd(np.zeros_like(k), k - 1), skip, t.fwd(k + 1, np.full_like(k, t.m + 1))), (t.m,))
+
+
 def _same(got, want) -> bool:
     return all(np.array_equal(g, np.broadcast_to(w, g.shape), equal_nan=g.dtype != bool) for g, w in zip(got, want, strict=True))
 
@@ -63,6 +69,7 @@ def _compare_on_random_routes(rng: np.random.Generator, p, flags: Flags, monkeyp
             t = RouteTable(*table)
             xs = np.flatnonzero(p.allowed[v] & ~np.isin(np.arange(p.n_waypoints), route))
             assert _same(grids.insertion_grid(t, xs), insertion_reference(t, xs))
+            assert _same(grids.removal(t), removal_reference(t))
             compiled, arrays = _both(monkeypatch, neighbourhood.two_opt_grid, table)
             assert (compiled is None) == (arrays is None) and (compiled is None or _same(compiled, arrays))
             compiled, arrays = _both(monkeypatch, neighbourhood.exchange_grids, table)

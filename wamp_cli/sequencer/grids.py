@@ -156,6 +156,17 @@ def _put(w, use_end, wait_rate, valid, r, c, cost_out, end_out, ok_out):
 
 
 @njit(cache=True)
+def _removal(tab, m, use_time, use_end, finite, wait_rate, tol, cost_out, end_out, ok_out):
+    """Remove the waypoint at position k = r + 1: see `removal`."""
+    for r in range(m):
+        k = r + 1
+        w = _cat(_fwd(tab, 0, k - 1, use_time, use_end), tab, k - 1, k + 1, _fwd(tab, k + 1, m + 1, use_time, use_end),
+                 use_time, use_end, finite, tol)  # fmt: skip
+        _put(w, use_end, wait_rate, True, r, 0, cost_out, end_out, ok_out)
+    return 0
+
+
+@njit(cache=True)
 def _two_opt(tab, mov, m, use_time, use_end, finite, wait_rate, tol, cost_out, end_out, ok_out):
     """Reverse positions a..b (a = r + 1, b = c + 1, b >= a + 2): see `two_opt`."""
     for r in range(mov):
@@ -241,6 +252,15 @@ def _grid(shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return np.empty(shape), np.empty(shape), np.empty(shape, dtype=np.bool_)
 
 
+def removal(t: RouteTable) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Remove the waypoint at each route index 0..m-1: (cost, end, ok), each of shape (m,), the
+    concatenation start..k-1, k+1..END for positions k = 1..m."""
+    f, p = t.flags, t.problem
+    out = _grid((t.m, 1))
+    _removal(_arrays(t), t.m, f.time, f.end, f.finite, float(p.min_wait_rate), TIME_TOL, *out)
+    return out[0].reshape(-1), out[1].reshape(-1), out[2].reshape(-1)
+
+
 def two_opt(t: RouteTable) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Reverse positions a..b, b >= a + 2, on the grid a, b = 1..mov (t.mov >= 3): (cost, end,
     ok), the concatenation start..a-1, b..a reversed, b+1..END."""
@@ -287,7 +307,7 @@ def insertion_grid(t: RouteTable, xs: np.ndarray) -> tuple[np.ndarray, np.ndarra
     return cost, end, ok
 
 
-KERNELS = (_insertion, _two_opt, _exchange, _or_opt)
+KERNELS = (_insertion, _removal, _two_opt, _exchange, _or_opt)
 
 
 def warm() -> None:
@@ -303,6 +323,7 @@ def warm() -> None:
     tab = (one, one, one, sq, sq, np.ones((2, 2), np.bool_), sq, one, one, one, sq, sq, np.ones((2, 2), np.bool_),
            sq, np.zeros(2, np.int64), one, one, sq, sq, sq)  # fmt: skip
     for flag in (True, False):
+        _removal(tab, 0, flag, flag, flag, 1.0, TIME_TOL, *_grid((0, 1)))
         _two_opt(tab, 0, 0, flag, flag, flag, 1.0, TIME_TOL, *_grid((0, 0)))
         _exchange(tab, 0, 0, flag, flag, flag, 1.0, TIME_TOL, *_grid((0, 1)), *_grid((0, 0)))
         _or_opt(tab, 0, 0, 1, flag, flag, flag, flag, 1.0, TIME_TOL, *_grid((0, 0)))

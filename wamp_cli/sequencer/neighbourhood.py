@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from .grids import exchange, insertion_grid, or_opt, two_opt
+from .grids import removal as grids_removal
 from .problem import Problem
 from .segments import Flags, Legs, RouteTable, Summary, cat, chain, finish
 from .state import State
@@ -165,11 +166,9 @@ def insertion(t: RouteTable) -> tuple[np.ndarray, RouteGrid]:
 
 @_cached("removal")
 def removal(t: RouteTable) -> RouteGrid:
-    """Remove the waypoint at each route index 0..m-1: (cost, end, ok), shape (m,)."""
-    k = np.arange(1, t.m + 1)
-    skip = t.legs.map(lambda a: np.diagonal(a, 2))
-    whole = chain(t.flags, t.fwd(np.zeros_like(k), k - 1), skip, t.fwd(k + 1, np.full_like(k, t.m + 1)))
-    return route_grid(t, whole, (t.m,))
+    """Remove the waypoint at each route index 0..m-1: (cost, end, ok), shape (m,) (compiled:
+    `grids.removal`)."""
+    return grids_removal(t)
 
 
 @_cached("exchange")
