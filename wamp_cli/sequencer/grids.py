@@ -8,7 +8,12 @@ floating-point operations of `segments.cat` and `segments.finish`, in the same o
 scores are the same to the last bit and so are the plans.
 
 Summaries are passed as the route table's arrays (prefix sums `Cp`, `P`, `Pc`; the matrices
-`A`, `L`, `OK`, `Ac`); what the flags leave out is passed as an unused 1 x 1 array.
+`A`, `L`, `OK`, `Ac`, and their reversed twins); what the flags leave out is passed as an unused
+1 x 1 array. The piece helpers (`_fwd`, `_rev`, `_node`, `_cat`, `_put`) are inlined into each
+loop: called, they would take the reference counts of the table's twenty arrays every time.
+Per call the loops beat the arrays on short routes only, so the neighbourhood uses the exchange,
+2-opt and or-opt loops up to `neighbourhood.COMPILED_UP_TO` waypoints, the insertion and removal
+loops always (docs/design.md, "Compiled route grids").
 """
 
 from __future__ import annotations
