@@ -223,16 +223,16 @@ def _or_opt(tab, mov, m, n, flip, use_time, use_end, finite, wait_rate, tol, cos
             valid = forward or c < a - 1
             if n == 1:
                 valid = valid and c != a + 1 and c != a - 2
-            if forward:  # start..a-1, b+1..c, the piece, c+1..END
-                w = _cat(_fwd(tab, 0, a - 1, use_time, use_end), tab, a - 1, b + 1, _fwd(tab, b + 1, c, use_time, use_end),
-                         use_time, use_end, finite, tol)  # fmt: skip
-                w = _cat(w, tab, c, first, piece, use_time, use_end, finite, tol)
-                w = _cat(w, tab, last, c + 1, _fwd(tab, c + 1, m + 1, use_time, use_end), use_time, use_end, finite, tol)
-            else:  # start..c, the piece, c+1..a-1, b+1..END
-                tail = _cat(_fwd(tab, c + 1, a - 1, use_time, use_end), tab, a - 1, b + 1,
-                            _fwd(tab, b + 1, m + 1, use_time, use_end), use_time, use_end, finite, tol)  # fmt: skip
-                w = _cat(_fwd(tab, 0, c, use_time, use_end), tab, c, first, piece, use_time, use_end, finite, tol)
-                w = _cat(w, tab, last, c + 1, tail, use_time, use_end, finite, tol)
+            # Forward (c > b): start..a-1, b+1..c, the piece, c+1..END, the piece's old place
+            # closed first; backward: start..c, the piece, then c+1..a-1, b+1..END, closed
+            # first. One concatenation of each kind, their operands chosen by direction.
+            lo, hi = (0, c) if forward else (c + 1, m + 1)
+            closed = _cat(_fwd(tab, lo, a - 1, use_time, use_end), tab, a - 1, b + 1,
+                          _fwd(tab, b + 1, hi, use_time, use_end), use_time, use_end, finite, tol)  # fmt: skip
+            left = closed if forward else _fwd(tab, 0, c, use_time, use_end)
+            right = _fwd(tab, c + 1, m + 1, use_time, use_end) if forward else closed
+            w = _cat(left, tab, c, first, piece, use_time, use_end, finite, tol)
+            w = _cat(w, tab, last, c + 1, right, use_time, use_end, finite, tol)
             _put(w, use_end, wait_rate, valid, r, c, cost_out, end_out, ok_out)
     return 0
 
