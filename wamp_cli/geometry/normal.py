@@ -1,8 +1,8 @@
 """The standard normal's mass between two points, over arrays, compiled with Numba.
 
 `Field.line_integrals` needs erf and erfc of whole arrays. NumPy has neither; scipy.special
-has them but importing it costs about 0.1 s of every `wamp solve`'s start-up, while the
-solver's process loads Numba anyway, whose `math.erf` and `math.erfc` are the C library's.
+has them, but importing it would add to every `wamp solve`'s start-up, while the solver's
+process loads Numba anyway, whose `math.erf` and `math.erfc` are the C library's.
 `wamp_cli.geometry.costfield` imports this module only inside `line_integrals`, so the
 commands that never integrate lines (`validate`, `check`) do not start Numba.
 """

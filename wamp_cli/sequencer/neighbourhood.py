@@ -224,11 +224,9 @@ def _exchange_arrays(t: RouteTable) -> tuple[RouteGrid | None, RouteGrid | None]
     return adj, grid
 
 
-def _two_opt_arrays(t: RouteTable) -> RouteGrid | None:
-    """`two_opt_grid` with the array algebra."""
+def _two_opt_arrays(t: RouteTable) -> RouteGrid:
+    """`two_opt_grid` with the array algebra (t.mov >= 3)."""
     f, mov, L = t.flags, t.mov, t.legs
-    if mov < 3:
-        return None
     ar = np.arange(1, mov + 1)
     whole = chain(
         f,
@@ -270,14 +268,10 @@ def or_opt_grids(t: RouteTable, n: int, flips: tuple[bool, ...]) -> list[RouteGr
 
 
 def _or_opt_arrays(t: RouteTable, n: int, flips: tuple[bool, ...]) -> list[RouteGrid]:
-    """`or_opt_grids` with the array algebra."""
+    """`or_opt_grids` with the array algebra (a grid with some valid cell)."""
     f, mov, end, L = t.flags, t.mov, t.m + 1, t.legs
     na = mov - n + 1
-    if na < 1 or mov < n + 1:
-        return []
     valid, forward = _or_masks(mov, n)
-    if not valid.any():
-        return []
     a = np.arange(1, na + 1)
     c = np.arange(0, mov + 1)
     skip = L.map(lambda x: np.diagonal(x, n + 1)[a - 1][:, None])  # a-1 -> b+1
