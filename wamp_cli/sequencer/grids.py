@@ -29,6 +29,62 @@ _UNUSED_1D = np.zeros(1)
 _UNUSED_BOOL = np.zeros((1, 1), dtype=np.bool_)
 
 
+@njit(cache=True)
+def _insertion(Cp, P, Pc, A, L, OK, Ac, nodes, X, s_x, e_x, pinned_x, tm, tc, cc, use_time, use_end, finite,
+               wait_rate, tol, pin, cost_out, end_out, ok_out):  # fmt: skip
+    """Waypoint X[i] inserted before position q = c + 1 of the route (c = 0..m): the route's
+    `min` surrogate cost, end time and feasibility at [i, c] (see `insertion`). The pieces
+    before and after the gap are the same for every waypoint: the loop runs over gaps, then
+    waypoints. The two concatenations are written out rather than joined with `_cat`: only
+    the fields they need are computed, and the inlined helpers would make it slower to compile."""
+    n_x, n_c = cost_out.shape
+    last_pos = n_c  # position m + 1, the end node
+    for c in range(n_c):
+        q = c + 1
+        a_node, b_node = nodes[q - 1], nodes[q]
+        is_last = q == last_pos
+        # piece a: positions 0..q-1; piece b: positions q..m+1
+        aC, bC = Cp[q - 1] - Cp[0], Cp[last_pos] - Cp[q]
+        a_ok = b_ok = True
+        aA = bL = aDc = aAc = bDc = bAc = 0.0
+        if use_time:
+            a_ok, b_ok = OK[0, q - 1], OK[q, last_pos]
+            aA, bL = A[0, q - 1], L[q, last_pos]
+        if use_end:
+            aDc, aAc = Pc[q - 1] - Pc[0], Ac[0, q - 1]
+            bDc, bAc = Pc[last_pos] - Pc[q], Ac[q, last_pos]
+        for i in range(n_x):
+            x = X[i]
+            # leg a -> x, the single waypoint x, leg x -> b (segments.cat twice, term by term)
+            t1, t2 = tm[a_node, x], tm[x, b_node]
+            fin1 = finite or np.isfinite(t1)
+            fin2 = finite or np.isfinite(t2)
+            C1 = aC + (cc[a_node, x] if fin1 else 0.0) + 0.0
+            cost = C1 + (cc[x, b_node] if fin2 else 0.0) + bC
+            ok = fin1 and fin2
+            A1 = Dc1 = Ac1 = 0.0
+            if use_time:
+                l0 = t1 if fin1 else 0.0
+                l2 = t2 if fin2 else 0.0
+                A1 = np.maximum(aA + l0 + 0.0, s_x[i])
+                ok = ok and a_ok and (aA + l0 <= e_x[i] + tol) and b_ok and (A1 + l2 <= bL + tol)
+            end = 0.0
+            if use_end:
+                lc = tc[a_node, x] if fin1 else 0.0
+                lc2 = tc[x, b_node] if fin2 else 0.0
+                Dc1 = aDc + lc + 0.0
+                Ac1 = np.maximum(aAc + lc + 0.0, s_x[i])
+                end = np.maximum(Ac1 + lc2 + bDc, bAc)
+                cost = cost + wait_rate * (end - (Dc1 + lc2 + bDc))
+            if not ok:
+                cost = np.inf
+            valid = (not is_last and not pinned_x[i]) if pin else (not pinned_x[i] or is_last)
+            cost_out[i, c] = cost
+            end_out[i, c] = end
+            ok_out[i, c] = np.isfinite(cost) and valid
+    return 0
+
+
 # -- pieces of one route, as scalars: (C, ok, D, A, L, Dc, Ac), segments.Summary's fields ----------
 # `tab` is `_arrays(t)`: (Cp, P, Pc, A, L, OK, Ac, Cq, Q, Qc, Ar, Lr, OKr, Acr, rinf, s, e, Tm, Tc, Cc).
 
@@ -69,9 +125,9 @@ def _node(tab, k):
 
 
 @njit(cache=True, inline="always")
-def _join(a, lt, ltc, lc, b, use_time, use_end, finite, tol):
-    """segments.cat(a, leg, b) for a leg of minimum duration lt, cheapest duration ltc and
-    cheapest cost lc."""
+def _cat(a, tab, i, j, b, use_time, use_end, finite, tol):
+    """segments.cat(a, leg, b) with the route's leg from position i to position j."""
+    lt, ltc, lc = tab[17][i, j], tab[18][i, j], tab[19][i, j]
     aC, aok, aD, aA, aL, aDc, aAc = a
     bC, bok, bD, bA, bL, bDc, bAc = b
     fin = finite or np.isfinite(lt)
@@ -92,12 +148,6 @@ def _join(a, lt, ltc, lc, b, use_time, use_end, finite, tol):
 
 
 @njit(cache=True, inline="always")
-def _cat(a, tab, i, j, b, use_time, use_end, finite, tol):
-    """segments.cat(a, leg, b) with the route's leg from position i to position j."""
-    return _join(a, tab[17][i, j], tab[18][i, j], tab[19][i, j], b, use_time, use_end, finite, tol)
-
-
-@njit(cache=True, inline="always")
 def _put(w, use_end, wait_rate, valid, r, c, cost_out, end_out, ok_out):
     """segments.finish and route_grid for one cell."""
     cost, end = w[0], 0.0
@@ -109,28 +159,6 @@ def _put(w, use_end, wait_rate, valid, r, c, cost_out, end_out, ok_out):
     cost_out[r, c] = cost
     end_out[r, c] = end
     ok_out[r, c] = np.isfinite(cost) and valid
-
-
-@njit(cache=True)
-def _insertion(tab, m, nodes, X, s_x, e_x, pinned_x, tm, tc, cc, use_time, use_end, finite, wait_rate, tol, pin,
-               cost_out, end_out, ok_out):  # fmt: skip
-    """Waypoint X[i] (a node index into the vehicle's legs tm, tc, cc) inserted before position
-    q = c + 1 (c = 0..m): see `insertion_grid`. The pieces before and after the gap are the same
-    for every waypoint: the loop runs over gaps, then waypoints."""
-    for c in range(m + 1):
-        q = c + 1
-        a_node, b_node = nodes[q - 1], nodes[q]
-        head = _fwd(tab, 0, q - 1, use_time, use_end)
-        tail = _fwd(tab, q, m + 1, use_time, use_end)
-        is_last = q == m + 1
-        for i in range(X.size):
-            x = X[i]
-            w = _join(head, tm[a_node, x], tc[a_node, x], cc[a_node, x], (0.0, True, 0.0, s_x[i], e_x[i], 0.0, s_x[i]),
-                      use_time, use_end, finite, tol)  # fmt: skip
-            w = _join(w, tm[x, b_node], tc[x, b_node], cc[x, b_node], tail, use_time, use_end, finite, tol)
-            valid = (not is_last and not pinned_x[i]) if pin else (not pinned_x[i] or is_last)
-            _put(w, use_end, wait_rate, valid, i, c, cost_out, end_out, ok_out)
-    return 0
 
 
 @njit(cache=True)
@@ -274,13 +302,15 @@ def or_opt(t: RouteTable, n: int, flip: bool) -> tuple[np.ndarray, np.ndarray, n
 def insertion_grid(t: RouteTable, xs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Waypoints `xs` inserted at each route index 0..m of route table `t`: (cost, end, ok),
     each of shape (len(xs), m + 1), as `neighbourhood.insertion` defines them."""
-    p, f, u = t.problem, t.flags, t.v
-    out = _grid((len(xs), t.m + 1))
+    p, f, u, m = t.problem, t.flags, t.v, t.m
+    shape = (len(xs), m + 1)
+    cost, end, ok = np.empty(shape), np.empty(shape), np.empty(shape, dtype=np.bool_)
     X = (p.n_vehicles + xs).astype(np.int64)
-    _insertion(_arrays(t), t.m, t.nodes.astype(np.int64), X, p.window_start[X], p.window_end[X], p.pinned[xs],
-               p.t_min[u], p.t_cheap[u], p.c_cheap[u], f.time, f.end, f.finite, float(p.min_wait_rate), TIME_TOL,
-               t.pin, *out)  # fmt: skip
-    return out
+    _insertion(t.Cp, t.P, t.Pc if f.end else _UNUSED_1D, t.A if f.time else _UNUSED, t.L if f.time else _UNUSED,
+               t.ok if f.time else _UNUSED_BOOL, t.Ac if f.end else _UNUSED, t.nodes.astype(np.int64), X,
+               p.window_start[X], p.window_end[X], p.pinned[xs], p.t_min[u], p.t_cheap[u], p.c_cheap[u],
+               f.time, f.end, f.finite, float(p.min_wait_rate), TIME_TOL, t.pin, cost, end, ok)  # fmt: skip
+    return cost, end, ok
 
 
 KERNELS = (_insertion, _removal, _two_opt, _exchange, _or_opt)
@@ -288,12 +318,17 @@ KERNELS = (_insertion, _removal, _two_opt, _exchange, _or_opt)
 
 def warm() -> None:
     """Compile (or load) the grids on a one-waypoint route with every flag set and unset."""
-    one, sq, legs = np.zeros(2), np.zeros((2, 2)), np.zeros((3, 3))
+    one = np.zeros(2)
+    sq = np.zeros((2, 2))
+    legs = np.zeros((3, 3))
+    for flag in (True, False):
+        _insertion(one, one, one, sq, sq, np.ones((2, 2), np.bool_), sq, np.array([0, 2], np.int64),
+                   np.array([1], np.int64), np.zeros(1), np.ones(1), np.zeros(1, np.bool_), legs, legs, legs,
+                   flag, flag, flag, 1.0, TIME_TOL, flag, np.empty((1, 1)), np.empty((1, 1)),
+                   np.empty((1, 1), np.bool_))  # fmt: skip
     tab = (one, one, one, sq, sq, np.ones((2, 2), np.bool_), sq, one, one, one, sq, sq, np.ones((2, 2), np.bool_),
            sq, np.zeros(2, np.int64), one, one, sq, sq, sq)  # fmt: skip
     for flag in (True, False):
-        _insertion(tab, 0, np.array([0, 2], np.int64), np.array([1], np.int64), np.zeros(1), np.ones(1),
-                   np.zeros(1, np.bool_), legs, legs, legs, flag, flag, flag, 1.0, TIME_TOL, flag, *_grid((1, 1)))
         _removal(tab, 0, flag, flag, flag, 1.0, TIME_TOL, *_grid((0, 1)))
         _two_opt(tab, 0, 0, flag, flag, flag, 1.0, TIME_TOL, *_grid((0, 0)))
         _exchange(tab, 0, 0, flag, flag, flag, 1.0, TIME_TOL, *_grid((0, 1)), *_grid((0, 0)))
