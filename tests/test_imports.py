@@ -23,6 +23,8 @@ def _module_name(path: Path) -> str:
 
 
 MODULES = {_module_name(p): p for p in sorted(PACKAGE.rglob("*.py"))}
+# Libraries the parent of the fresh-interpreter test imports before it forks a child per module.
+THIRD_PARTY = ("numpy", "numba", "pydantic", "yaml", "rich", "typer", "highspy", "matplotlib.pyplot", "pyvrp")
 
 
 def _is_package(name: str) -> bool:
@@ -178,9 +180,17 @@ def test_the_walker_sees_function_level_imports_and_private_names(tmp_path):
 
 def test_every_module_imports_first_in_a_fresh_interpreter():
     """Each module imported alone in a new process (forked from one that has imported nothing
-    of wamp_cli), so that no module works only because another was imported before it."""
+    of wamp_cli), so that no module works only because another was imported before it. The
+    parent imports the third-party libraries first, so that each child pays for wamp_cli's
+    own modules only; a child still binds every name it uses itself."""
     code = (
         "import os, sys, importlib, traceback\n"
+        f"for lib in {THIRD_PARTY!r}:\n"
+        "    try:\n"
+        "        importlib.import_module(lib)\n"
+        "    except ImportError:\n"
+        "        pass\n"
+        "assert not any(m.startswith('wamp_cli') for m in sys.modules)\n"
         "bad = []\n"
         "for name in sys.argv[1:]:\n"
         "    pid = os.fork()\n"
