@@ -8,9 +8,11 @@ import numpy as np
 
 from wamp_cli.files import load_instance
 from wamp_cli.generate import planted
+from wamp_cli.generate.vrptw import vrptw
 from wamp_cli.planner import SolveParams, estimates_for, solve
 from wamp_cli.sequencer import SequencerParams, sequence, stn
 from wamp_cli.sequencer.problem import build_problem
+from wamp_cli.sequencer.surrogates import SurrogateObjective
 from wamp_cli.sequencer.vrp import UNREACHABLE, solve_vrptw, vrptw_model
 from wamp_cli.stages import Bounds
 from wamp_cli.validate import validate_plan
@@ -64,6 +66,20 @@ def test_pyvrp_routes_are_a_consistent_seed_and_repeatable():
     _, cut = solve_vrptw(inst, problem, 10**7, seed=2, seconds=0.2)
     assert cut  # a time allowance that runs out first says so
     assert sorted([j for r in again.routes for j in r] + list(again.holding)) == list(range(20))
+
+
+def test_the_fleet_descent_finds_the_cheaper_plan_with_a_vehicle_fewer():
+    # Solomon's R202 with its best-known three vehicles: after 50 iterations PyVRP still uses
+    # all three; two vehicles serve every customer and cost much less (waiting counts from 0).
+    inst = vrptw(ROOT / "instances" / "solomon" / "R202.txt", 3)
+    problem = build_problem(inst, estimates_for(inst), free_rate=inst.cost.base)
+    cost = SurrogateObjective("min", problem).value
+    three, _ = solve_vrptw(inst, problem, 50, seed=0)
+    fewer, cut = solve_vrptw(inst, problem, 50, seed=0, descent_iterations=50)
+    used = lambda state: sum(1 for r in state.routes if r)  # noqa: E731
+    assert not cut and not fewer.holding and stn.consistent(problem, fewer)
+    assert used(three) == 3 and used(fewer) == 2
+    assert cost(fewer) < 0.9 * cost(three)
 
 
 def test_the_pyvrp_sequencer_gives_a_consistent_assignment():

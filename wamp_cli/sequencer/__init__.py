@@ -33,6 +33,9 @@ __all__ = ["SequencerParams", "SequencerResult", "choose_method", "sequence", "w
 
 WARM_START_WAYPOINTS = 100
 VRP_ITERATIONS = 1000
+# The share of the stage's time PyVRP's iterations may use at the most (method PYVRP); the
+# tabu search has the rest.
+VRP_TIME_SHARE = 0.5
 # Beyond this many waypoints the tours' local search (method TOUR) is not refined by the tabu
 # search: one of its iterations scores every move with the whole surrogate (seconds at a
 # thousand waypoints) and finds little the local search left.
@@ -82,6 +85,9 @@ class SequencerParams:
     warm_start: bool | None = None
     # PyVRP's iterations before the tabu search (method PYVRP); None: VRP_ITERATIONS.
     vrp_iterations: int | None = None
+    # PyVRP's fleet descent (method PYVRP, `vrp.solve_vrptw`): after its first answer, solve
+    # again with a vehicle fewer, as many iterations as the first, while that is cheaper.
+    vrp_descent: bool = True
     # Kicks of the tours' local search per waypoint (methods TOUR, and PYVRP without windows);
     # None: TOUR_KICKS_PER_WAYPOINT.
     tour_kicks: float | None = None
@@ -219,10 +225,11 @@ def sequence(
         from .vrp import solve_vrptw
 
         iterations = params.vrp_iterations if params.vrp_iterations is not None else VRP_ITERATIONS
-        # PyVRP may use the stage's time but half of it, leaving the rest to the tabu search.
-        seconds = 0.5 * (end_time - time.perf_counter()) if math.isfinite(end_time) else math.inf
+        # PyVRP may use VRP_TIME_SHARE of the stage's time, leaving the rest to the tabu search.
+        seconds = VRP_TIME_SHARE * (end_time - time.perf_counter()) if math.isfinite(end_time) else math.inf
         vrp_state, vrp_cut = solve_vrptw(instance, problem, iterations, params.seed,
-                                         start if initial is not None else None, seconds)  # fmt: skip
+                                         start if initial is not None else None, seconds,
+                                         iterations if params.vrp_descent else 0)  # fmt: skip
         start = repair(problem, vrp_state)
         if is_tour(instance):
             start, tour_cut = improve_tours(problem, start, _kicks(params), params.seed, end_time)

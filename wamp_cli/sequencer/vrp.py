@@ -22,6 +22,10 @@ The model, in PyVRP's integer units:
   window, PyVRP's best routes miss it, and the repair before the tabu search drops what the STN
   blames; the tabu search then tries to insert it again.
 
+Then the **fleet descent** (`_fewer_vehicles`): while PyVRP's answer is feasible, it solves
+again with one vehicle fewer of a type that runs two routes or more, and keeps that answer when
+it is feasible and cheaper.
+
 PyVRP stops after a number of iterations (`MaxIterations`), never on the clock: the same
 problem and seed give the same routes on any machine.
 """
@@ -29,6 +33,7 @@ problem and seed give the same routes on any machine.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -167,10 +172,12 @@ def _cost_span(problem: Problem) -> float:
 
 
 def solve_vrptw(instance: Instance, problem: Problem, iterations: int, seed: int,
-                initial: State | None = None, seconds: float = math.inf) -> tuple[State, bool]:
+                initial: State | None = None, seconds: float = math.inf,
+                descent_iterations: int = 0) -> tuple[State, bool]:
     """PyVRP's routes for `problem` after `iterations` iterations (from `initial` when given),
-    as a search state (waypoints it left out in the holding list), and whether `seconds` ran
-    out first (then the routes depend on the machine's speed)."""
+    then its fleet descent (`descent_iterations` per step, see `_fewer_vehicles`), as a search
+    state (waypoints it left out in the holding list), and whether `seconds` ran out first
+    (then the routes depend on the machine's speed)."""
     import pyvrp
     from pyvrp.stop import MaxIterations, MaxRuntime, MultipleCriteria
 
@@ -178,6 +185,15 @@ def solve_vrptw(instance: Instance, problem: Problem, iterations: int, seed: int
     data, clients = model.data, model.clients
     client_of = {j: c for c, j in enumerate(clients)}
     type_of = {v: k for k, vs in enumerate(model.vehicles_of_type) for v in vs}
+    end = time.perf_counter() + seconds
+
+    def run(data: object, budget: int, warm: object = None) -> tuple[object, bool]:
+        stop = MaxIterations(budget)
+        if math.isfinite(seconds):
+            stop = MultipleCriteria([stop, MaxRuntime(max(0.0, end - time.perf_counter()))])
+        res = pyvrp.solve(data, stop=stop, seed=seed, collect_stats=False, display=False, initial_solution=warm)
+        return res, res.num_iterations < budget
+
     warm = None
     if initial is not None:
         routes = []
@@ -187,17 +203,49 @@ def solve_vrptw(instance: Instance, problem: Problem, iterations: int, seed: int
                 acts = [pyvrp.Activity(pyvrp.ActivityType.CLIENT, c) for c in visits]
                 routes.append(pyvrp.Route(data, acts, type_of[v]))
         warm = pyvrp.Solution(data, routes)
-    stop = MaxIterations(iterations)
-    if math.isfinite(seconds):
-        stop = MultipleCriteria([stop, MaxRuntime(max(0.0, seconds))])
-    res = pyvrp.solve(data, stop=stop, seed=seed, collect_stats=False, display=False, initial_solution=warm)
+    res, cut = run(data, iterations, warm)
     if initial is not None and not res.best.is_feasible():
-        return initial, res.num_iterations < iterations  # cut before it found a feasible one
+        return initial, cut  # cut before it found a feasible one
+    best, cost = res.best, res.cost()
+    while descent_iterations > 0 and not cut and best.is_feasible():
+        smaller = _fewer_vehicles(data, best)
+        if smaller is None:
+            break
+        fewer, cut = run(smaller, descent_iterations)
+        if not fewer.best.is_feasible() or not fewer.cost() < cost:
+            break
+        best, cost = fewer.best, fewer.cost()
     routes: list[tuple[int, ...]] = [() for _ in range(problem.n_vehicles)]
     free = [list(vs) for vs in model.vehicles_of_type]  # the vehicles of each type not yet given a route
-    for route in res.best.routes():
+    for route in best.routes():
         v = free[route.vehicle_type()].pop(0)
         routes[v] = tuple(clients[a.idx] for a in route if a.is_client())
     placed = {j for r in routes for j in r}
     state = State(tuple(routes), tuple(j for j in range(problem.n_waypoints) if j not in placed))
-    return state, res.num_iterations < iterations
+    return state, cut
+
+
+def _fewer_vehicles(data: object, solution: object) -> object | None:
+    """`data` with one vehicle fewer of a type than `solution` uses: of the type of its route
+    with the fewest clients among the types with two routes or more (the lowest type on ties);
+    None when no type has two. Other types keep what they have.
+
+    PyVRP's search, asked to serve every client with the vehicles it is given, rarely empties
+    a route of a feasible solution by itself, although a vehicle fewer is often much cheaper
+    when every route pays for its waiting from time 0 (on Solomon's C201, 3,119 with one
+    vehicle against 5,128 with two). Like PyVRP's `minimise_fleet`, the fleet descent solves
+    again with fewer vehicles, afresh, and keeps the answer when it is feasible and cheaper.
+    (A type of one vehicle cannot go: PyVRP's types have at least one, and its index names
+    the vehicles' routes.)
+    """
+    routes = solution.routes()
+    used = [0] * data.num_vehicle_types
+    for route in routes:
+        used[route.vehicle_type()] += 1
+    shared = [r for r in routes if used[r.vehicle_type()] >= 2]
+    if not shared:
+        return None
+    kind = min(shared, key=lambda r: (len(r), r.vehicle_type())).vehicle_type()
+    types = list(data.vehicle_types())
+    types[kind] = types[kind].replace(num_available=used[kind] - 1)
+    return data.replace(vehicle_types=types)
