@@ -48,6 +48,9 @@ TIME_UNITS = 1_000_000.0
 UNREACHABLE = 1 << 42
 # Time added to every leg for turning, in turn radii flown (docs/design.md).
 TURN_PAD = 1.0
+# The clients in each client's granular neighbourhood of PyVRP's local search (PyVRP's default
+# is 50; docs/design.md).
+NEIGHBOURS = 50
 
 
 def _horizon(problem: Problem) -> float:
@@ -179,10 +182,13 @@ def solve_vrptw(instance: Instance, problem: Problem, iterations: int, seed: int
     state (waypoints it left out in the holding list), and whether `seconds` ran out first
     (then the routes depend on the machine's speed)."""
     import pyvrp
+    from pyvrp import SolveParams
+    from pyvrp.search import NeighbourhoodParams
     from pyvrp.stop import MaxIterations, MaxRuntime, MultipleCriteria
 
     model = vrptw_model(instance, problem)
     data, clients = model.data, model.clients
+    params = SolveParams(neighbourhood=NeighbourhoodParams(num_neighbours=NEIGHBOURS))
     client_of = {j: c for c, j in enumerate(clients)}
     type_of = {v: k for k, vs in enumerate(model.vehicles_of_type) for v in vs}
     end = time.perf_counter() + seconds
@@ -191,7 +197,8 @@ def solve_vrptw(instance: Instance, problem: Problem, iterations: int, seed: int
         stop = MaxIterations(budget)
         if math.isfinite(seconds):
             stop = MultipleCriteria([stop, MaxRuntime(max(0.0, end - time.perf_counter()))])
-        res = pyvrp.solve(data, stop=stop, seed=seed, collect_stats=False, display=False, initial_solution=warm)
+        res = pyvrp.solve(data, stop=stop, seed=seed, collect_stats=False, display=False, params=params,
+                          initial_solution=warm)
         return res, res.num_iterations < budget
 
     warm = None
