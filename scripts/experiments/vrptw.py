@@ -221,7 +221,9 @@ straight-line ones: the peer's solution misses a window by the few hundredths th
 costs, so it is not a solution of the WAMP instance as it stands.
 
 WAMP stopped after {fmt(median([by_name[f.stem].row.seconds for f in files]), '.1f')} s (median) of its {cfg.time_limit:g} s: its sequencer
-ends on its stall rule (no new incumbent for a while); the peers use the whole limit.
+stops on its work budget (PyVRP's iterations and fleet descent, then the tabu search's stall), or on
+its share of the limit where the machine is too slow for that budget (each plan's
+`stats.stages.sequencer.stopped` says which); the peers use the whole limit.
 
 Ratios (> 1: WAMP's plan costs more; against the point objective the ratio favours the peer,
 whose routes would cost at least that much when flown):
