@@ -116,3 +116,12 @@ def test_auto_is_pyvrp_for_a_vrptw_and_tabu_where_pyvrp_cannot_see_the_constrain
     assert choose_method(vrptw, "nn") is SequencerMethod.NN
     plan = solve(vrptw, SolveParams(max_iterations=20))
     assert plan.solver["sequencer"] == "pyvrp"  # the plan names what ran
+
+
+def test_pyvrp_iterations_scale_with_the_waypoints_below_a_hundred():
+    from wamp_cli.sequencer import work_budget
+
+    iterations = lambda n, **kw: work_budget(n, **kw)[2]  # noqa: E731
+    assert iterations(10) == iterations(41) == 500 and iterations(60) == 600
+    assert iterations(100) == iterations(1000) == 1000
+    assert iterations(41, effort=2.0) == 1000 and iterations(100, restart=True) == 400

@@ -33,6 +33,10 @@ __all__ = ["SequencerParams", "SequencerResult", "choose_method", "sequence", "w
 
 WARM_START_WAYPOINTS = 100
 VRP_ITERATIONS = 1000
+# PyVRP's iterations at effort 1 are VRP_ITERATIONS_PER_WAYPOINT per waypoint, between
+# VRP_MIN_ITERATIONS and VRP_ITERATIONS: a few dozen clients settle in fewer (docs/design.md).
+VRP_ITERATIONS_PER_WAYPOINT = 10
+VRP_MIN_ITERATIONS = 500
 # The share of the stage's time PyVRP's iterations may use at the most (method PYVRP); the
 # tabu search has the rest.
 VRP_TIME_SHARE = 0.5
@@ -43,7 +47,7 @@ TOUR_REFINE_WAYPOINTS = 150
 # The default work budget at effort 1 (`work_budget`): a search stops once a full schedule has
 # stood STALL_ITERATIONS iterations (fewer beyond STALL_WAYPOINTS waypoints, where an iteration
 # costs more; a restart, which refines the last schedule, RESTART_STALL of that), or after
-# MAX_ITERATIONS; PyVRP, before it (method PYVRP), runs VRP_ITERATIONS (a restart, a share).
+# MAX_ITERATIONS; PyVRP, before it (method PYVRP), runs its iterations (a restart, a share).
 STALL_ITERATIONS = 60
 STALL_WAYPOINTS = 100
 MIN_STALL = 20
@@ -169,8 +173,9 @@ def work_budget(n_waypoints: int, effort: float = 1.0, restart: bool = False) ->
     `effort`: the tabu search's cap and stall, and PyVRP's iterations (method PYVRP)."""
     stall = max(MIN_STALL, STALL_ITERATIONS * min(1.0, STALL_WAYPOINTS / max(1, n_waypoints)))
     share = RESTART_STALL if restart else 1.0
+    vrp = min(VRP_ITERATIONS, max(VRP_MIN_ITERATIONS, VRP_ITERATIONS_PER_WAYPOINT * n_waypoints))
     return (max(1, round(effort * MAX_ITERATIONS)), max(1, round(effort * share * stall)),
-            max(1, round(effort * share * VRP_ITERATIONS)))  # fmt: skip
+            max(1, round(effort * share * vrp)))  # fmt: skip
 
 
 @dataclass(frozen=True)
