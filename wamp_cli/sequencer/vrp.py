@@ -26,7 +26,8 @@ Then the **fleet descent** (`_fewer_vehicles`): while PyVRP's answer is feasible
 again with one vehicle fewer of a type that runs two routes or more, and keeps that answer when
 it is feasible and cheaper.
 
-PyVRP stops after a number of iterations (`MaxIterations`), never on the clock: the same
+PyVRP stops after a number of iterations (`MaxIterations`), or when the stage's time
+allowance runs out first (then `solve_vrptw` says so): unless the clock cuts it, the same
 problem and seed give the same routes on any machine.
 """
 
@@ -218,6 +219,9 @@ def solve_vrptw(instance: Instance, problem: Problem, iterations: int, seed: int
         smaller = _fewer_vehicles(data, best)
         if smaller is None:
             break
+        if time.perf_counter() >= end:  # no time for another run (PyVRP's set-up is not free)
+            cut = True
+            break
         fewer, cut = run(smaller, descent_iterations)
         if not fewer.best.is_feasible() or not fewer.cost() < cost:
             break
@@ -235,7 +239,7 @@ def solve_vrptw(instance: Instance, problem: Problem, iterations: int, seed: int
 def _fewer_vehicles(data: object, solution: object) -> object | None:
     """`data` with one vehicle fewer of a type than `solution` uses: of the type of its route
     with the fewest clients among the types with two routes or more (the lowest type on ties);
-    None when no type has two. Other types keep what they have.
+    None when no type has two. Other types keep their number in `data`.
 
     PyVRP's search, asked to serve every client with the vehicles it is given, rarely empties
     a route of a feasible solution by itself, although a vehicle fewer is often much cheaper
