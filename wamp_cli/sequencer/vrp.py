@@ -223,7 +223,7 @@ def solve_vrptw(instance: Instance, problem: Problem, iterations: int, seed: int
             cut = True
             break
         fewer, cut = run(smaller, descent_iterations)
-        if not fewer.best.is_feasible() or not fewer.cost() < cost:
+        if not fewer.cost() < cost:  # PyVRP's cost is infinite when the answer is infeasible
             break
         best, cost = fewer.best, fewer.cost()
     routes: list[tuple[int, ...]] = [() for _ in range(problem.n_vehicles)]
@@ -243,9 +243,9 @@ def _fewer_vehicles(data: object, solution: object) -> object | None:
 
     PyVRP's search, asked to serve every client with the vehicles it is given, rarely empties
     a route of a feasible solution by itself, although a vehicle fewer is often much cheaper
-    when every route pays for its waiting from time 0 (on Solomon's C201, 3,119 with one
-    vehicle against 5,128 with two). Like PyVRP's `minimise_fleet`, the fleet descent solves
-    again with fewer vehicles, afresh, and keeps the answer when it is feasible and cheaper.
+    when every route pays for its waiting from time 0 (docs/design.md, "The fleet descent").
+    Like PyVRP's `minimise_fleet`, the fleet descent solves again with fewer vehicles, afresh,
+    and keeps the answer when it is feasible and cheaper.
     (A type of one vehicle cannot go: PyVRP's types have at least one, and its index names
     the vehicles' routes.)
     """
