@@ -26,6 +26,8 @@ Sections (paper section in brackets):
                 sections above that ran in the same invocation
 - `astar`       the unified A* baseline's failure rate for 1..6 waypoints beside the planner
                 [A Single Unified A* Search, Figure 1c]
+- `turns`       turn-dominated missions: the plan against the best visiting order the router
+                flies (every order up to 8 waypoints, a 60 s search beyond; issue 15)
 
 `--quick` runs tiny subsets with a 0.5 s time limit (for development and tests/test_paper.py);
 its numbers mean nothing. `--jobs N` solves in N worker processes (timings are then only
@@ -61,6 +63,7 @@ from experiments.maze import sec_maze  # noqa: E402
 from experiments.replan import sec_replan  # noqa: E402
 from experiments.scaling import sec_scaling  # noqa: E402
 from experiments.tsp import sec_tsp, sec_tsp_large  # noqa: E402
+from experiments.turns import sec_turns  # noqa: E402
 from experiments.vrptw import sec_vrptw  # noqa: E402
 
 
@@ -85,6 +88,7 @@ def make_config(args: argparse.Namespace) -> Config:
             app_count=1, mission_count=1, app_seeds=(0,),
             maze_count=1,
             astar_k=1, astar_max_n=2, astar_node_limit=20_000,
+            turns_sizes=(4, 10), turns_count=1, turns_long_count=1, turns_search_seconds=1.0,
         )
     return Config(
         **common, time_limit=10.0,
@@ -94,6 +98,7 @@ def make_config(args: argparse.Namespace) -> Config:
         app_count=10, mission_count=None, app_seeds=(0, 1, 2),
         maze_count=3,
         astar_k=10, astar_max_n=6, astar_node_limit=200_000,
+        turns_sizes=(4, 5, 6, 7, 8, 10, 20, 30), turns_count=5, turns_long_count=3, turns_search_seconds=60.0,
     )
 
 
@@ -131,6 +136,7 @@ def main(argv: list[str] | None = None) -> int:
         "replan": lambda: sec_replan(cfg),
         "feedback": lambda: sec_feedback(cfg, done),
         "astar": lambda: sec_astar(cfg),
+        "turns": lambda: sec_turns(cfg),
     }
     done: list[Section] = []
     for key in cfg.sections:

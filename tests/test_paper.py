@@ -32,7 +32,7 @@ def test_quick_paper_writes_every_section_and_figure(tmp_path: Path) -> None:
     doc = out.read_text(encoding="utf-8")
     titles = re.findall(r"^## (.+)$", doc, flags=re.M)
     assert titles[:2] == ["Summary", "Contents"]
-    for word in ("Scaling", "TSP", "m-VRPTW", "application", "Re-planning", "mazes", "feedback", "A\\*"):
+    for word in ("Scaling", "TSP", "m-VRPTW", "application", "Re-planning", "mazes", "feedback", "A\\*", "Turn-dominated"):
         assert any(re.search(word, t) for t in titles[2:]), (word, titles)
     assert len(titles) == 2 + len(paper.SECTIONS)
     assert "Quick mode" in doc and "--quick" in doc

@@ -11,6 +11,8 @@ from wamp_cli.generate import planted
 from wamp_cli.planner import SolveParams, solve
 from wamp_cli.validate import validate_plan
 
+from .sequencer._cases import turn_mission
+
 # (vehicles, waypoints, seed): 1x5 up to 3x41 and 8x30, 30 instances.
 CASES = (
     [(1, 5, s) for s in range(4)]
@@ -150,3 +152,13 @@ def test_a_finished_solve_leaves_no_garbage_cycle_holding_its_planner():
     finally:
         gc.enable()
     assert alive == []
+
+
+def test_a_turn_dominated_mission_flies_the_runner_up_when_it_is_cheaper():
+    # One vehicle, circles 2-4 turn radii apart (scripts/turns_bench.py's turns-wp6-s6004,
+    # moved): the order the turn-aware polish ranks first flies 24.55, a runner-up 22.91.
+    plan = solve(turn_mission(6, 6004), SolveParams(seed=0))
+    assert not validate_plan(plan)
+    assert plan.status == "complete"
+    assert plan.stats["stages"]["feedback"]["alternatives"] >= 1
+    assert plan.cost < 23.5

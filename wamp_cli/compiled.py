@@ -5,7 +5,7 @@ of the pre-computation (`precompute.searches`), the error functions of its line 
 (`geometry.normal`), the Dubins words (`geometry.dubins`), the route tables and grids, the
 STN check, the `greedy` surrogate and the tours' local search of the sequencer
 (`sequencer.segments`, `sequencer.grids`, `sequencer.stn`, `sequencer.surrogates`,
-`sequencer.tour`),
+`sequencer.tour`, `sequencer.turn_polish`),
 and the timetable's legs, LP and turn allowances (`timetable.legs`, `timetable.lp`,
 `timetable.turns`). Each of those modules
 lists its kernels (`KERNELS`) and warms them (`warm()`: one call on tiny inputs of exactly the
@@ -44,10 +44,10 @@ def modules() -> list[ModuleType]:
     `wamp_cli.compiled` stays cheap to import)."""
     from .geometry import dubins, normal
     from .precompute import searches
-    from .sequencer import grids, segments, stn, surrogates, tour
+    from .sequencer import grids, segments, stn, surrogates, tour, turn_polish
     from .timetable import legs, lp, turns
 
-    return [searches, normal, dubins, segments, grids, stn, surrogates, tour, legs, lp, turns]
+    return [searches, normal, dubins, segments, grids, stn, surrogates, tour, legs, lp, turns, turn_polish]
 
 
 def dispatchers() -> list:

@@ -169,6 +169,7 @@ class Planner:
         self.bound_rule = BoundRule(twins_of(instance))
         self.tour = is_tour(instance)
         self.last: Flight | None = None  # the last routing round that reached every vehicle
+        self.alternatives: tuple[Assignment, ...] = ()  # the last sequencer run's runners-up
         self.second_core: SecondCore | None = None
         self.flyer: Flyer | None = None
 
@@ -209,10 +210,10 @@ class Planner:
                 asg = self._sequence(est, bounds, asg)
                 continue
             if flight.flown:
-                return self._assemble(est, asg, list(flight.routes))
+                return self._assemble(est, *self._cheapest(flyer, asg, list(flight.routes), bounds))
             late = self._flown_late(flight)
             if late is not None:
-                return self._assemble(est, asg, late)
+                return self._assemble(est, *self._cheapest(flyer, asg, late, bounds))
             if self._out_of_time():
                 # Anytime answer: keep each failed vehicle's routed prefix, on the same timetable.
                 return self._assemble(est, *self._anytime(flyer, flight))
@@ -244,7 +245,54 @@ class Planner:
 
     def _sequence(self, est: Estimates, bounds: Bounds, initial: Assignment | None) -> Assignment:
         res = self._run_sequencer(self.instance, est, bounds, self._sequencer_params(initial is not None), initial)
+        self.alternatives = tuple(self._without_dropped(a) for a in res.alternatives)
         return self._without_dropped(res.assignment)
+
+    def _cheapest(self, flyer: Flyer, asg: Assignment, routes: list[VehicleRoute],
+                  bounds: Bounds) -> tuple[Assignment, list[VehicleRoute]]:  # fmt: skip
+        """The flown assignment, or the cheapest of the sequencer's runners-up
+        (`SequencerResult.alternatives`, where it reordered routes by their turns) once each is
+        flown as well, through rounds of feedback like the first, while time remains. The first
+        of equally cheap ones wins."""
+        best = asg
+        if not self.alternatives:
+            return best, routes
+        log = flyer.log
+        best_objective, best_timetable = self._objective(asg, routes), log.timetable_objective
+        for alt in self.alternatives:
+            if self._out_of_time():
+                break
+            flown = self._fly_through(flyer, alt, bounds)
+            self.stats.alternatives += 1
+            if flown is None:
+                continue
+            objective = self._objective(alt, flown)
+            if objective < best_objective - 1e-9 * max(1.0, abs(best_objective)):
+                best, routes, best_objective, best_timetable = alt, flown, objective, log.timetable_objective
+        self.alternatives = ()
+        log.timetable_objective = best_timetable  # the winner's timetable, in `stats`
+        return best, routes
+
+    def _fly_through(self, flyer: Flyer, asg: Assignment, bounds: Bounds) -> list[VehicleRoute] | None:
+        """`asg` flown with the planner's feedback (from `bounds`), or None when its timetable
+        turns infeasible, the router cannot fly it or time runs out."""
+        for _ in range(self.params.max_replans + 1):
+            flight = flyer.fly(asg, bounds)
+            if flight.timetable.status is not TimetableStatus.OPTIMAL or not (flight.flown or flight.failures):
+                return None
+            if flight.flown:
+                return list(flight.routes)
+            late = self._flown_late(flight)
+            if late is not None:
+                return late
+            if self._out_of_time():
+                return None
+            bounds = self.bound_rule.learn(bounds, flight.failures)
+        return None
+
+    def _objective(self, asg: Assignment, routes: list[VehicleRoute]) -> float:
+        """The plan's objective of these flown routes, as `assemble_plan` computes it."""
+        return float(assemble_plan(self.instance, flown_vehicles(self.instance, asg, routes)).objective)
 
     def _resequence(self, est: Estimates, bounds: Bounds) -> Assignment:
         """The first schedule of a re-plan (`replan`): the old orders with the waypoints that
@@ -298,6 +346,7 @@ class Planner:
             method=choose_method(self.instance, p.sequencer),
             seed=p.seed + self.stats.sequencer_runs,
             free_rate=p.free_rate.rate(self.instance.cost.base),
+            turn_polish=p.effort,
             **stop,
         )
 

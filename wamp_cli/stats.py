@@ -31,6 +31,7 @@ class SolveStats:
     replan: dict[str, Any] | None = None  # what a re-plan from an earlier plan changed (`replan`)
     restarts: int = 0
     dropped: int = 0
+    alternatives: int = 0  # the sequencer's runners-up flown besides its answer (`Planner._cheapest`)
     bound_ratios: list[float] = field(default_factory=list)  # each bound over its estimate
 
     def stopped_by(self) -> Stopped:
@@ -71,6 +72,7 @@ class SolveStats:
                     "replans": self.replans,
                     "restarts": self.restarts,
                     "dropped": self.dropped,
+                    "alternatives": self.alternatives,
                     "bounds": len(ratios),
                     "bound_over_estimate_median": round(float(np.median(ratios)), 4) if ratios else None,
                 },

@@ -26,7 +26,7 @@ for _path in (SCRIPTS, ROOT):  # `peers` beside this package, `wamp_cli` from th
     if str(_path) not in sys.path:
         sys.path.insert(0, str(_path))
 
-SECTIONS = ("scaling", "tsp", "tsp-large", "vrptw", "application", "replan", "maze", "feedback", "astar")
+SECTIONS = ("scaling", "tsp", "tsp-large", "vrptw", "application", "replan", "maze", "feedback", "astar", "turns")
 STAGES = ("precompute", "sequencer", "timetable", "router")
 TSPLIB = ROOT / "instances" / "tsplib"
 TSPLIB_LARGE = ROOT / "instances" / "tsplib-large"
@@ -75,6 +75,11 @@ class Config:
     astar_k: int
     astar_max_n: int
     astar_node_limit: int
+    # turns (scripts/turns_bench.py)
+    turns_sizes: tuple[int, ...]
+    turns_count: int  # instances per size up to turns_bench.EXACT_UP_TO waypoints
+    turns_long_count: int  # beyond it
+    turns_search_seconds: float
 
     @property
     def command(self) -> str:

@@ -108,6 +108,11 @@ def summary(cfg: Config, done: dict[str, Section]) -> str:
         lines.append("- **Unified A\\*** failure % for 1..{} waypoints ({} instances each): **{}**; the planner: {}.".format(
             max(h["fail"]), h["k"], ", ".join(f"{v[0]:.0f}" for v in h["fail"].values()),
             ", ".join(f"{v[1]:.0f}" for v in h["fail"].values())))
+    if "turns" in done:
+        h = done["turns"].headline["sizes"]
+        lines.append("- **Turn-dominated missions** (plan / best order flown, median and worst): "
+                     + "; ".join(f"{n} waypoints {v[0]:.3f}, {v[1]:.3f} ({v[2]}/{v[3]} within {100 * (v[4] - 1):.0f} %)"
+                                 for n, v in h.items()) + ".")
     if "scaling" in done:
         h = done["scaling"].headline
         lines.append(f"- **Scaling**: {h['complete']}/{h['rows']} plans valid and complete; "

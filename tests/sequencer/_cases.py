@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -85,3 +86,27 @@ def euclid(
     pts = np.array(points, dtype=float).reshape(W, 2)
     d = np.hypot(nodes[:, None, 0] - pts[None, :, 0], nodes[:, None, 1] - pts[None, :, 1])
     return inst, make_estimates(V, W, d, speeds=speeds)
+
+
+def turn_mission(n: int, seed: int, *, ret: bool = False, window: bool = False) -> Instance:
+    """One vehicle, small circles 2-4 turn radii apart (scripts/turns_bench.py's missions)."""
+    rng = np.random.default_rng(seed)
+    pts = [np.zeros(2)]
+    while len(pts) < n + 1:
+        angle, dist = rng.uniform(0.0, 2.0 * math.pi), rng.uniform(2.0, 4.0)
+        p = pts[int(rng.integers(len(pts)))] + dist * np.array([math.cos(angle), math.sin(angle)])
+        if min(float(np.hypot(*(p - q))) for q in pts) >= 2.0:
+            pts.append(p)
+    xy = np.array(pts) - np.array(pts).min(axis=0) + 6.0
+    size = float(np.ceil(xy.max() + 6.0))
+    wps = [{"id": f"w{k}", "center": [float(x), float(y)], "radius": 0.25} for k, (x, y) in enumerate(xy[1:])]
+    if window:
+        wps[0]["window"] = [0.0, 1000.0]
+    return Instance.model_validate({
+        "size": [size, size],
+        "vehicles": [{"id": "uav", "start": [float(xy[0, 0]), float(xy[0, 1])], "heading": float(rng.uniform(0, 360)),
+                      "speed": 1.0, "turn_radius": 1.0}],
+        "waypoints": wps,
+        "relative": [{"from": f"w{k}", "to": f"w{n - 1}", "min": 0.0} for k in range(n - 1)] if ret else [],
+        "cost": {"base": 1.0},
+    })  # fmt: skip

@@ -21,13 +21,14 @@ from ..options import SequencerMethod, Stopped, Surrogate, one_of
 from ..stages import Assignment, Bounds, Estimates
 from .moves import default_moves
 from .nn import nearest_neighbour
-from .problem import build_problem
+from .problem import Problem, build_problem
 from .state import State
 from .stop import Deadline, FirstOf, Interrupted, MaxIterations, NoImprovement, StallTime
 from .surrogates import SurrogateObjective
 from .tabu import TabuSearch, repair
 from .tour import KICKS_PER_WAYPOINT as TOUR_KICKS_PER_WAYPOINT
 from .tour import improve_tours
+from .turn_polish import MIN_TURN_SHARE, polish_turns, turn_share
 
 __all__ = ["SequencerParams", "SequencerResult", "choose_method", "sequence", "work_budget"]
 
@@ -102,6 +103,9 @@ class SequencerParams:
     # Share of the turn each leg forces (sequencer.turns: leaving a start's heading, out of and
     # into heading ranges) added to its minimum duration in the STN; not on legs with a bound.
     turn_share: float = TURN_SHARE
+    # Work of the turn-aware polish of each route after the search (`turn_polish`, on
+    # `is_tour` instances whose turns matter), as a multiple of its default; 0: off.
+    turn_polish: float = 1.0
 
     def __post_init__(self) -> None:
         def bad(name: str, rule: str) -> ParamError:
@@ -129,6 +133,8 @@ class SequencerParams:
             raise bad("turn_pad", "must be a finite number >= 0")
         if not (self.turn_share >= 0 and math.isfinite(self.turn_share)):
             raise bad("turn_share", "must be a finite number >= 0")
+        if not (self.turn_polish >= 0 and math.isfinite(self.turn_polish)):
+            raise bad("turn_polish", "must be a finite number >= 0")
 
 
 def choose_method(instance: Instance, method: SequencerMethod | str) -> SequencerMethod:
@@ -186,6 +192,9 @@ class SequencerResult:
     evaluations: int  # neighbours evaluated (scored by the vectorised moves)
     seconds: float
     stopped: Stopped = Stopped.WORK  # what ended the search
+    # Runners-up worth flying too, best first: where the routes were reordered by their turns
+    # (`turn_polish`), whose estimate misjudges some orders; empty elsewhere.
+    alternatives: tuple[Assignment, ...] = ()
 
 
 def sequence(
@@ -247,7 +256,9 @@ def sequence(
         start, vrp_cut = improve_tours(problem, begin, _kicks(params), params.seed, end_time)
         if W > TOUR_REFINE_WAYPOINTS:  # the tabu search's iterations cost seconds here, for little
             stopped = Stopped.TIME_LIMIT if vrp_cut else Stopped.WORK
-            return SequencerResult(start.to_assignment(), surrogate(start), 0, 0, time.perf_counter() - t0, stopped)
+            start, others, scored = _polished(instance, problem, start, params) if not vrp_cut else (start, (), 0)
+            return SequencerResult(start.to_assignment(), surrogate(start), 0, scored, time.perf_counter() - t0, stopped,
+                                   others)  # fmt: skip
     elif initial is None and warm:
         start = nearest_neighbour(problem)[0]
     clock = Deadline(end_time) if math.isfinite(end_time) else None
@@ -260,5 +271,20 @@ def sequence(
     fired = stop.fired
     stopped = (Stopped.INTERRUPTED if isinstance(fired, Interrupted) else Stopped.TIME_LIMIT if fired is clock or vrp_cut
                else Stopped.STALL if isinstance(fired, StallTime) else Stopped.WORK)  # fmt: skip
-    return SequencerResult(out.state.to_assignment(), out.value, out.iterations, out.evaluations,
-                           time.perf_counter() - t0, stopped)  # fmt: skip
+    state, value, others, scored = out.state, out.value, (), 0
+    if stopped in (Stopped.WORK, Stopped.STALL):  # not once the clock or a signal cut the search
+        state, others, scored = _polished(instance, problem, state, params)
+        value = out.value if state is out.state else surrogate(state)
+    return SequencerResult(state.to_assignment(), value, out.iterations, out.evaluations + scored,
+                           time.perf_counter() - t0, stopped, others)  # fmt: skip
+
+
+def _polished(instance: Instance, problem: Problem, state: State,
+              params: SequencerParams) -> tuple[State, tuple[Assignment, ...], int]:  # fmt: skip
+    """`state` with its routes reordered by their turns (`turn_polish`) where that applies (an
+    `is_tour` instance whose turns are at least MIN_TURN_SHARE of the estimate), the runners-up
+    as assignments, and the candidate orders scored."""
+    if params.turn_polish == 0.0 or not is_tour(instance) or turn_share(instance, problem, state) < MIN_TURN_SHARE:
+        return state, (), 0
+    polished, others, scored = polish_turns(instance, problem, state, params.turn_polish, params.seed)
+    return (polished if polished.routes != state.routes else state), tuple(o.to_assignment() for o in others), scored

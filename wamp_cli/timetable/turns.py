@@ -62,7 +62,7 @@ def turn_allowances(
         flown = _chain(float(veh.start[0]), float(veh.start[1]), math.radians(veh.heading),
                        np.array([float(wps[j].center[0]) for j in js]), np.array([float(wps[j].center[1]) for j in js]),
                        np.array([float(wps[j].radius) for j in js]), lo, hi, width, ARRIVAL_OFFSETS,
-                       float(veh.turn_radius), np.empty(len(js)))  # fmt: skip
+                       float(veh.turn_radius), np.empty(len(js)), np.empty((len(js), 3)))  # fmt: skip
         held = _held_lengths(instance, v, route, arrivals) if arrivals else None
         row = []
         for k, j in enumerate(route):
@@ -79,9 +79,11 @@ def turn_allowances(
 
 
 @njit(cache=True)
-def _chain(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, flown):
+def _chain(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, flown, poses):
     """Into flown[k]: the Dubins curve of leg k of one route (see `turn_allowances`) less the
-    circle's radius. Headings outside a range go to its nearer end, as `clip_heading_rad`."""
+    circle's radius, starting from pose (x, y, heading); into poses[k]: the pose leg k + 1
+    starts from (x, y, heading in radians). Headings outside a range go to its nearer end, as
+    `clip_heading_rad`."""
     m = offsets.size
     dx, dy, t0, t1 = np.empty(m), np.empty(m), np.empty(m), np.empty(m)
     s0, c0, s1, c1 = np.empty(m), np.empty(m), np.empty(m), np.empty(m)
@@ -114,6 +116,7 @@ def _chain(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, f
         heading = finals[best]
         back = min(0.5 * radius[k], best_len)
         x, y = cx[k] - back * math.cos(heading), cy[k] - back * math.sin(heading)
+        poses[k, 0], poses[k, 1], poses[k, 2] = x, y, heading
     return flown
 
 
@@ -143,4 +146,4 @@ KERNELS = (_chain,)
 def warm() -> None:
     """Compile (or load) the chain on a one-leg route."""
     one = np.ones(1)
-    _chain(0.0, 0.0, 0.0, one * 5.0, one, one, one * 0.0, one * 90.0, one * 90.0, ARRIVAL_OFFSETS, 1.0, np.empty(1))
+    _chain(0.0, 0.0, 0.0, one * 5.0, one, one, one * 0.0, one * 90.0, one * 90.0, ARRIVAL_OFFSETS, 1.0, np.empty(1), np.empty((1, 3)))
