@@ -43,6 +43,7 @@ MIN_TURN_SHARE = 0.01  # the turns' share of the estimate below which routes are
 MAX_ROUTE = 60  # longest route improved (a candidate costs a chain of up to its length)
 MAX_OR = 3  # longest stretch Or-opt moves
 ALTERNATIVES = 3  # runners-up per route, which the planner flies too: the estimate misjudges some orders
+ALTERNATIVE_ROUTE = 12  # longest route that has runners-up (beyond, flying them bought nothing)
 EPS = 1e-9
 
 
@@ -102,8 +103,9 @@ def turn_share(instance: Instance, problem: Problem, state: State) -> float:
 def polish_turns(instance: Instance, problem: Problem, state: State, effort: float = 1.0,
                  seed: int = 0) -> tuple[State, tuple[State, ...], int]:  # fmt: skip
     """`state` with each route improved under the chained estimate (see the module doc); the
-    runners-up, each `state` with one route replaced by another of the ALTERNATIVES lowest
-    orders the search scored for it (best first, per route); and the candidate orders scored. Call only on `sequencer.is_tour` instances."""
+    runners-up, each `state` with one route of at most ALTERNATIVE_ROUTE waypoints replaced by
+    another of the ALTERNATIVES lowest orders the search scored for it (best first, per route);
+    and the candidate orders scored. Call only on `sequencer.is_tour` instances."""
     routes = list(state.routes)
     others: list[tuple[int, tuple[int, ...]]] = []
     scored = 0
@@ -118,8 +120,9 @@ def polish_turns(instance: Instance, problem: Problem, state: State, effort: flo
         scored += _improve(order, fixed_end, budget, seed * 7919 + v, kept, values, near,
                            *_Route(instance, problem, v).args())  # fmt: skip
         routes[v] = tuple(int(j) for j in order)
-        others += [(v, tuple(int(j) for j in row)) for row, value in zip(kept, values, strict=True)
-                   if math.isfinite(value) and tuple(int(j) for j in row) != routes[v]]  # fmt: skip
+        if len(route) <= ALTERNATIVE_ROUTE:
+            others += [(v, tuple(int(j) for j in row)) for row, value in zip(kept, values, strict=True)
+                       if math.isfinite(value) and tuple(int(j) for j in row) != routes[v]]  # fmt: skip
     best = State(tuple(routes), state.holding)
     runners_up = tuple(best.with_routes({v: r}) for v, r in others)
     return best, runners_up, scored
