@@ -15,8 +15,9 @@ the route, either way round), first improvement, to a local optimum; then, as th
 search does (`tour`), a double bridge of the best order so far (seeded) and down again, keeping
 the better, until the work budget of `MOVES_PER_WAYPOINT` candidate orders per waypoint of the
 route is spent (counted, so the same routes come out on any machine). A move is tried only
-where it makes an edge to one of a waypoint's `NEIGHBOURS` nearest. A candidate is chained again only from its first changed
-position, from the pose the current order reaches there.
+where it makes an edge to one of a waypoint's `NEIGHBOURS` nearest; a candidate is chained
+again only from its first changed position, from the pose the current order reaches there.
+The lowest other orders scored are kept: the planner flies them too (`polish_turns`).
 
 Only where a route's cost is the sum of its legs whatever the times (`sequencer.is_tour`'s
 instances: no window binds, no makespan weight, at most a final `return`, which stays last)
@@ -33,7 +34,7 @@ from numba import njit
 
 from ..geometry.angles import range_width_deg
 from ..model import Instance
-from ..timetable.turns import ARRIVAL_OFFSETS, _chain
+from ..timetable.turns import ARRIVAL_OFFSETS, chain_route
 from .problem import Problem
 from .state import State
 
@@ -133,7 +134,7 @@ def _estimate(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius
     """(sum of the legs' cheapest costs, sum of what their turns add) of one route."""
     m = order.size
     flown, poses = np.empty(m), np.empty((m, 3))
-    _chain(x, y, heading, cx[order], cy[order], radius[order], lo[order], hi[order], width[order], offsets,
+    chain_route(x, y, heading, cx[order], cy[order], radius[order], lo[order], hi[order], width[order], offsets,
            turn_radius, flown, poses)  # fmt: skip
     legs = extra = 0.0
     prev = node
@@ -152,7 +153,7 @@ def _suffix(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, 
     node `prev`; fills flown[begin:] and poses[begin:]."""
     sub = order[begin:]
     f, p = flown[begin:], poses[begin:]
-    _chain(x, y, heading, cx[sub], cy[sub], radius[sub], lo[sub], hi[sub], width[sub], offsets, turn_radius, f, p)
+    chain_route(x, y, heading, cx[sub], cy[sub], radius[sub], lo[sub], hi[sub], width[sub], offsets, turn_radius, f, p)
     total = 0.0
     for k in range(sub.size):
         j = sub[k]

@@ -5,8 +5,9 @@ vehicle's turn radius. The planner asks the timetable LP (softly) for this much 
 leg, so that fewer legs come back from the router as too short.
 
 The legs of a route are chained (each starts where the one before arrived), so a route is one
-call of a compiled loop (`_chain`); eight Dubins curves per leg through NumPy cost a quarter of
-a millisecond each in call overhead alone, more than the arithmetic.
+call of a compiled loop (`chain_route`, which the sequencer's `turn_polish` uses to rank orders
+too); eight Dubins curves per leg through NumPy cost a quarter of a millisecond each in call
+overhead alone, more than the arithmetic.
 """
 
 from __future__ import annotations
@@ -59,7 +60,7 @@ def turn_allowances(
         lo = np.array([float(wps[j].heading[0]) for j in js])
         hi = np.array([float(wps[j].heading[1]) for j in js])
         width = np.array([range_width_deg(float(wps[j].heading[0]), float(wps[j].heading[1])) for j in js])
-        flown = _chain(float(veh.start[0]), float(veh.start[1]), math.radians(veh.heading),
+        flown = chain_route(float(veh.start[0]), float(veh.start[1]), math.radians(veh.heading),
                        np.array([float(wps[j].center[0]) for j in js]), np.array([float(wps[j].center[1]) for j in js]),
                        np.array([float(wps[j].radius) for j in js]), lo, hi, width, ARRIVAL_OFFSETS,
                        float(veh.turn_radius), np.empty(len(js)), np.empty((len(js), 3)))  # fmt: skip
@@ -79,7 +80,7 @@ def turn_allowances(
 
 
 @njit(cache=True)
-def _chain(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, flown, poses):
+def chain_route(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, flown, poses):
     """Into flown[k]: the Dubins curve of leg k of one route (see `turn_allowances`) less the
     circle's radius, starting from pose (x, y, heading); into poses[k]: the pose leg k + 1
     starts from (x, y, heading in radians). Headings outside a range go to its nearer end, as
@@ -140,10 +141,11 @@ def _held_lengths(instance: Instance, v: int, route: Sequence[int],
     return held
 
 
-KERNELS = (_chain,)
+KERNELS = (chain_route,)
 
 
 def warm() -> None:
     """Compile (or load) the chain on a one-leg route."""
     one = np.ones(1)
-    _chain(0.0, 0.0, 0.0, one * 5.0, one, one, one * 0.0, one * 90.0, one * 90.0, ARRIVAL_OFFSETS, 1.0, np.empty(1), np.empty((1, 3)))
+    chain_route(0.0, 0.0, 0.0, one * 5.0, one, one, one * 0.0, one * 90.0, one * 90.0, ARRIVAL_OFFSETS, 1.0,
+                np.empty(1), np.empty((1, 3)))  # fmt: skip
