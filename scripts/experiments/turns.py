@@ -48,7 +48,7 @@ the turn-aware polish was not developed on): one vehicle
 (speed 1, turn radius 1), W waypoint circles of radius 0.25 each 2 to 4 turn radii from an
 earlier one and at least 2 from every other, any heading, no windows, a uniform field: an open
 route whose cost is its length, decided mostly by its turns. Each is solved once with the
-defaults (seed 0, {TIME_LIMIT:g} s limit) and validated. The reference is the best order as
+defaults (as `wamp solve FILE --seed 0 --time-limit {TIME_LIMIT:g}`) and validated. The reference is the best order as
 the planner's own timetable and router fly it (with their feedback, validated, as the m-VRPTW
 section flies the peers' routes): up to {EXACT_UP_TO} waypoints the best of every order (a branch
 and bound over flown prefixes; a prefix more than {100 * PRUNE_SLACK:g} % above the best order so far
