@@ -27,7 +27,7 @@ Sections (paper section in brackets):
 - `astar`       the unified A* baseline's failure rate for 1..6 waypoints beside the planner
                 [A Single Unified A* Search, Figure 1c]
 - `turns`       turn-dominated missions: the plan against the best visiting order the router
-                flies (every order up to 8 waypoints, a 60 s search beyond; issue 15)
+                flies (every order up to 8 waypoints, a 60 s search beyond)
 
 `--quick` runs tiny subsets with a 0.5 s time limit (for development and tests/test_paper.py);
 its numbers mean nothing. `--jobs N` solves in N worker processes (timings are then only

@@ -1,4 +1,4 @@
-"""Turn-dominated missions: the planner's plan against the best visiting orders flown (issue 15).
+"""Turn-dominated missions: the planner's plan against the best visiting orders flown.
 
 One vehicle (speed 1, turn radius 1) and W small waypoint circles (radius 0.25), each placed 2
 to 4 turn radii from an earlier one and at least 2 from every other, any heading, no windows,

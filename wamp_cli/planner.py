@@ -41,6 +41,7 @@ from .priority import Priorities
 from .replan import DEFAULT_SWITCH_GAIN, Previous, buys_enough, differences, moved, reordered
 from .router import STOPPED, RouterParams, VehicleRoute
 from .sequencer import (
+    RunnerUp,
     SequencerParams,
     SequencerResult,
     choose_method,
@@ -169,7 +170,7 @@ class Planner:
         self.bound_rule = BoundRule(twins_of(instance))
         self.tour = is_tour(instance)
         self.last: Flight | None = None  # the last routing round that reached every vehicle
-        self.alternatives: tuple[Assignment, ...] = ()  # the last sequencer run's runners-up
+        self.alternatives: tuple[RunnerUp, ...] = ()  # the last sequencer run's runners-up
         self.second_core: SecondCore | None = None
         self.flyer: Flyer | None = None
 
@@ -245,15 +246,16 @@ class Planner:
 
     def _sequence(self, est: Estimates, bounds: Bounds, initial: Assignment | None) -> Assignment:
         res = self._run_sequencer(self.instance, est, bounds, self._sequencer_params(initial is not None), initial)
-        self.alternatives = tuple(self._without_dropped(a) for a in res.alternatives)
+        self.alternatives = tuple(replace(a, assignment=self._without_dropped(a.assignment)) for a in res.alternatives)
         return self._without_dropped(res.assignment)
 
     def _cheapest(self, flyer: Flyer, asg: Assignment, routes: list[VehicleRoute],
                   bounds: Bounds) -> tuple[Assignment, list[VehicleRoute]]:  # fmt: skip
         """The flown assignment, or the cheapest of the sequencer's runners-up
         (`SequencerResult.alternatives`, where it reordered routes by their turns) once each is
-        flown as well, through rounds of feedback like the first, while time remains. The first
-        of equally cheap ones wins."""
+        flown as well, through rounds of feedback like the first (their failures are not
+        counted as replans or bounds in `stats`), while time remains. A runner-up whose flown
+        plan the validator rejects is passed over; the first of equally cheap ones wins."""
         best = asg
         if not self.alternatives:
             return best, routes
@@ -262,13 +264,12 @@ class Planner:
         for alt in self.alternatives:
             if self._out_of_time():
                 break
-            flown = self._fly_through(flyer, alt, bounds)
+            flown = self._fly_through(flyer, alt.assignment, bounds)
             self.stats.alternatives += 1
-            if flown is None:
-                continue
-            objective = self._objective(alt, flown)
+            objective = math.inf if flown is None else self._objective(alt.assignment, flown)
             if objective < best_objective - 1e-9 * max(1.0, abs(best_objective)):
-                best, routes, best_objective, best_timetable = alt, flown, objective, log.timetable_objective
+                best, routes, best_objective, best_timetable = alt.assignment, flown, objective, log.timetable_objective
+                self.stats.surrogate_objective = alt.objective if math.isfinite(alt.objective) else None
         self.alternatives = ()
         log.timetable_objective = best_timetable  # the winner's timetable, in `stats`
         return best, routes
@@ -291,8 +292,10 @@ class Planner:
         return None
 
     def _objective(self, asg: Assignment, routes: list[VehicleRoute]) -> float:
-        """The plan's objective of these flown routes, as `assemble_plan` computes it."""
-        return float(assemble_plan(self.instance, flown_vehicles(self.instance, asg, routes)).objective)
+        """The plan's objective of these flown routes, as `assemble_plan` computes it; inf when
+        the validator rejects the plan."""
+        plan = assemble_plan(self.instance, flown_vehicles(self.instance, asg, routes))
+        return math.inf if validate_plan(plan) else float(plan.objective)
 
     def _resequence(self, est: Estimates, bounds: Bounds) -> Assignment:
         """The first schedule of a re-plan (`replan`): the old orders with the waypoints that

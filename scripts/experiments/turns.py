@@ -1,4 +1,4 @@
-"""Turn-dominated missions: the plan against the best visiting orders the router flies (issue 15)."""
+"""Turn-dominated missions: the plan against the best visiting orders the router flies."""
 
 from __future__ import annotations
 

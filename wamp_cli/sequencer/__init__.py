@@ -30,7 +30,7 @@ from .tour import KICKS_PER_WAYPOINT as TOUR_KICKS_PER_WAYPOINT
 from .tour import improve_tours
 from .turn_polish import MIN_TURN_SHARE, polish_turns, turn_share
 
-__all__ = ["SequencerParams", "SequencerResult", "choose_method", "sequence", "work_budget"]
+__all__ = ["RunnerUp", "SequencerParams", "SequencerResult", "choose_method", "sequence", "work_budget"]
 
 WARM_START_WAYPOINTS = 100
 VRP_ITERATIONS = 1000
@@ -189,12 +189,20 @@ class SequencerResult:
     assignment: Assignment
     objective: float  # surrogate value of the incumbent
     iterations: int
-    evaluations: int  # neighbours evaluated (scored by the vectorised moves)
+    evaluations: int  # neighbours evaluated (by the vectorised moves) and orders the turn polish scored
     seconds: float
     stopped: Stopped = Stopped.WORK  # what ended the search
-    # Runners-up worth flying too, best first: where the routes were reordered by their turns
-    # (`turn_polish`), whose estimate misjudges some orders; empty elsewhere.
-    alternatives: tuple[Assignment, ...] = ()
+    # Runners-up worth flying too (by vehicle, then estimate): where the routes were reordered
+    # by their turns (`turn_polish`), whose estimate misjudges some orders; empty elsewhere.
+    alternatives: tuple[RunnerUp, ...] = ()
+
+
+@dataclass(frozen=True)
+class RunnerUp:
+    """Another assignment worth flying, and its surrogate value."""
+
+    assignment: Assignment
+    objective: float
 
 
 def sequence(
@@ -255,8 +263,9 @@ def sequence(
         begin = start if initial is not None else nearest_neighbour(problem)[0]
         start, vrp_cut = improve_tours(problem, begin, _kicks(params), params.seed, end_time)
         if W > TOUR_REFINE_WAYPOINTS:  # the tabu search's iterations cost seconds here, for little
-            stopped = Stopped.TIME_LIMIT if vrp_cut else Stopped.WORK
-            start, others, scored = _polished(instance, problem, start, params) if not vrp_cut else (start, (), 0)
+            start, others, scored, cut = _polished(instance, problem, surrogate, start, params, end_time) if not vrp_cut \
+                else (start, (), 0, False)  # fmt: skip
+            stopped = Stopped.TIME_LIMIT if vrp_cut or cut else Stopped.WORK
             return SequencerResult(start.to_assignment(), surrogate(start), 0, scored, time.perf_counter() - t0, stopped,
                                    others)  # fmt: skip
     elif initial is None and warm:
@@ -273,18 +282,20 @@ def sequence(
                else Stopped.STALL if isinstance(fired, StallTime) else Stopped.WORK)  # fmt: skip
     state, value, others, scored = out.state, out.value, (), 0
     if stopped in (Stopped.WORK, Stopped.STALL):  # not once the clock or a signal cut the search
-        state, others, scored = _polished(instance, problem, state, params)
+        state, others, scored, cut = _polished(instance, problem, surrogate, state, params, end_time)
         value = out.value if state is out.state else surrogate(state)
+        stopped = Stopped.TIME_LIMIT if cut else stopped
     return SequencerResult(state.to_assignment(), value, out.iterations, out.evaluations + scored,
                            time.perf_counter() - t0, stopped, others)  # fmt: skip
 
 
-def _polished(instance: Instance, problem: Problem, state: State,
-              params: SequencerParams) -> tuple[State, tuple[Assignment, ...], int]:  # fmt: skip
+def _polished(instance: Instance, problem: Problem, surrogate: SurrogateObjective, state: State,
+              params: SequencerParams, end_time: float) -> tuple[State, tuple[RunnerUp, ...], int, bool]:  # fmt: skip
     """`state` with its routes reordered by their turns (`turn_polish`) where that applies (an
-    `is_tour` instance whose turns are at least MIN_TURN_SHARE of the estimate), the runners-up
-    as assignments, and the candidate orders scored."""
+    `is_tour` instance whose turns are at least MIN_TURN_SHARE of the estimate), the
+    runners-up, the candidate orders scored, and whether the clock cut the polish short."""
     if params.turn_polish == 0.0 or not is_tour(instance) or turn_share(instance, problem, state) < MIN_TURN_SHARE:
-        return state, (), 0
-    polished, others, scored = polish_turns(instance, problem, state, params.turn_polish, params.seed)
-    return (polished if polished.routes != state.routes else state), tuple(o.to_assignment() for o in others), scored
+        return state, (), 0, False
+    polished, others, scored, cut = polish_turns(instance, problem, state, params.turn_polish, params.seed, end_time)
+    runners_up = tuple(RunnerUp(o.to_assignment(), surrogate(o)) for o in others)
+    return (polished if polished.routes != state.routes else state), runners_up, scored, cut

@@ -8,13 +8,14 @@ it: from where and with the heading the vehicle arrived, the shortest Dubins cur
 circle. That chain is a close estimate of a route's flown length (docs/design.md, "Routes
 reordered by their turns"), so here each route is improved under it, after the search:
 
-    estimate = sum over legs of (cheapest cost + base rate x (chained length - shortest length) / speed)
+    estimate = sum over legs of (cheapest cost + base rate x max(0, chained - shortest length) / speed)
 
 by 2-opt (reverse a stretch) and Or-opt (move a stretch of up to three waypoints elsewhere in
 the route, either way round), first improvement, to a local optimum; then, as the tours' local
 search does (`tour`), a double bridge of the best order so far (seeded) and down again, keeping
 the better, until the work budget of `MOVES_PER_WAYPOINT` candidate orders per waypoint of the
-route is spent (counted, so the same routes come out on any machine). A move is tried only
+route is spent (counted, so the same routes come out on any machine, in chunks between which
+the clock is read: the time limit can cut them, and then says so). A move is tried only
 where it makes an edge to one of a waypoint's `NEIGHBOURS` nearest; a candidate is chained
 again only from its first changed position, from the pose the current order reaches there.
 The lowest other orders scored are kept: the planner flies them too (`polish_turns`).
@@ -28,6 +29,7 @@ and where the turns are worth it: their share of the estimate is at least `MIN_T
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 from numba import njit
@@ -45,6 +47,7 @@ MAX_ROUTE = 60  # longest route improved (a candidate costs a chain of up to its
 MAX_OR = 3  # longest stretch Or-opt moves
 ALTERNATIVES = 3  # runners-up per route, which the planner flies too: the estimate misjudges some orders
 ALTERNATIVE_ROUTE = 12  # longest route that has runners-up (beyond, flying them bought nothing)
+CHUNK_PER_WAYPOINT = 100  # candidates per waypoint between two readings of the clock
 EPS = 1e-9
 
 
@@ -101,15 +104,17 @@ def turn_share(instance: Instance, problem: Problem, state: State) -> float:
     return turns / total if total > 0.0 else 0.0
 
 
-def polish_turns(instance: Instance, problem: Problem, state: State, effort: float = 1.0,
-                 seed: int = 0) -> tuple[State, tuple[State, ...], int]:  # fmt: skip
+def polish_turns(instance: Instance, problem: Problem, state: State, effort: float = 1.0, seed: int = 0,
+                 end_time: float = math.inf) -> tuple[State, tuple[State, ...], int, bool]:  # fmt: skip
     """`state` with each route improved under the chained estimate (see the module doc); the
     runners-up, each `state` with one route of at most ALTERNATIVE_ROUTE waypoints replaced by
-    another of the ALTERNATIVES lowest orders the search scored for it (best first, per route);
-    and the candidate orders scored. Call only on `sequencer.is_tour` instances."""
+    another of the ALTERNATIVES lowest orders the search scored for it (by vehicle, then
+    estimate); the candidate orders scored; and whether the clock (`end_time`, a
+    `time.perf_counter()` value, read between chunks of CHUNK_PER_WAYPOINT candidates per
+    waypoint) cut the work short. Call only on `sequencer.is_tour` instances."""
     routes = list(state.routes)
     others: list[tuple[int, tuple[int, ...]]] = []
-    scored = 0
+    scored, cut = 0, False
     near = near_pairs(instance)
     for v, route in enumerate(routes):
         if len(route) < 2 or len(route) > MAX_ROUTE:
@@ -118,15 +123,24 @@ def polish_turns(instance: Instance, problem: Problem, state: State, effort: flo
         budget = max(1, round(effort * MOVES_PER_WAYPOINT * len(route)))
         order = np.array(route, np.int64)
         kept, values = np.zeros((ALTERNATIVES + 1, len(route)), np.int64), np.full(ALTERNATIVES + 1, np.inf)
-        scored += _improve(order, fixed_end, budget, seed * 7919 + v, kept, values, near,
-                           *_Route(instance, problem, v).args())  # fmt: skip
+        args = _Route(instance, problem, v).args()
+        chunk, used = CHUNK_PER_WAYPOINT * len(route), 0
+        for c in range(math.ceil(budget / chunk)):
+            if time.perf_counter() >= end_time:
+                cut = True
+                break
+            used += _improve(order, fixed_end, min(chunk, budget - used), seed * 7919 + 101 * v + c, kept, values,
+                             near, *args)  # fmt: skip
+        scored += used
         routes[v] = tuple(int(j) for j in order)
         if len(route) <= ALTERNATIVE_ROUTE:
             others += [(v, tuple(int(j) for j in row)) for row, value in zip(kept, values, strict=True)
                        if math.isfinite(value) and tuple(int(j) for j in row) != routes[v]]  # fmt: skip
+        if cut:
+            break
     best = State(tuple(routes), state.holding)
     runners_up = tuple(best.with_routes({v: r}) for v, r in others)
-    return best, runners_up, scored
+    return best, runners_up, scored, cut
 
 
 @njit(cache=True)
@@ -179,19 +193,21 @@ def _chain_all(x0, y0, h0, cx, cy, radius, lo, hi, width, offsets, turn_radius, 
 @njit(cache=True)
 def _keep(order, value, kept, values):
     """Put an order among the lowest distinct ones scored (`kept` rows, `values` ascending, inf
-    where empty)."""
+    where empty). An order already kept stays as it is: the same order summed from another
+    position differs in the last bits."""
     K, m = kept.shape
-    for r in range(K):
-        if values[r] == value:
-            same = True
-            for k in range(m):
-                if kept[r, k] != order[k]:
-                    same = False
-                    break
-            if same:
-                return
     if not value < values[K - 1]:
         return
+    for r in range(K):
+        if values[r] == np.inf:
+            break
+        same = True
+        for k in range(m):
+            if kept[r, k] != order[k]:
+                same = False
+                break
+        if same:
+            return
     r = K - 1
     while r > 0 and values[r - 1] > value:
         values[r] = values[r - 1]
@@ -233,7 +249,7 @@ def _improve(order, fixed_end, budget, seed, kept, values, near, x0, y0, h0, cx,
         for k in range(a, b):
             order[w] = best[k]
             w += 1
-        scored += 1 + _descend(order, fixed_end, budget - scored, kept, values, near, x0, y0, h0, cx, cy, radius, lo, hi, width, offsets,
+        scored += 1 + _descend(order, fixed_end, budget - scored - 1, kept, values, near, x0, y0, h0, cx, cy, radius, lo, hi, width, offsets,
                                turn_radius, cost, shortest, rate, node, V)  # fmt: skip
         _chain_all(x0, y0, h0, cx, cy, radius, lo, hi, width, offsets, turn_radius, cost, shortest, rate, node, V, order,
                    flown, poses, part)  # fmt: skip
@@ -321,6 +337,8 @@ def _descend(order, fixed_end, budget, kept, values, near, x0, y0, h0, cx, cy, r
                             _chain_all(x0, y0, h0, cx, cy, radius, lo, hi, width, offsets, turn_radius, cost, shortest,
                                        rate, node, V, order, flown, poses, part)  # fmt: skip
                             improved = True
+                            if scored >= budget:
+                                return scored
                             if kind == 1:  # the stretch's neighbours changed: its remainder too
                                 break
                         if scored >= budget:
