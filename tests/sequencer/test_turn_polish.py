@@ -73,3 +73,22 @@ def test_instances_with_a_window_are_left_to_the_search():
 def test_turn_polish_must_not_be_negative():
     with pytest.raises(ValueError, match="turn_polish"):
         SequencerParams(turn_polish=-1.0)
+
+
+def test_the_clock_cuts_a_long_polish_and_the_routes_stay_whole():
+    import time
+
+    from wamp_cli.sequencer.turn_polish import polish_turns
+
+    inst = turn_mission(30, 11)
+    est = estimates_for(inst, SolveParams())
+    problem = build_problem(inst, est)
+    state = State((tuple(range(30)),), ())
+    polish_turns(inst, problem, state, effort=0.01)  # compiled before the clock starts
+    t0 = time.perf_counter()
+    best, others, scored, cut = polish_turns(inst, problem, state, effort=1000.0, end_time=t0 + 0.3)
+    assert cut
+    assert time.perf_counter() - t0 < 3.0  # one chunk past the limit at the most
+    assert 0 < scored < 1000 * 400 * 30
+    assert sorted(best.routes[0]) == list(range(30))
+    assert others == ()  # routes beyond ALTERNATIVE_ROUTE have no runners-up
