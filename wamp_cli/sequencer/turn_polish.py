@@ -51,31 +51,29 @@ CHUNK_PER_WAYPOINT = 100  # candidates per waypoint between two readings of the 
 EPS = 1e-9
 
 
-class _Route:
-    """The arrays one vehicle's routes are chained with (all waypoints, indexed by waypoint)."""
+class _Waypoints:
+    """The waypoints' circles and heading ranges as `chain_route` takes them (built once)."""
 
-    def __init__(self, instance: Instance, problem: Problem, v: int):
-        veh, wps = instance.vehicles[v], instance.waypoints
-        V = problem.n_vehicles
-        self.start = (float(veh.start[0]), float(veh.start[1]), math.radians(float(veh.heading)))
+    def __init__(self, instance: Instance):
+        wps = instance.waypoints
         self.cx = np.array([float(w.center[0]) for w in wps])
         self.cy = np.array([float(w.center[1]) for w in wps])
         self.radius = np.array([float(w.radius) for w in wps])
         self.lo = np.array([float(w.heading[0]) for w in wps])
         self.hi = np.array([float(w.heading[1]) for w in wps])
         self.width = np.array([range_width_deg(float(w.heading[0]), float(w.heading[1])) for w in wps])
-        self.turn_radius = float(veh.turn_radius)
-        speed = float(veh.speed)
-        # Node-indexed (starts, then waypoints) leg tables of this vehicle, over waypoint columns.
-        self.cost = np.ascontiguousarray(problem.c_cheap[v][: V + len(wps), V : V + len(wps)])
-        self.shortest = np.ascontiguousarray(problem.t_min_est[v][: V + len(wps), V : V + len(wps)] * speed)
-        self.rate = float(instance.cost.base) / speed  # what a unit of extra length costs at the least
-        self.node = v  # the vehicle's start node
-        self.V = V
 
-    def args(self) -> tuple:
-        return (*self.start, self.cx, self.cy, self.radius, self.lo, self.hi, self.width, ARRIVAL_OFFSETS,
-                self.turn_radius, self.cost, self.shortest, self.rate, self.node, self.V)  # fmt: skip
+
+def _route_args(instance: Instance, problem: Problem, wps: _Waypoints, v: int) -> tuple:
+    """The kernels' arguments for vehicle v's routes, from its start pose to `V`."""
+    veh, V, W = instance.vehicles[v], problem.n_vehicles, problem.n_waypoints
+    speed = float(veh.speed)
+    # Node-indexed (starts, then waypoints) leg tables of this vehicle, over waypoint columns.
+    cost = np.ascontiguousarray(problem.c_cheap[v][: V + W, V : V + W])
+    shortest = np.ascontiguousarray(problem.t_min_est[v][: V + W, V : V + W] * speed)
+    rate = float(instance.cost.base) / speed  # what a unit of extra length costs at the least
+    return (float(veh.start[0]), float(veh.start[1]), math.radians(float(veh.heading)), wps.cx, wps.cy, wps.radius,
+            wps.lo, wps.hi, wps.width, ARRIVAL_OFFSETS, float(veh.turn_radius), cost, shortest, rate, v, V)  # fmt: skip
 
 
 def near_pairs(instance: Instance) -> np.ndarray:
@@ -94,13 +92,21 @@ def near_pairs(instance: Instance) -> np.ndarray:
 
 def turn_share(instance: Instance, problem: Problem, state: State) -> float:
     """The chained turns' share of the routes' estimate (see the module doc); 0 without routes."""
+    wps = _Waypoints(instance)
     total = turns = 0.0
     for v, route in enumerate(state.routes):
         if not route:
             continue
-        legs, extra = _estimate(*_Route(instance, problem, v).args(), np.array(route, np.int64))
-        total += legs + extra
-        turns += extra
+        args = _route_args(instance, problem, wps, v)
+        order, m = np.array(route, np.int64), len(route)
+        part = np.empty(m + 1)
+        _chain_all(*args, order, np.empty(m), np.empty((m, 3)), part)
+        cost, node, V = args[11], args[14], args[15]
+        legs = 0.0
+        for prev, j in zip((node, *(V + k for k in route[:-1])), route, strict=True):
+            legs += float(cost[prev, j])
+        total += float(part[m])
+        turns += float(part[m]) - legs
     return turns / total if total > 0.0 else 0.0
 
 
@@ -115,7 +121,7 @@ def polish_turns(instance: Instance, problem: Problem, state: State, effort: flo
     routes = list(state.routes)
     others: list[tuple[int, tuple[int, ...]]] = []
     scored, cut = 0, False
-    near = near_pairs(instance)
+    near, wps = near_pairs(instance), _Waypoints(instance)
     for v, route in enumerate(routes):
         if len(route) < 2 or len(route) > MAX_ROUTE:
             continue
@@ -123,7 +129,7 @@ def polish_turns(instance: Instance, problem: Problem, state: State, effort: flo
         budget = max(1, round(effort * MOVES_PER_WAYPOINT * len(route)))
         order = np.array(route, np.int64)
         kept, values = np.zeros((ALTERNATIVES + 1, len(route)), np.int64), np.full(ALTERNATIVES + 1, np.inf)
-        args = _Route(instance, problem, v).args()
+        args = _route_args(instance, problem, wps, v)
         chunk, used = CHUNK_PER_WAYPOINT * len(route), 0
         for c in range(math.ceil(budget / chunk)):
             if time.perf_counter() >= end_time:
@@ -141,23 +147,6 @@ def polish_turns(instance: Instance, problem: Problem, state: State, effort: flo
     best = State(tuple(routes), state.holding)
     runners_up = tuple(best.with_routes({v: r}) for v, r in others)
     return best, runners_up, scored, cut
-
-
-@njit(cache=True)
-def _estimate(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, cost, shortest, rate, node, V, order):
-    """(sum of the legs' cheapest costs, sum of what their turns add) of one route."""
-    m = order.size
-    flown, poses = np.empty(m), np.empty((m, 3))
-    chain_route(x, y, heading, cx[order], cy[order], radius[order], lo[order], hi[order], width[order], offsets,
-           turn_radius, flown, poses)  # fmt: skip
-    legs = extra = 0.0
-    prev = node
-    for k in range(m):
-        j = order[k]
-        legs += cost[prev, j]
-        extra += rate * max(0.0, flown[k] - shortest[prev, j])
-        prev = V + j
-    return legs, extra
 
 
 @njit(cache=True)
@@ -180,8 +169,8 @@ def _suffix(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, 
 def _chain_all(x0, y0, h0, cx, cy, radius, lo, hi, width, offsets, turn_radius, cost, shortest, rate, node, V, order,
                flown, poses, part):  # fmt: skip
     """The whole route chained: flown, poses, and part[k], the estimate of positions < k."""
-    _suffix(x0, y0, h0, cx, cy, radius, lo, hi, width, offsets, turn_radius, cost, shortest, rate, node, V, order, 0,
-            flown, poses)  # fmt: skip
+    chain_route(x0, y0, h0, cx[order], cy[order], radius[order], lo[order], hi[order], width[order], offsets,
+                turn_radius, flown, poses)  # fmt: skip
     part[0] = 0.0
     prev = node
     for k in range(order.size):
@@ -346,15 +335,13 @@ def _descend(order, fixed_end, budget, kept, values, near, x0, y0, h0, cx, cy, r
     return scored
 
 
-KERNELS = (_estimate, _suffix, _chain_all, _descend, _keep, _improve)
+KERNELS = (_suffix, _chain_all, _descend, _keep, _improve)
 
 
 def warm() -> None:
     """Compile (or load) the kernels on a two-waypoint route."""
     two = np.array([0.0, 3.0])
     legs = np.ones((3, 2))
-    _estimate(0.0, 0.0, 0.0, two, two, two * 0.1, two * 0.0, two * 0.0, two * 0.0 + 360.0, ARRIVAL_OFFSETS, 1.0, legs,
-              legs, 1.0, 0, 1, np.array([0, 1], np.int64))  # fmt: skip
     _improve(np.array([0, 1], np.int64), False, 10, 0, np.zeros((2, 2), np.int64), np.full(2, np.inf),
              np.ones((2, 2), np.bool_), 0.0, 0.0, 0.0, two, two, two * 0.1, two * 0.0, two * 0.0,
              two * 0.0 + 360.0, ARRIVAL_OFFSETS, 1.0, legs, legs, 1.0, 0, 1)  # fmt: skip
