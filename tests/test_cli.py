@@ -42,9 +42,9 @@ print(json.dumps({"code": code, "modules": sorted(sys.modules), "kernels": sorte
 SOLVER_ONLY = ("numba", "llvmlite", "pyvrp", "matplotlib")
 
 
-def run_wamp(*args: str) -> tuple[int, str, set[str], list[str]]:
+def run_wamp(*args: str, probe: str = PROBE) -> tuple[int, str, set[str], list[str]]:
     """Exit code, standard output (less the probe's line), imported modules, kernel modules."""
-    proc = subprocess.run([sys.executable, "-c", PROBE, *args], capture_output=True, text=True,
+    proc = subprocess.run([sys.executable, "-c", probe, *args], capture_output=True, text=True,
                           timeout=120, cwd=ROOT)  # fmt: skip
     *out, last = proc.stdout.splitlines() or [""]
     assert last.startswith("{"), f"exit {proc.returncode}: {proc.stderr[-2000:]}"
@@ -80,6 +80,21 @@ def test_validate_check_and_show_import_no_numba(args):
     assert code == 0, out
     loaded = modules & set(SOLVER_ONLY)
     assert not loaded and not kernels, sorted(loaded) + kernels
+
+
+def test_solve_rejects_bad_input_before_it_imports_the_solver(tmp_path):
+    """A bad option or instance is answered in start-up time: the solver is imported only once
+    both were read. (Through `commands.run`: `cli.main` ends a solve with `os._exit`.)"""
+    probe = PROBE.replace("from wamp_cli.cli import main", "from wamp_cli.commands import run").replace(
+        "    main()\n    code = 0", "    code = run(sys.argv[1:])")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(EXAMPLE.read_text(encoding="utf-8").replace("size:", "sise:", 1), encoding="utf-8")
+    for args in (("solve", str(bad)), ("solve", str(EXAMPLE), "--seed", "-1"),
+                 ("solve", str(tmp_path / "missing.yaml"))):  # fmt: skip
+        code, _out, modules, kernels = run_wamp(*args, probe=probe)
+        assert code == 2, args
+        loaded = modules & set(SOLVER_ONLY)
+        assert not loaded and not kernels and "wamp_cli.planner" not in modules, (args, sorted(loaded) + kernels)
 
 
 def test_generate_is_mounted_only_when_the_command_line_can_reach_it():

@@ -126,9 +126,7 @@ def solve(
         plan_to_yaml,
         write_text_atomic,
     )
-    from .planner import SolveParams
-    from .planner import solve as run_solver
-    from .precompute import check_cell_size
+    from .params import SolveParams
 
     global fast_exit
     fast_exit = True
@@ -176,6 +174,11 @@ def solve(
         try:
             with interrupt.handle_signals():
                 inst = load_instance(instance)
+                # The solver (NumPy's heavy users, Numba, the kernels) is imported only now, after
+                # the options and the instance were read: bad input is answered in start-up time.
+                from .planner import solve as run_solver
+                from .precompute import check_cell_size
+
                 try:
                     check_cell_size(inst, cell_size)
                 except ParamError as exc:

@@ -15,30 +15,22 @@ from __future__ import annotations
 import math
 import signal
 import time
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import Any
 
 from . import __version__, compiled, interrupt
 from .assemble import FlownVehicle, assemble_plan
 from .budget import TimeBudget
 from .diagnose import explain_unassigned
-from .errors import ParamError
 from .feedback import BoundRule, every_failure, twins_of
 from .fly import Flight, Flyer, flown_vehicles, waiting_priced
-from .model import MAX_ABS, Instance, Objective, Plan, Unassigned
-from .options import (
-    FreeRate,
-    SequencerMethod,
-    Stopped,
-    StopRule,
-    Surrogate,
-    TimetableMethod,
-    one_of,
-)
+from .model import Instance, Objective, Plan, Unassigned
+from .options import SequencerMethod, Stopped, StopRule
 from .parallel.speculation import SecondCore
+from .params import SolveParams
 from .precompute import PrecomputeParams, precompute
 from .priority import Priorities
-from .replan import DEFAULT_SWITCH_GAIN, Previous, buys_enough, differences, moved, reordered
+from .replan import Previous, buys_enough, differences, moved, reordered
 from .router import STOPPED, RouterParams, VehicleRoute
 from .sequencer import (
     RunnerUp,
@@ -64,53 +56,6 @@ RESTART_STALL_ITERATIONS = 80
 # plan's orders, a local optimum but for the edit (docs/design.md, "Re-planning").
 REPLAN_STALL = 0.1
 PAPER_STALL_SECONDS = 0.25  # paper, "Sequencer": a quarter second without a new incumbent
-MAX_EFFORT = 1000.0
-
-
-@dataclass(frozen=True)
-class SolveParams:
-    """Options of `wamp solve`; each checks itself (a bad value is a `ParamError`)."""
-
-    surrogate: Surrogate | str = Surrogate.GREEDY
-    sequencer: SequencerMethod | str = SequencerMethod.AUTO
-    timetable: TimetableMethod | str = TimetableMethod.LP
-    seed: int = 0
-    time_limit: float = 10.0
-    max_iterations: int | None = None
-    makespan_weight: float | None = None
-    cell_size: float | None = None
-    max_replans: int = 30
-    free_rate: FreeRate | str = FreeRate.LOCAL  # what waiting costs: the rate where it loiters, the base rate, or nothing
-    parallel: bool = True  # use a free second core (pre-computation, routing); never changes the plan
-    effort: float = 1.0  # scales the sequencer's work budget (sequencer.work_budget)
-    stop: StopRule | str = StopRule.WORK  # the sequencer stops on work done, or on the paper's clock
-    switch_gain: float = DEFAULT_SWITCH_GAIN  # re-planning: what a waypoint's change of vehicle must buy
-
-    def __post_init__(self) -> None:
-        def bad(name: str, rule: str) -> ParamError:
-            return ParamError(name, getattr(self, name), rule)
-
-        for name, kind in (("surrogate", Surrogate), ("sequencer", SequencerMethod),
-                           ("timetable", TimetableMethod), ("free_rate", FreeRate), ("stop", StopRule)):  # fmt: skip
-            if getattr(self, name) not in tuple(kind):
-                raise bad(name, f"is not one of {one_of(kind)}")
-            object.__setattr__(self, name, kind(getattr(self, name)))
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise bad("seed", "must be a whole number >= 0")
-        if not (self.time_limit > 0 and math.isfinite(self.time_limit)):
-            raise bad("time_limit", "must be a positive, finite number of seconds")
-        if self.max_iterations is not None and self.max_iterations < 1:
-            raise bad("max_iterations", "must be at least 1")
-        if self.makespan_weight is not None and not (0 <= self.makespan_weight <= MAX_ABS):  # as the instance's
-            raise bad("makespan_weight", f"must be a number from 0 to {MAX_ABS:g}")
-        if self.cell_size is not None and not (self.cell_size > 0 and math.isfinite(self.cell_size)):
-            raise bad("cell_size", "must be a positive, finite length")
-        if self.max_replans < 0:
-            raise bad("max_replans", "must be >= 0")
-        if isinstance(self.effort, bool) or not (0 < self.effort <= MAX_EFFORT and math.isfinite(self.effort)):
-            raise bad("effort", f"must be a number above 0 and at most {MAX_EFFORT:g}")
-        if isinstance(self.switch_gain, bool) or not (0 <= self.switch_gain <= 1):
-            raise bad("switch_gain", "must be a number from 0 to 1")
 
 
 def solve(instance: Instance, params: SolveParams | None = None, *, started: float | None = None,

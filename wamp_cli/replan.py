@@ -26,9 +26,6 @@ from .router.cache import CachedLeg, LegCache
 from .router.pieces import pieces_of
 from .stages import Assignment, Bounds
 
-# What one waypoint's move to another vehicle must buy, as a fraction of the surrogate cost.
-DEFAULT_SWITCH_GAIN = 0.01
-
 
 @dataclass(frozen=True)
 class Previous:
