@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -162,3 +163,33 @@ def test_a_turn_dominated_mission_flies_the_runner_up_when_it_is_cheaper():
     assert plan.status == "complete"
     assert plan.stats["stages"]["feedback"]["alternatives"] >= 1
     assert plan.cost < 23.5
+
+
+def test_visits_that_break_a_relative_constraint_are_given_up_one_per_constraint():
+    """Routes cut short by the clock keep their other visits at the times flown, which can break
+    a relative constraint; the plan gives up one waypoint of each broken one and stays valid.
+    Here the example's planted plan against its instance with w6 -> w1 made exact at a time the
+    plan misses by a little."""
+    from wamp_cli.assemble import FlownVehicle
+    from wamp_cli.files import load_instance, load_plan
+    from wamp_cli.geometry import from_model
+    from wamp_cli.planner import without_broken_relatives
+
+    root = Path(__file__).resolve().parent.parent / "instances"
+    plan = load_plan(root / "example.plan.json")
+    times = {v.waypoint: v.time for vp in plan.vehicles for v in vp.visits}
+    gap = times["w1"] - times["w6"] + 0.01
+    inst = load_instance(root / "example.yaml")
+    data = inst.model_dump(by_alias=True, exclude_none=True)
+    data["relative"] = [data["relative"][0], {"from": "w6", "to": "w1", "min": gap, "max": gap}]
+    edited = type(inst).model_validate(data)
+    flown = [FlownVehicle(tuple(from_model(s) for s in vp.path), tuple((v.waypoint, v.time) for v in vp.visits))
+             for vp in plan.vehicles]
+    assert [v.rule for v in validate_plan(plan.model_copy(update={"instance": edited}))] == ["relative"]
+    out, left, gone = without_broken_relatives(edited, flown, [])
+    assert (left, gone) == ([], 1) and validate_plan(out) == []
+    (u,) = out.unassigned
+    assert u.waypoint == ("w1" if times["w1"] > times["w6"] else "w6")
+    assert "relative constraint with" in u.reason and out.status == "partial"
+    visited = {v.waypoint for vp in out.vehicles for v in vp.visits}
+    assert visited == set(times) - {u.waypoint}

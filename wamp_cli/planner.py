@@ -13,6 +13,7 @@ routes on a free second core. This module ties them together.
 from __future__ import annotations
 
 import math
+import re
 import signal
 import time
 from dataclasses import replace
@@ -457,12 +458,18 @@ class Planner:
         if self.previous is not None:
             self.stats.replan = differences(self.previous, asg.routes)
         violations = validate_plan(plan)
+        if _broken_relatives(violations):
+            plan, violations, gone = without_broken_relatives(inst, flown, unassigned, solver=self._solver_info())
+            self.stats.dropped += gone
         if violations:
             # Never write an invalid plan: give up the offending vehicles' waypoints, say why.
             bad = {v.vehicle for v in violations if v.vehicle is not None}
             extra = []
+            given_up = {u.waypoint for u in unassigned}
             for vi in sorted(bad):
                 for j in asg.routes[vi]:
+                    if inst.waypoints[j].id in given_up:
+                        continue
                     extra.append(Unassigned(waypoint=inst.waypoints[j].id, reason=f"internal: the routed path failed validation ({violations[0]})"))
                 flown[vi] = FlownVehicle()
             plan = assemble_plan(inst, flown, unassigned + extra, solver=self._solver_info())
@@ -483,6 +490,52 @@ class Planner:
             **({} if p.effort == 1.0 else {"effort": p.effort}),
             **({} if p.stop is StopRule.WORK else {"stop": p.stop.value}),
         }
+
+
+def without_broken_relatives(instance: Instance, flown: list[FlownVehicle], unassigned: list[Unassigned], *,
+                             solver: dict[str, Any] | None = None) -> tuple[Plan, list, int]:
+    """The plan of `flown` and `unassigned` less one waypoint of each relative constraint its
+    visits break; the plan's remaining violations; how many waypoints were given up.
+
+    A route cut short by the clock (`Planner._prefixes`) keeps its other visits at the times
+    they were flown, which may break a relative constraint that the timetable held. Giving up
+    one of its two waypoints frees the constraint (only achieved waypoints are bound): the one
+    the plan order gives up first (`Priorities.first_to_drop`; of equals, the later visit). Its
+    vehicle still flies the same path. `flown` and `unassigned` are updated in place.
+    """
+    index = {w.id: k for k, w in enumerate(instance.waypoints)}
+    plan = assemble_plan(instance, flown, unassigned, solver=solver)
+    violations = validate_plan(plan)
+    gone: set[str] = set()
+    while broken := _broken_relatives(violations):
+        times = {wid: (vi, t) for vi, fv in enumerate(flown) for wid, t in fv.visits}
+        for i, message in broken:
+            rel = instance.relative[i]
+            if rel.from_ in gone or rel.to in gone:
+                continue
+            ends = sorted((rel.from_, rel.to), key=lambda wid: times[wid][1])
+            wid = instance.waypoints[Priorities.of(instance).first_to_drop(index[e] for e in ends)].id
+            other = ends[0] if ends[1] == wid else ends[1]
+            vi = times[wid][0]
+            flown[vi] = replace(flown[vi], visits=tuple(x for x in flown[vi].visits if x[0] != wid))
+            unassigned.append(Unassigned(waypoint=wid, reason=(
+                f"{wid}: its flown visit breaks the relative constraint with {other} ({message}) once the "
+                "routes were cut short by the time limit")))
+            gone.add(wid)
+        plan = assemble_plan(instance, flown, unassigned, solver=solver)
+        violations = validate_plan(plan)
+    return plan, violations, len(gone)
+
+
+def _broken_relatives(violations: list) -> list[tuple[int, str]]:
+    """(index into `instance.relative`, message) of each broken relative constraint among a
+    plan's violations (`validate.validate_plan` names them `instance.relative[i]`)."""
+    out = []
+    for v in violations:
+        found = re.fullmatch(r"instance\.relative\[(\d+)\]", v.where) if v.rule == "relative" else None
+        if found:
+            out.append((int(found.group(1)), v.message))
+    return out
 
 
 def late_route(instance: Instance, route: tuple[int, ...], failure: RouteFailure) -> tuple[tuple[int, ...], VehicleRoute] | None:
