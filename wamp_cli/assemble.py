@@ -35,12 +35,15 @@ def assemble_plan(
     solver: dict[str, Any] | None = None,
 ) -> Plan:
     field = Field(instance.cost)
+    tiny = 1e-12 * max(1.0, float(max(instance.size)))
     vehicles: list[VehiclePlan] = []
     for vehicle, fv in zip(instance.vehicles, flown, strict=True):
         if not fv.visits:
             vehicles.append(VehiclePlan(id=vehicle.id, visits=(), path=(), cost=0.0, makespan=0.0))
             continue
-        segs = fv.segs or (Seg(vehicle.start[0], vehicle.start[1], math.radians(vehicle.heading), 0.0),)
+        # Pieces of no length (a router's joint between two words) say nothing: left out.
+        segs = tuple(s for s in fv.segs if s.length > tiny) or (
+            Seg(vehicle.start[0], vehicle.start[1], math.radians(vehicle.heading), 0.0),)
         geom = PathGeom(segs)
         times = np.array([t for _, t in fv.visits])
         x, y, th = geom.at(vehicle.speed * times)
