@@ -193,3 +193,10 @@ def test_visits_that_break_a_relative_constraint_are_given_up_one_per_constraint
     assert "relative constraint with" in u.reason and out.status == "partial"
     visited = {v.waypoint for vp in out.vehicles for v in vp.visits}
     assert visited == set(times) - {u.waypoint}
+
+
+def test_the_plan_reports_what_its_turns_add_to_the_surrogate():
+    inst, _ = planted(2, 8, 1)
+    plan = solve(inst, SolveParams(max_iterations=50))
+    seq = plan.stats["stages"]["sequencer"]
+    assert seq["turn_cost"] > 0.0 and seq["surrogate_objective"] > 0.0

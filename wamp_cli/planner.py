@@ -42,6 +42,7 @@ from .sequencer import (
     sequence,
     work_budget,
 )
+from .sequencer.turns import ChainedTurns
 from .stages import Assignment, Bounds, Estimates, RouteFailure, TimetableStatus
 from .stats import SolveStats
 from .validate import validate_plan
@@ -192,6 +193,17 @@ class Planner:
 
     def _sequence(self, est: Estimates, bounds: Bounds, initial: Assignment | None) -> Assignment:
         res = self._run_sequencer(self.instance, est, bounds, self._sequencer_params(initial is not None), initial)
+        pr = Priorities.of(self.instance)
+        score = lambda a: pr.score(j for r in a.routes for j in r)  # noqa: E731
+        if initial is not None and res.stopped is Stopped.WORK and score(res.assignment) < score(initial):
+            # A restart repairs the last schedule under the new bounds; where that search ends
+            # with less than the schedule it started from, a search from nothing (a restart's
+            # budget) may not, and the plan order keeps the better.
+            cold = self._run_sequencer(self.instance, est, bounds, self._sequencer_params(True), None)
+            if score(cold.assignment) > score(res.assignment):
+                res = cold
+            else:
+                self.stats.surrogate_objective = res.objective if math.isfinite(res.objective) else None
         self.alternatives = tuple(replace(a, assignment=self._without_dropped(a.assignment)) for a in res.alternatives)
         return self._without_dropped(res.assignment)
 
@@ -455,6 +467,7 @@ class Planner:
         reasons = explain_unassigned(inst, est, unassigned_idx, {**self.waiting, **self.dropped})
         unassigned = [Unassigned(waypoint=inst.waypoints[j].id, reason=reasons[j]) for j in unassigned_idx]
         plan = assemble_plan(inst, flown, unassigned, stats=None, solver=self._solver_info())
+        self.stats.turn_cost = ChainedTurns(inst, est).total(asg.routes)
         if self.previous is not None:
             self.stats.replan = differences(self.previous, asg.routes)
         violations = validate_plan(plan)

@@ -25,6 +25,9 @@ class SolveStats:
     evaluations: int = 0
     sequencer_runs: int = 0
     surrogate_objective: float | None = None
+    # What the final routes' chained turns add to their cost (`sequencer.turns.ChainedTurns`),
+    # which the surrogate leaves out: surrogate_objective + turn_cost estimates the plan.
+    turn_cost: float | None = None
     stopped: list[Stopped] = field(default_factory=list)  # what ended each run of the sequencer
     flights: FlightLog = field(default_factory=FlightLog)  # the timetable's and router's counts
     replans: int = 0
@@ -55,6 +58,7 @@ class SolveStats:
                     "evaluations": self.evaluations,
                     "runs": self.sequencer_runs,
                     "surrogate_objective": self.surrogate_objective,
+                    "turn_cost": None if self.turn_cost is None else round(self.turn_cost, 6),
                     "stopped": self.stopped_by().value if self.stopped else None,
                 },
                 "timetable": {

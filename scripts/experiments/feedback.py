@@ -42,27 +42,32 @@ def sec_feedback(cfg: Config, done: list[Section]) -> Section:
         replans = [stage(p, "feedback", "replans") or 0 for p in plans]
         restarts = [stage(p, "feedback", "restarts") or 0 for p in plans]
         dropped = [stage(p, "feedback", "dropped") or 0 for p in plans]
-        acc, acc_tt = [], []
+        acc, acc_tt, acc_turns = [], [], []
         for s in ss:
             p = s.plan
             if p is None or not (s.row.valid and p.status == "complete"):
                 continue
             est = stage(p, "sequencer", "surrogate_objective")
             tt = stage(p, "timetable", "objective")
+            turns = stage(p, "sequencer", "turn_cost")
             if est and est > 0:
                 acc.append(p.objective / est)
                 pts.append((name, label, est, p.objective))
+                if turns is not None:
+                    acc_turns.append(p.objective / (est + turns))
             if tt and tt > 0:
                 acc_tt.append(p.objective / tt)
             records.append([name, label, s.path.stem, s.seed, stage(p, "router", "failures"), stage(p, "feedback", "replans"),
-                            stage(p, "feedback", "restarts"), stage(p, "feedback", "dropped"), est, tt, p.objective])
+                            stage(p, "feedback", "restarts"), stage(p, "feedback", "dropped"), est, turns, tt, p.objective])
         all_fail += fails
         q1, q3 = quantiles(acc)
         table.append([name, label, len(ss), f"{sum(f > 0 for f in fails)}/{len(plans)}", fmt(statistics.fmean(fails) if fails else math.nan, ".2f"),
                       sum(replans), sum(restarts), sum(dropped),
-                      f"{fmt(median(acc), '.3f')} ({fmt(q1, '.3f')}-{fmt(q3, '.3f')})", fmt(median(acc_tt), ".3f")])
+                      f"{fmt(median(acc), '.3f')} ({fmt(q1, '.3f')}-{fmt(q3, '.3f')})", fmt(median(acc_turns), ".3f"),
+                      fmt(median(acc_tt), ".3f")])
     write_csv(cfg.fig_dir / "feedback.csv", ["set", "method", "instance", "seed", "router_failures", "replans", "restarts",
-                                             "dropped", "surrogate_estimate", "timetable_estimate", "final_objective"], records)
+                                             "dropped", "surrogate_estimate", "turn_cost", "timetable_estimate",
+                                             "final_objective"], records)
     feedback_figure(cfg, pts)
     all_acc = [o / e for _, _, e, o in pts]
     sec.headline = {"with_failure": sum(f > 0 for f in all_fail), "plans": len(all_fail), "acc_median": median(all_acc),
@@ -74,12 +79,14 @@ per solve, the router's failed legs (`stats.stages.router.failures`), the replan
 router's true minimum durations back into the timetable (`feedback.replans`), the sequencer
 restarts when that timetable became infeasible (`feedback.restarts`), the waypoints given up
 (`feedback.dropped`), the sequencer's surrogate estimate of the objective of its final
-assignment (`sequencer.surrogate_objective`, from its last run) and the LP timetable's
+assignment (`sequencer.surrogate_objective`, from its last run), what the final routes'
+turns add to it as the timetable chains them (`sequencer.turn_cost`) and the LP timetable's
 estimate (`timetable.objective`). Accuracy is the final plan's objective (flown, validated)
 over those estimates, on valid complete plans. Rows: {data_link(cfg, "feedback.csv")}.
 
 {md_table(["set", "method", "solves", "with a router failure", "mean failures", "replans", "restarts", "dropped",
-           "final / surrogate: median (IQR)", "final / LP timetable: median"], table)}
+           "final / surrogate: median (IQR)", "final / (surrogate + turns): median", "final / LP timetable: median"],
+          table)}
 
 Overall: {sec.headline['with_failure']}/{sec.headline['plans']} solves had at least one router
 failure; final objective / surrogate estimate: median {fmt(median(all_acc), '.3f')} (IQR

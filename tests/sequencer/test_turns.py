@@ -49,3 +49,56 @@ def test_turn_share_lengthens_the_stn_durations_but_not_what_is_reachable():
     assert turned.t_min[0, 0, 1] == pytest.approx(bare.t_min[0, 0, 1])
     assert (turned.allowed == bare.allowed).all()
     assert math.isfinite(extra)
+
+
+def test_a_search_the_turns_leave_short_goes_on_under_the_bare_estimates():
+    """`behind` (window closing just after the straight line's arrival) does not fit once the
+    start's turn is added to the leg; the search under the bare estimates takes it."""
+    from wamp_cli.sequencer import SequencerParams, sequence
+
+    base = _instance(0.0, [0.0, 360.0], [0.0, 360.0])
+    est = precompute(base)
+    bare = build_problem(base, est)
+    arrive = float(bare.t_min[0, 0, 1 + 1])  # start -> behind, straight line
+    extra = turn_lengths(base)[0, 0, 1] / 10.0
+    data = base.model_dump(by_alias=True, exclude_none=True)
+    data["waypoints"] = [data["waypoints"][0], {**data["waypoints"][1], "window": [0.0, arrive + 0.3 * extra]}]
+    inst = Instance.model_validate(data)
+    est = precompute(inst)
+    turned = build_problem(inst, est, turn_share=1.0)
+    assert turned.t_min[0, 0, 1 + 1] > arrive + 0.3 * extra  # with the turn it cannot be in time
+    params = SequencerParams(turn_share=1.0, max_iterations=40, stall_iterations=20, time_limit=math.inf)
+    res = sequence(inst, est, params=params)
+    assert res.assignment.unassigned == () and 1 in res.assignment.routes[0]
+
+
+def test_chained_turns_cost_what_a_route_turning_back_flies_beyond_its_estimate():
+    """Straight on from the start costs nothing more; turning back to `behind` after `ahead`
+    costs at least the half turn's length over the speed (base rate 1)."""
+    from wamp_cli.sequencer.turns import ChainedTurns
+
+    inst = _instance(0.0, [0.0, 360.0], [0.0, 360.0])
+    turns = ChainedTurns(inst, precompute(inst))
+    assert turns.cost(0, ()) == 0.0
+    assert turns.cost(0, (0,)) == pytest.approx(0.0, abs=1e-9)
+    back = turns.cost(0, (0, 1))
+    assert back > (math.pi - 2.0) * 2.0 / 10.0  # a half turn of radius 2, less the circle it may cut
+    assert turns.total([(0, 1)]) == back
+
+
+def test_the_surrogate_counts_the_turns_when_asked():
+    from wamp_cli.sequencer.state import State
+    from wamp_cli.sequencer.surrogates import SurrogateObjective
+    from wamp_cli.sequencer.turns import ChainedTurns
+
+    inst = _instance(0.0, [0.0, 360.0], [0.0, 360.0])
+    data = inst.model_dump(by_alias=True, exclude_none=True)
+    data["waypoints"] = [{**w, "window": [0.0, 50.0]} for w in data["waypoints"]]  # windows: greedy is not min
+    inst = Instance.model_validate(data)
+    est = precompute(inst)
+    problem = build_problem(inst, est)
+    state = State(((0, 1),), ())
+    plain = SurrogateObjective("greedy", problem, instance=inst, estimates=est)
+    turned = SurrogateObjective("greedy", problem, instance=inst, estimates=est, turns=True)
+    extra = ChainedTurns(inst, est).total(state.routes)
+    assert extra > 0.0 and turned.value(state) == pytest.approx(plain.value(state) + extra)

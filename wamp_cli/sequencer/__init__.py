@@ -25,7 +25,7 @@ from .problem import Problem, build_problem
 from .state import State
 from .stop import Deadline, FirstOf, Interrupted, MaxIterations, NoImprovement, StallTime
 from .surrogates import SurrogateObjective
-from .tabu import TabuSearch, repair
+from .tabu import Outcome, TabuSearch, repair
 from .tour import KICKS_PER_WAYPOINT as TOUR_KICKS_PER_WAYPOINT
 from .tour import improve_tours
 from .turn_polish import MIN_TURN_SHARE, polish_turns, turn_share
@@ -64,9 +64,15 @@ STEADY_ITERATIONS = 10
 # application set's objective; off until it is given per leg rather than to every leg alike.
 TURN_PAD = 0.0
 # The share of each leg's forced turn (`sequencer.turns`) added to its minimum duration in the
-# STN: off, because it buys fewer restarts but no better plans, and costs completeness on some
-# missions (docs/design.md, "Turns the legs force, measured but off").
+# STN: off, because it buys fewer restarts but neither faster solves nor better plans; a
+# search it leaves short of a full schedule goes on under the bare estimates (docs/design.md,
+# "Turns the legs force, measured but off").
 TURN_SHARE = 0.0
+# Whether the `greedy` and `lp` surrogates rank by what the routes' chained turns add to their
+# cost (`turns.ChainedTurns`): off, because the plans it chose flew dearer; the plan reports
+# that cost beside the surrogate instead (`stats.stages.sequencer.turn_cost`; docs/design.md,
+# "The turns in the estimate").
+SURROGATE_TURNS = False
 
 
 @dataclass(frozen=True)
@@ -103,6 +109,8 @@ class SequencerParams:
     # Share of the turn each leg forces (sequencer.turns: leaving a start's heading, out of and
     # into heading ranges) added to its minimum duration in the STN; not on legs with a bound.
     turn_share: float = TURN_SHARE
+    # Whether the surrogate counts the cost of the routes' chained turns (SURROGATE_TURNS).
+    surrogate_turns: bool = SURROGATE_TURNS
     # Work of the turn-aware polish of each route after the search (`turn_polish`, on
     # `is_tour` instances whose turns matter), as a multiple of its default; 0: off.
     turn_polish: float = 1.0
@@ -232,7 +240,8 @@ def sequence(
     params = replace(params, method=choose_method(instance, params.method))
     problem = build_problem(instance, estimates, bounds, free_rate=params.free_rate, turn_pad=params.turn_pad,
                             turn_share=params.turn_share)
-    surrogate = SurrogateObjective(params.surrogate, problem, instance=instance, estimates=estimates, bounds=bounds)
+    surrogate = SurrogateObjective(params.surrogate, problem, instance=instance, estimates=estimates, bounds=bounds,
+                                   turns=params.surrogate_turns)
     V, W = problem.n_vehicles, problem.n_waypoints
     start = State.empty(V, W) if initial is None else repair(problem, State.from_assignment(initial, W))
     if params.method is SequencerMethod.NN:
@@ -271,13 +280,19 @@ def sequence(
     elif initial is None and warm:
         start = nearest_neighbour(problem)[0]
     clock = Deadline(end_time) if math.isfinite(end_time) else None
-    work = [MaxIterations(params.max_iterations)] if params.max_iterations is not None else []
-    stall = NoImprovement(params.stall_iterations) if params.stall_seconds is None else StallTime(params.stall_seconds)
-    stop = FirstOf(Interrupted(), *([clock] if clock is not None else []), *work, stall)
-    search = TabuSearch(problem, surrogate, default_moves(params.strong_moves), tenure=params.tabu_tenure, seed=params.seed)
     steady = None if on_steady is None else (lambda st: on_steady(st.to_assignment()))
-    out = search.run(start, stop, steady, STEADY_ITERATIONS)
-    fired = stop.fired
+    out, fired, search = _search(problem, surrogate, start, params, clock, steady)
+    if (params.turn_share > 0.0 and search.score(out.state) < problem.full_score
+            and not isinstance(fired, Interrupted) and fired is not clock):  # fmt: skip
+        # The turns the legs force made the durations longer than the bare estimates: where the
+        # search then ends short of a full schedule, the bare estimates get their own search
+        # from its incumbent (every schedule consistent with the turns is consistent without).
+        bare = build_problem(instance, estimates, bounds, free_rate=params.free_rate, turn_pad=params.turn_pad)
+        bare_surrogate = SurrogateObjective(params.surrogate, bare, instance=instance, estimates=estimates, bounds=bounds,
+                                            turns=params.surrogate_turns)
+        again, fired, search = _search(bare, bare_surrogate, out.state, params, clock, steady)
+        problem, surrogate = bare, bare_surrogate
+        out = replace(again, iterations=out.iterations + again.iterations, evaluations=out.evaluations + again.evaluations)
     stopped = (Stopped.INTERRUPTED if isinstance(fired, Interrupted) else Stopped.TIME_LIMIT if fired is clock or vrp_cut
                else Stopped.STALL if isinstance(fired, StallTime) else Stopped.WORK)  # fmt: skip
     state, value, others, scored = out.state, out.value, (), 0
@@ -287,6 +302,18 @@ def sequence(
         stopped = Stopped.TIME_LIMIT if cut else stopped
     return SequencerResult(state.to_assignment(), value, out.iterations, out.evaluations + scored,
                            time.perf_counter() - t0, stopped, others)  # fmt: skip
+
+
+def _search(problem: Problem, surrogate: SurrogateObjective, start: State, params: SequencerParams,
+            clock: Deadline | None, steady: Callable[[State], None] | None) -> tuple[Outcome, object, TabuSearch]:
+    """One tabu search from `start` under the stop of `params` (and `clock`): its outcome, the
+    criterion that stopped it, and the search."""
+    work = [MaxIterations(params.max_iterations)] if params.max_iterations is not None else []
+    stall = NoImprovement(params.stall_iterations) if params.stall_seconds is None else StallTime(params.stall_seconds)
+    stop = FirstOf(Interrupted(), *([clock] if clock is not None else []), *work, stall)
+    search = TabuSearch(problem, surrogate, default_moves(params.strong_moves), tenure=params.tabu_tenure, seed=params.seed)
+    out = search.run(start, stop, steady, STEADY_ITERATIONS)
+    return out, stop.fired, search
 
 
 def _polished(instance: Instance, problem: Problem, surrogate: SurrogateObjective, state: State,

@@ -41,6 +41,7 @@ from ..timetable import RouteLP
 from . import stn
 from .problem import TIME_TOL, Problem, build_problem
 from .state import State
+from .turns import ChainedTurns
 
 RouteValue = tuple[float, float]  # (cost, end time); cost inf when infeasible
 
@@ -195,6 +196,7 @@ class SurrogateObjective:
         estimates: Estimates | None = None,
         bounds: Bounds = Bounds(),
         cache_size: int = 200_000,
+        turns: bool = False,
     ):
         if kind not in tuple(Surrogate):
             raise ParamError("surrogate", kind, f"is not one of {one_of(Surrogate)}")
@@ -214,6 +216,11 @@ class SurrogateObjective:
         self._states: dict[tuple[tuple[int, ...], ...], float] = {}
         self._route_lp: RouteLP | None = None  # made on the first `lp` value
         self.calls = 0
+        # With `turns`, what the routes' chained turns add to their cost (`turns.ChainedTurns`);
+        # not where the search's score must be the surrogate itself (`exact_score`).
+        use_turns = turns and instance is not None and estimates is not None and not self.exact_score
+        self._turns = ChainedTurns(instance, estimates) if use_turns else None
+        self._turn_costs: dict[tuple[int, tuple[int, ...]], float] = {}
 
     def route(self, v: int, route: tuple[int, ...]) -> RouteValue:
         key = (v, route)
@@ -226,9 +233,22 @@ class SurrogateObjective:
         return hit
 
     def value(self, state: State) -> float:
-        if self.kind is Surrogate.LP:
-            return self._lp(state)
-        return combine(self.problem, [self.route(v, r) for v, r in enumerate(state.routes)])
+        base = self._lp(state) if self.kind is Surrogate.LP else combine(self.problem, [self.route(v, r) for v, r in enumerate(state.routes)])
+        if self._turns is None or not math.isfinite(base):
+            return base
+        return base + sum(self.turn_cost(v, r) for v, r in enumerate(state.routes))
+
+    def turn_cost(self, v: int, route: tuple[int, ...]) -> float:
+        """What vehicle v's route's chained turns add to its cost (0 without `turns`)."""
+        if self._turns is None:
+            return 0.0
+        key = (v, route)
+        hit = self._turn_costs.get(key)
+        if hit is None:
+            if len(self._turn_costs) >= self.cache_size:
+                self._turn_costs.clear()
+            hit = self._turn_costs[key] = self._turns.cost(v, route)
+        return hit
 
     def __call__(self, state: State) -> float:
         if not stn.consistent(self.problem, state):

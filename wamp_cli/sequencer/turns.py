@@ -15,14 +15,61 @@ waypoints on both sides of it, and the router takes most of it inside the circle
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
 from ..geometry.angles import clip_headings_rad, range_width_deg
 from ..geometry.dubins import dubins_shortest
 from ..model import Instance
+from ..stages import Estimates
+from ..timetable.turns import ARRIVAL_OFFSETS, chain_route
 
 _LATEST: list = []  # [instance, lengths]: the lengths of the latest instance asked for
+
+
+class ChainedTurns:
+    """What a route's turns add to its cost, as the router flies them: the legs chained as the
+    timetable's turn allowances chain them (`timetable.turns.chain_route`: from where and with
+    the heading the vehicle arrived, a Dubins curve into the next circle), each leg's length
+    beyond its straight-line estimate priced at that estimate's own cost rate (the fastest
+    path's). The straight-line estimates leave this out: it is most of what a
+    flown plan costs above the sequencer's estimate (docs/design.md, "The turns in the
+    estimate")."""
+
+    def __init__(self, instance: Instance, estimates: Estimates) -> None:
+        wps = instance.waypoints
+        self.cx = np.array([float(w.center[0]) for w in wps])
+        self.cy = np.array([float(w.center[1]) for w in wps])
+        self.radius = np.array([float(w.radius) for w in wps])
+        self.lo = np.array([float(w.heading[0]) for w in wps])
+        self.hi = np.array([float(w.heading[1]) for w in wps])
+        self.width = np.array([range_width_deg(float(w.heading[0]), float(w.heading[1])) for w in wps])
+        self.shortest = np.asarray(estimates.fast_len, dtype=float)  # (V + W, W) node -> waypoint
+        with np.errstate(divide="ignore", invalid="ignore"):
+            rate = np.asarray(estimates.fast_int, dtype=float) / self.shortest
+        self.rate = np.where(np.isfinite(rate) & (self.shortest > 0.0), rate, 0.0)
+        self.starts = [(float(v.start[0]), float(v.start[1]), math.radians(float(v.heading)), float(v.turn_radius),
+                        float(v.speed)) for v in instance.vehicles]  # fmt: skip
+        self.V = len(instance.vehicles)
+
+    def cost(self, v: int, route: Sequence[int]) -> float:
+        """The extra cost of vehicle v's route turning (0 for an empty route)."""
+        if not route:
+            return 0.0
+        x, y, heading, turn_radius, speed = self.starts[v]
+        order = np.array(route, dtype=np.int64)
+        flown = np.empty(order.size)
+        chain_route(x, y, heading, self.cx[order], self.cy[order], self.radius[order], self.lo[order], self.hi[order],
+                    self.width[order], ARRIVAL_OFFSETS, turn_radius, flown, np.empty((order.size, 3)))  # fmt: skip
+        prev = np.concatenate(([v], self.V + order[:-1]))
+        extra = np.maximum(flown - self.shortest[prev, order], 0.0)
+        # Costs accrue per unit of time (a leg's cost is its path integral over the speed).
+        return float(np.dot(np.where(np.isfinite(extra), extra, 0.0), self.rate[prev, order])) / speed
+
+    def total(self, routes: Sequence[Sequence[int]]) -> float:
+        """The extra cost of every vehicle's route turning."""
+        return sum(self.cost(v, r) for v, r in enumerate(routes))
 
 
 def turn_lengths(instance: Instance) -> np.ndarray:
