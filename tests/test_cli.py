@@ -83,14 +83,15 @@ def test_validate_check_and_show_import_no_numba(args):
 
 
 def test_solve_rejects_bad_input_before_it_imports_the_solver(tmp_path):
-    """A bad option or instance is answered in start-up time: the solver is imported only once
-    both were read. (Through `commands.run`: `cli.main` ends a solve with `os._exit`.)"""
+    """A bad option, instance or old plan is answered in start-up time: the solver is imported
+    only once they were read. (Through `commands.run`: `cli.main` ends a solve with `os._exit`.)"""
     probe = PROBE.replace("from wamp_cli.cli import main", "from wamp_cli.commands import run").replace(
         "    main()\n    code = 0", "    code = run(sys.argv[1:])")
     bad = tmp_path / "bad.yaml"
     bad.write_text(EXAMPLE.read_text(encoding="utf-8").replace("size:", "sise:", 1), encoding="utf-8")
     for args in (("solve", str(bad)), ("solve", str(EXAMPLE), "--seed", "-1"),
-                 ("solve", str(tmp_path / "missing.yaml"))):  # fmt: skip
+                 ("solve", str(tmp_path / "missing.yaml")), ("solve", str(EXAMPLE), "--cell-size", "1000"),
+                 ("solve", str(EXAMPLE), "--from", str(bad))):  # fmt: skip
         code, _out, modules, kernels = run_wamp(*args, probe=probe)
         assert code == 2, args
         loaded = modules & set(SOLVER_ONLY)

@@ -126,7 +126,7 @@ def solve(
         plan_to_yaml,
         write_text_atomic,
     )
-    from .params import SolveParams
+    from .params import SolveParams, check_cell_size
 
     global fast_exit
     fast_exit = True
@@ -174,19 +174,19 @@ def solve(
         try:
             with interrupt.handle_signals():
                 inst = load_instance(instance)
-                # The solver (NumPy's heavy users, Numba, the kernels) is imported only now, after
-                # the options and the instance were read: bad input is answered in start-up time.
-                from .planner import solve as run_solver
-                from .precompute import check_cell_size
-
                 try:
                     check_cell_size(inst, cell_size)
                 except ParamError as exc:
                     raise exc.as_option() from None
+                old_plan = load_plan(previous) if previous is not None else None
+                # The solver (NumPy's heavy users, Numba, the kernels) is imported only now, after
+                # the options, the instance and the old plan were read: bad input is answered in
+                # start-up time.
+                from .planner import solve as run_solver
+
                 _warn_findings(inst)
                 if interrupt.requested() is not None:
                     raise interrupt.Interrupted(interrupt.requested(), "loading")
-                old_plan = load_plan(previous) if previous is not None else None
                 compiled.skip_blas_check()
                 loaded = compiled.load()
                 if loaded.compiled:  # the first run on this machine; the time limit starts after it

@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass
 
 from .errors import ParamError
-from .model import MAX_ABS
+from .model import MAX_ABS, Instance
 from .options import FreeRate, SequencerMethod, StopRule, Surrogate, TimetableMethod, one_of
 
 MAX_EFFORT = 1000.0
@@ -63,3 +63,10 @@ class SolveParams:
             raise bad("effort", f"must be a number above 0 and at most {MAX_EFFORT:g}")
         if isinstance(self.switch_gain, bool) or not (0 <= self.switch_gain <= 1):
             raise bad("switch_gain", "must be a number from 0 to 1")
+
+
+def check_cell_size(instance: Instance, cell_size: float | None) -> None:
+    """A cell may be at most as large as the map (one cell covers it all)."""
+    side = max(float(instance.size[0]), float(instance.size[1]))
+    if cell_size is not None and cell_size > side:
+        raise ParamError("cell_size", cell_size, f"is larger than the map ({instance.size[0]:g} x {instance.size[1]:g})")

@@ -195,14 +195,18 @@ class Planner:
         res = self._run_sequencer(self.instance, est, bounds, self._sequencer_params(initial is not None), initial)
         pr = Priorities.of(self.instance)
         score = lambda a: pr.score(j for r in a.routes for j in r)  # noqa: E731
-        if initial is not None and res.stopped is Stopped.WORK and score(res.assignment) < score(initial):
+        if (initial is not None and self.previous is None and res.stopped is Stopped.WORK
+                and score(res.assignment) < score(initial)):  # fmt: skip
             # A restart repairs the last schedule under the new bounds; where that search ends
-            # with less than the schedule it started from, a search from nothing (a restart's
-            # budget) may not, and the plan order keeps the better.
+            # below the plan-order score of the schedule it started from, a search from nothing
+            # (a restart's budget) may not, and the plan order keeps the better. (Not in a
+            # re-plan, whose searches stay close to the old plan.)
+            waiting, stopped = dict(self.waiting), list(self.stats.stopped)
             cold = self._run_sequencer(self.instance, est, bounds, self._sequencer_params(True), None)
             if score(cold.assignment) > score(res.assignment):
                 res = cold
-            else:
+            else:  # the cold search's reasons and stop are not the answer's
+                self.waiting, self.stats.stopped = waiting, stopped
                 self.stats.surrogate_objective = res.objective if math.isfinite(res.objective) else None
         self.alternatives = tuple(replace(a, assignment=self._without_dropped(a.assignment)) for a in res.alternatives)
         return self._without_dropped(res.assignment)
@@ -467,7 +471,6 @@ class Planner:
         reasons = explain_unassigned(inst, est, unassigned_idx, {**self.waiting, **self.dropped})
         unassigned = [Unassigned(waypoint=inst.waypoints[j].id, reason=reasons[j]) for j in unassigned_idx]
         plan = assemble_plan(inst, flown, unassigned, stats=None, solver=self._solver_info())
-        self.stats.turn_cost = ChainedTurns(inst, est).total(asg.routes)
         if self.previous is not None:
             self.stats.replan = differences(self.previous, asg.routes)
         violations = validate_plan(plan)
@@ -487,6 +490,8 @@ class Planner:
                 flown[vi] = FlownVehicle()
             plan = assemble_plan(inst, flown, unassigned + extra, solver=self._solver_info())
             self.stats.dropped += len(extra)
+        index = {w.id: k for k, w in enumerate(inst.waypoints)}
+        self.stats.turn_cost = ChainedTurns(inst, est).total([[index[x.waypoint] for x in vp.visits] for vp in plan.vehicles])
         self.stats.assemble_seconds += time.perf_counter() - t0
         return plan.model_copy(update={"stats": self.stats.as_dict()})
 
@@ -533,8 +538,9 @@ def without_broken_relatives(instance: Instance, flown: list[FlownVehicle], unas
             flown[vi] = replace(flown[vi], visits=tuple(x for x in flown[vi].visits if x[0] != wid))
             unassigned.append(Unassigned(waypoint=wid, reason=(
                 f"{wid}: its flown visit breaks the relative constraint with {other} ({message}) once the "
-                "routes were cut short by the time limit")))
+                "routes were cut short (by the time limit or a signal)")))
             gone.add(wid)
+        unassigned.sort(key=lambda u: index[u.waypoint])
         plan = assemble_plan(instance, flown, unassigned, solver=solver)
         violations = validate_plan(plan)
     return plan, violations, len(gone)

@@ -58,7 +58,7 @@ class SolveStats:
                     "evaluations": self.evaluations,
                     "runs": self.sequencer_runs,
                     "surrogate_objective": self.surrogate_objective,
-                    "turn_cost": None if self.turn_cost is None else round(self.turn_cost, 6),
+                    "turn_cost": self.turn_cost,
                     "stopped": self.stopped_by().value if self.stopped else None,
                 },
                 "timetable": {

@@ -102,3 +102,21 @@ def test_the_surrogate_counts_the_turns_when_asked():
     turned = SurrogateObjective("greedy", problem, instance=inst, estimates=est, turns=True)
     extra = ChainedTurns(inst, est).total(state.routes)
     assert extra > 0.0 and turned.value(state) == pytest.approx(plain.value(state) + extra)
+
+
+def test_a_turn_on_a_leg_of_no_estimated_length_costs_at_least_the_base_rate():
+    """`near`'s circle holds `ahead`'s centre, so the estimate from `ahead` to it is 0 long, but
+    passing it heading west after flying east means a half turn."""
+    from wamp_cli.sequencer.turns import ChainedTurns
+
+    inst = Instance.model_validate({
+        "size": [100.0, 100.0],
+        "vehicles": [{"id": "a", "start": [50.0, 50.0], "heading": 0.0, "speed": 10.0, "turn_radius": 2.0}],
+        "waypoints": [{"id": "ahead", "center": [80.0, 50.0], "radius": 1.0},
+                      {"id": "near", "center": [80.5, 50.0], "radius": 1.0, "heading": [170.0, 190.0]}],
+        "cost": {"base": 1.0},
+    })  # fmt: skip
+    est = precompute(inst)
+    assert est.fast_len[1 + 0, 1] == 0.0
+    turns = ChainedTurns(inst, est)
+    assert turns.cost(0, (0, 1)) - turns.cost(0, (0,)) > 2.0 / 10.0  # more than a radius of flying

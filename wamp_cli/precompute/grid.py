@@ -7,9 +7,9 @@ import math
 
 import numpy as np
 
-from ..errors import ParamError
 from ..geometry.costfield import Field
 from ..model import Instance
+from ..params import check_cell_size
 from ..stages import Grid
 from .params import PrecomputeParams
 
@@ -51,13 +51,6 @@ def choose_cell(instance: Instance, params: PrecomputeParams) -> tuple[float, li
             new = cand
             break
     return new, [f"grid coarsened: cell {cell:g} -> {new:g} to stay under {params.max_cells} cells"]
-
-
-def check_cell_size(instance: Instance, cell_size: float | None) -> None:
-    """A cell may be at most as large as the map (one cell covers it all)."""
-    side = max(float(instance.size[0]), float(instance.size[1]))
-    if cell_size is not None and cell_size > side:
-        raise ParamError("cell_size", cell_size, f"is larger than the map ({instance.size[0]:g} x {instance.size[1]:g})")
 
 
 def build_grid(instance: Instance, params: PrecomputeParams = PrecomputeParams()) -> tuple[Grid, list[str]]:

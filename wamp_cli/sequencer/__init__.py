@@ -243,6 +243,9 @@ def sequence(
     surrogate = SurrogateObjective(params.surrogate, problem, instance=instance, estimates=estimates, bounds=bounds,
                                    turns=params.surrogate_turns)
     V, W = problem.n_vehicles, problem.n_waypoints
+    if W == 0:  # nothing to search (PyVRP would stop at once, which reads as cut short)
+        empty = State.empty(V, 0)
+        return SequencerResult(empty.to_assignment(), surrogate.value(empty), 0, 0, time.perf_counter() - t0)
     start = State.empty(V, W) if initial is None else repair(problem, State.from_assignment(initial, W))
     if params.method is SequencerMethod.NN:
         state, steps, evals = nearest_neighbour(problem, start if initial is not None else None)

@@ -32,10 +32,9 @@ class ChainedTurns:
     """What a route's turns add to its cost, as the router flies them: the legs chained as the
     timetable's turn allowances chain them (`timetable.turns.chain_route`: from where and with
     the heading the vehicle arrived, a Dubins curve into the next circle), each leg's length
-    beyond its straight-line estimate priced at that estimate's own cost rate (the fastest
-    path's). The straight-line estimates leave this out: it is most of what a
-    flown plan costs above the sequencer's estimate (docs/design.md, "The turns in the
-    estimate")."""
+    beyond the pre-computation's fastest grid path priced at that path's own cost rate. The
+    grid paths turn without a radius: this is most of what a flown plan costs above the
+    sequencer's estimate (docs/design.md, "The turns in the estimate")."""
 
     def __init__(self, instance: Instance, estimates: Estimates) -> None:
         wps = instance.waypoints
@@ -48,7 +47,9 @@ class ChainedTurns:
         self.shortest = np.asarray(estimates.fast_len, dtype=float)  # (V + W, W) node -> waypoint
         with np.errstate(divide="ignore", invalid="ignore"):
             rate = np.asarray(estimates.fast_int, dtype=float) / self.shortest
-        self.rate = np.where(np.isfinite(rate) & (self.shortest > 0.0), rate, 0.0)
+        # Where the estimate has no length (the node lies in the waypoint's circle) its rate is
+        # unknown: the extra length costs at least the field's base rate there.
+        self.rate = np.where(np.isfinite(rate) & (self.shortest > 0.0), rate, float(instance.cost.base))
         self.starts = [(float(v.start[0]), float(v.start[1]), math.radians(float(v.heading)), float(v.turn_radius),
                         float(v.speed)) for v in instance.vehicles]  # fmt: skip
         self.V = len(instance.vehicles)
