@@ -236,3 +236,21 @@ def test_on_steady_hears_a_standing_incumbent_again_and_again() -> None:
     assert len(finals) >= 100 // STEADY_ITERATIONS - 1
     # The same run without a listener gives the same answer: listening changes nothing.
     assert sequence(inst, est, params=params).assignment == res.assignment
+
+
+def test_a_priced_search_left_short_goes_on_with_free_waiting() -> None:
+    """Ten iterations insert at most ten of twenty waypoints; with waiting priced, a search that
+    ends short gets a search with free waiting from its incumbent, and the priced search again
+    from that one's answer when it scheduled more: about three times the work, more scheduled."""
+    from dataclasses import replace
+
+    from wamp_cli.generate import planted
+    from wamp_cli.precompute import precompute
+
+    inst, _ = planted(3, 20, 5)
+    est = precompute(inst)
+    params = SequencerParams(max_iterations=10, stall_iterations=10, time_limit=math.inf, method="tabu")
+    free = sequence(inst, est, params=params)
+    priced = sequence(inst, est, params=replace(params, free_rate=1.0))
+    assert free.iterations == 10 and free.assignment.n_assigned <= 10
+    assert priced.iterations > 20 and priced.assignment.n_assigned > free.assignment.n_assigned

@@ -296,6 +296,22 @@ def sequence(
         again, fired, search = _search(bare, bare_surrogate, out.state, params, clock, steady)
         problem, surrogate = bare, bare_surrogate
         out = replace(again, iterations=out.iterations + again.iterations, evaluations=out.evaluations + again.evaluations)
+    if (params.free_rate > 0.0 and search.score(out.state) < problem.full_score
+            and not isinstance(fired, Interrupted) and fired is not clock):  # fmt: skip
+        # Priced waiting steers the search away from the insertions that wait, and on some
+        # missions it then ends short of a full schedule that exists: a search with free
+        # waiting from its incumbent, and where that schedules more, the priced search again
+        # from its answer.
+        free = build_problem(instance, estimates, bounds, free_rate=0.0, turn_pad=params.turn_pad,
+                             turn_share=problem.turn_share)  # fmt: skip
+        free_surrogate = SurrogateObjective(params.surrogate, free, instance=instance, estimates=estimates, bounds=bounds)
+        found, fired, free_search = _search(free, free_surrogate, out.state, params, clock, None)
+        done = (out.iterations + found.iterations, out.evaluations + found.evaluations)
+        if free_search.score(found.state) > search.score(out.state) and fired is not clock:
+            again, fired, search = _search(problem, surrogate, found.state, params, clock, steady)
+            done = (done[0] + again.iterations, done[1] + again.evaluations)
+            out = again
+        out = replace(out, iterations=done[0], evaluations=done[1])
     stopped = (Stopped.INTERRUPTED if isinstance(fired, Interrupted) else Stopped.TIME_LIMIT if fired is clock or vrp_cut
                else Stopped.STALL if isinstance(fired, StallTime) else Stopped.WORK)  # fmt: skip
     state, value, others, scored = out.state, out.value, (), 0
