@@ -307,10 +307,13 @@ def sequence(
         free_surrogate = SurrogateObjective(params.surrogate, free, instance=instance, estimates=estimates, bounds=bounds)
         found, fired, free_search = _search(free, free_surrogate, out.state, params, clock, None)
         done = (out.iterations + found.iterations, out.evaluations + found.evaluations)
-        if free_search.score(found.state) > search.score(out.state) and fired is not clock:
-            again, fired, search = _search(problem, surrogate, found.state, params, clock, steady)
-            done = (done[0] + again.iterations, done[1] + again.evaluations)
-            out = again
+        if free_search.score(found.state) > search.score(out.state):
+            if fired is clock or isinstance(fired, Interrupted):  # more scheduled, no time to price it
+                out = replace(found, value=surrogate.value(found.state))
+            else:
+                again, fired, search = _search(problem, surrogate, found.state, params, clock, steady)
+                done = (done[0] + again.iterations, done[1] + again.evaluations)
+                out = again
         out = replace(out, iterations=done[0], evaluations=done[1])
     stopped = (Stopped.INTERRUPTED if isinstance(fired, Interrupted) else Stopped.TIME_LIMIT if fired is clock or vrp_cut
                else Stopped.STALL if isinstance(fired, StallTime) else Stopped.WORK)  # fmt: skip
