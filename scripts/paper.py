@@ -4,7 +4,11 @@ Writes `docs/results.md` and, under `docs/results/`, every figure (PNG) and the 
 behind each table (CSV). Every table and figure says the command and the seeds that made it.
 
     .venv/bin/python scripts/paper.py [--quick] [--jobs N] [--sections scaling,tsp,...]
-        [--no-peers] [--out docs/results.md] [--fig-dir docs/results] [--work out/paper]
+        [--splice] [--no-peers] [--out docs/results.md] [--fig-dir docs/results] [--work out/paper]
+
+With `--sections` alone the document holds only those sections; with `--splice` as well they
+replace their namesakes (and their summary lines) in the existing document, each marked with
+the commit, date, command and load of the re-run, and the rest is kept.
 
 Sections (paper section in brackets):
 
@@ -57,7 +61,7 @@ from experiments.common import (  # noqa: E402
     log,
     rel,
 )
-from experiments.document import cpu_seconds, load, machine, write_document  # noqa: E402
+from experiments.document import cpu_seconds, load, machine, splice_document, write_document  # noqa: E402
 from experiments.feedback import sec_feedback  # noqa: E402
 from experiments.maze import sec_maze  # noqa: E402
 from experiments.replan import sec_replan  # noqa: E402
@@ -113,11 +117,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default=str(ROOT / "docs" / "results.md"))
     ap.add_argument("--fig-dir", default=str(ROOT / "docs" / "results"))
     ap.add_argument("--work", default=str(ROOT / "out" / "paper"))
+    ap.add_argument("--splice", action="store_true",
+                    help="with --sections: replace only those sections (and their summary lines) in the existing --out")
     ap.add_argument("--commit", default=None,
                     help="name the commit under test (for a run from an exported tree without git)")
     args = ap.parse_args(argv)
     if args.jobs < 1:
         ap.error("--jobs must be at least 1")
+    if args.splice and not (args.sections and Path(args.out).is_file()):
+        ap.error("--splice needs --sections and an existing --out document")
     cfg = make_config(args)
     cfg.fig_dir.mkdir(parents=True, exist_ok=True)
     cfg.work.mkdir(parents=True, exist_ok=True)
@@ -148,7 +156,7 @@ def main(argv: list[str] | None = None) -> int:
         done.append(sec)
     seconds = time.perf_counter() - t_all
     own = (cpu_seconds() - cpu0) / max(seconds, 1e-9)
-    write_document(cfg, done, started, seconds, (load0, load()), info, own)
+    (splice_document if args.splice else write_document)(cfg, done, started, seconds, (load0, load()), info, own)
     log(f"wrote {rel(cfg.out)} and {rel(cfg.fig_dir)}/ in {seconds / 60:.1f} min")
     return 0
 

@@ -73,3 +73,21 @@ def test_peer_routes_are_flown_by_wamps_own_stages() -> None:
     assert why == "" and plan is not None
     assert plan.status == "complete" and validate_plan(plan) == []
     assert [[index[vis.waypoint] for vis in vp.visits] for vp in plan.vehicles] == routes
+
+
+def test_splice_replaces_only_the_sections_run(tmp_path: Path) -> None:
+    paper = _paper()
+    out, figs, work = tmp_path / "results.md", tmp_path / "results", tmp_path / "work"
+    args = ["--quick", "--no-progress", "--sections", "maze", "--out", str(out), "--fig-dir", str(figs), "--work", str(work)]
+    assert paper.main(args) == 0
+    doc = out.read_text(encoding="utf-8")
+    doc = doc.replace("## The router on mazes", "## Kept from before\n\nAn older section.\n\n## The router on mazes")
+    doc = doc.replace("- **Maze router**", "- **Kept**: an older line.\n- **Maze router**")
+    out.write_text(doc.replace("flown leg cost / cheapest grid path", "OLD NUMBERS"), encoding="utf-8")
+    assert paper.main([*args, "--splice"]) == 0
+    new = out.read_text(encoding="utf-8")
+    assert "## Kept from before\n\nAn older section." in new and "- **Kept**: an older line." in new
+    assert new.count("## The router on mazes") == 1 and "OLD NUMBERS" not in new
+    assert "- **Maze router** (re-run at" in new and "This section was re-run at commit" in new
+    with pytest.raises(SystemExit):
+        paper.main(["--quick", "--splice", "--out", str(tmp_path / "missing.md")])

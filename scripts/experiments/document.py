@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import os
 import platform
+import re
 import subprocess
 from pathlib import Path
 
@@ -194,3 +195,40 @@ def anchor(title: str) -> str:
         elif ch == " ":
             out.append("-")
     return "".join(out)
+
+
+def splice_document(cfg: Config, done: list[Section], started: str, seconds: float, loads: tuple[float, float],
+                    info: dict[str, str], own: float) -> None:
+    """Put the sections of this run into the existing document at `cfg.out` in place of those of
+    the same title (appended when new), each with a line saying when and how it was re-run; the
+    summary's lines for them are replaced the same way. The rest of the document is kept."""
+    from wamp_cli.files import write_text_atomic
+
+    old = cfg.out.read_text(encoding="utf-8")
+    parts = re.split(r"(?m)^(?=## )", old)
+    head, blocks = parts[0], parts[1:]
+    note = (f"*This section was re-run at commit {info['commit']} ({started}, `{cfg.command}`; load average "
+            f"{loads[0]:.2f} at the start and {loads[1]:.2f} at the end, against {own:.2f} cores kept busy by the "
+            f"run; {seconds / 60:.1f} min); the rest of the document is of the commits it names.*")
+    by_title = {b.split("\n", 1)[0][3:].strip(): k for k, b in enumerate(blocks)}
+    for sec in done:
+        block = f"## {sec.title}\n{sec.body.rstrip()}\n\n*Section time: {sec.seconds:.0f} s.*\n\n{note}\n\n"
+        if sec.title in by_title:
+            blocks[by_title[sec.title]] = block
+        else:
+            blocks.append(block)
+    if "Summary" in by_title:
+        fresh = [ln for ln in summary(cfg, {s.key: s for s in done}).split("\n") if ln.startswith("- **")]
+        lines = blocks[by_title["Summary"]].split("\n")
+        for ln in fresh:
+            name = ln.split("**")[1]
+            at = next((k for k, old_ln in enumerate(lines) if old_ln.startswith(f"- **{name}**")), None)
+            ln = ln.replace(f"- **{name}**", f"- **{name}** (re-run at {info['commit']})", 1)
+            if at is None:
+                lines.insert(max(k for k, old_ln in enumerate(lines) if old_ln.startswith("- ")) + 1, ln)
+            else:
+                lines[at] = ln
+        blocks[by_title["Summary"]] = "\n".join(lines)
+    for k, b in enumerate(blocks):  # one blank line between blocks, as written
+        blocks[k] = b.rstrip("\n") + "\n\n"
+    write_text_atomic(cfg.out, (head + "".join(blocks)).rstrip("\n") + "\n")
