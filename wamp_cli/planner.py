@@ -522,6 +522,7 @@ def without_broken_relatives(instance: Instance, flown: list[FlownVehicle], unas
     vehicle still flies the same path. `flown` and `unassigned` are updated in place.
     """
     index = {w.id: k for k, w in enumerate(instance.waypoints)}
+    priorities = Priorities.of(instance)
     plan = assemble_plan(instance, flown, unassigned, solver=solver)
     violations = validate_plan(plan)
     gone: set[str] = set()
@@ -532,7 +533,7 @@ def without_broken_relatives(instance: Instance, flown: list[FlownVehicle], unas
             if rel.from_ in gone or rel.to in gone:
                 continue
             ends = sorted((rel.from_, rel.to), key=lambda wid: times[wid][1])
-            wid = instance.waypoints[Priorities.of(instance).first_to_drop(index[e] for e in ends)].id
+            wid = instance.waypoints[priorities.first_to_drop(index[e] for e in ends)].id
             other = ends[0] if ends[1] == wid else ends[1]
             vi = times[wid][0]
             flown[vi] = replace(flown[vi], visits=tuple(x for x in flown[vi].visits if x[0] != wid))

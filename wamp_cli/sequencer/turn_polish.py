@@ -34,9 +34,8 @@ import time
 import numpy as np
 from numba import njit
 
-from ..geometry.angles import range_width_deg
 from ..model import Instance
-from ..timetable.turns import ARRIVAL_OFFSETS, chain_route
+from ..timetable.turns import ARRIVAL_OFFSETS, Circles, chain_route
 from .problem import Problem
 from .state import State
 
@@ -51,20 +50,7 @@ CHUNK_PER_WAYPOINT = 100  # candidates per waypoint between two readings of the 
 EPS = 1e-9
 
 
-class _Waypoints:
-    """The waypoints' circles and heading ranges as `chain_route` takes them (built once)."""
-
-    def __init__(self, instance: Instance):
-        wps = instance.waypoints
-        self.cx = np.array([float(w.center[0]) for w in wps])
-        self.cy = np.array([float(w.center[1]) for w in wps])
-        self.radius = np.array([float(w.radius) for w in wps])
-        self.lo = np.array([float(w.heading[0]) for w in wps])
-        self.hi = np.array([float(w.heading[1]) for w in wps])
-        self.width = np.array([range_width_deg(float(w.heading[0]), float(w.heading[1])) for w in wps])
-
-
-def _route_args(instance: Instance, problem: Problem, wps: _Waypoints, v: int) -> tuple:
+def _route_args(instance: Instance, problem: Problem, wps: Circles, v: int) -> tuple:
     """The kernels' arguments for vehicle v's routes, from its start pose to `V`."""
     veh, V, W = instance.vehicles[v], problem.n_vehicles, problem.n_waypoints
     speed = float(veh.speed)
@@ -92,7 +78,7 @@ def near_pairs(instance: Instance) -> np.ndarray:
 
 def turn_share(instance: Instance, problem: Problem, state: State) -> float:
     """The chained turns' share of the routes' estimate (see the module doc); 0 without routes."""
-    wps = _Waypoints(instance)
+    wps = Circles(instance)
     total = turns = 0.0
     for v, route in enumerate(state.routes):
         if not route:
@@ -121,7 +107,7 @@ def polish_turns(instance: Instance, problem: Problem, state: State, effort: flo
     routes = list(state.routes)
     others: list[tuple[int, tuple[int, ...]]] = []
     scored, cut = 0, False
-    near, wps = near_pairs(instance), _Waypoints(instance)
+    near, wps = near_pairs(instance), Circles(instance)
     for v, route in enumerate(routes):
         if len(route) < 2 or len(route) > MAX_ROUTE:
             continue

@@ -23,7 +23,7 @@ from ..geometry.angles import clip_headings_rad, range_width_deg
 from ..geometry.dubins import dubins_shortest
 from ..model import Instance
 from ..stages import Estimates
-from ..timetable.turns import ARRIVAL_OFFSETS, chain_route
+from ..timetable.turns import Circles
 
 _LATEST: list = []  # [instance, lengths]: the lengths of the latest instance asked for
 
@@ -37,13 +37,7 @@ class ChainedTurns:
     sequencer's estimate (docs/design.md, "The turns in the estimate")."""
 
     def __init__(self, instance: Instance, estimates: Estimates) -> None:
-        wps = instance.waypoints
-        self.cx = np.array([float(w.center[0]) for w in wps])
-        self.cy = np.array([float(w.center[1]) for w in wps])
-        self.radius = np.array([float(w.radius) for w in wps])
-        self.lo = np.array([float(w.heading[0]) for w in wps])
-        self.hi = np.array([float(w.heading[1]) for w in wps])
-        self.width = np.array([range_width_deg(float(w.heading[0]), float(w.heading[1])) for w in wps])
+        self.circles = Circles(instance)
         self.shortest = np.asarray(estimates.fast_len, dtype=float)  # (V + W, W) node -> waypoint
         with np.errstate(divide="ignore", invalid="ignore"):
             rate = np.asarray(estimates.fast_int, dtype=float) / self.shortest
@@ -60,9 +54,7 @@ class ChainedTurns:
             return 0.0
         x, y, heading, turn_radius, speed = self.starts[v]
         order = np.array(route, dtype=np.int64)
-        flown = np.empty(order.size)
-        chain_route(x, y, heading, self.cx[order], self.cy[order], self.radius[order], self.lo[order], self.hi[order],
-                    self.width[order], ARRIVAL_OFFSETS, turn_radius, flown, np.empty((order.size, 3)))  # fmt: skip
+        flown = self.circles.chain(x, y, heading, turn_radius, order)
         prev = np.concatenate(([v], self.V + order[:-1]))
         extra = np.maximum(flown - self.shortest[prev, order], 0.0)
         # Costs accrue per unit of time (a leg's cost is its path integral over the speed).

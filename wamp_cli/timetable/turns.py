@@ -27,6 +27,27 @@ from ..stages import Assignment, Estimates
 ARRIVAL_OFFSETS = np.radians([0.0, -30.0, 30.0, -60.0, 60.0, -90.0, 90.0, 180.0])
 
 
+class Circles:
+    """The waypoints' circles and heading ranges as `chain_route` takes them, built once per
+    instance and indexed by route."""
+
+    def __init__(self, instance: Instance) -> None:
+        wps = instance.waypoints
+        self.cx = np.array([float(w.center[0]) for w in wps])
+        self.cy = np.array([float(w.center[1]) for w in wps])
+        self.radius = np.array([float(w.radius) for w in wps])
+        self.lo = np.array([float(w.heading[0]) for w in wps])
+        self.hi = np.array([float(w.heading[1]) for w in wps])
+        self.width = np.array([range_width_deg(float(w.heading[0]), float(w.heading[1])) for w in wps])
+
+    def chain(self, x: float, y: float, heading: float, turn_radius: float, order: np.ndarray) -> np.ndarray:
+        """`chain_route`'s length of each leg of the route `order` (waypoint indices) flown from
+        the pose (x, y, heading in radians)."""
+        return chain_route(x, y, heading, self.cx[order], self.cy[order], self.radius[order], self.lo[order],
+                           self.hi[order], self.width[order], ARRIVAL_OFFSETS, turn_radius, np.empty(order.size),
+                           np.empty((order.size, 3)))  # fmt: skip
+
+
 def turn_allowances(
     instance: Instance, estimates: Estimates, assignment: Assignment, arrivals: Mapping[tuple[int, int], Pose] | None = None
 ) -> tuple[tuple[float, ...], ...]:
@@ -49,21 +70,15 @@ def turn_allowances(
     router can arrive as before and find the rest of the old route in its cache.
     """
     n_v = estimates.n_vehicles
-    wps = instance.waypoints
+    circles = Circles(instance)
     out = []
     for v, route in enumerate(assignment.routes):
         if not route:
             out.append(())
             continue
         veh = instance.vehicles[v]
-        js = list(route)
-        lo = np.array([float(wps[j].heading[0]) for j in js])
-        hi = np.array([float(wps[j].heading[1]) for j in js])
-        width = np.array([range_width_deg(float(wps[j].heading[0]), float(wps[j].heading[1])) for j in js])
-        flown = chain_route(float(veh.start[0]), float(veh.start[1]), math.radians(veh.heading),
-                       np.array([float(wps[j].center[0]) for j in js]), np.array([float(wps[j].center[1]) for j in js]),
-                       np.array([float(wps[j].radius) for j in js]), lo, hi, width, ARRIVAL_OFFSETS,
-                       float(veh.turn_radius), np.empty(len(js)), np.empty((len(js), 3)))  # fmt: skip
+        flown = circles.chain(float(veh.start[0]), float(veh.start[1]), math.radians(veh.heading), float(veh.turn_radius),
+                              np.array(route, dtype=np.int64))  # fmt: skip
         held = _held_lengths(instance, v, route, arrivals) if arrivals else None
         row = []
         for k, j in enumerate(route):
