@@ -7,29 +7,18 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-# Warms every other module of `compiled.modules()` from the k-th: two processes share the
-# one-time compile of a fresh clone, the longest step of its first solve, instead of each
-# worker, and each solving subprocess started before the disk cache is written, compiling it
-# all again.
-WARM = """
-import sys
-from wamp_cli import compiled
-compiled.skip_blas_check()
-for module in compiled.modules()[int(sys.argv[1])::2]:
-    module.warm()
-"""
 
 
 def pytest_configure(config):
-    """Compile the Numba kernels into their disk cache before any test starts (in the xdist
-    controller, or in a run without workers); where the cache is already there this only loads
-    it, in about two seconds."""
+    """Make the compiled kernels ready before any test starts (in the xdist controller, or in a
+    run without workers): on a fresh clone this builds their extension (about a minute), once,
+    instead of each worker and each solving subprocess started before it exists building it
+    again; where it is there this only loads it."""
     if hasattr(config, "workerinput"):
         return
-    procs = [subprocess.Popen([sys.executable, "-c", WARM, str(k)], cwd=ROOT) for k in range(2)]
-    for proc in procs:
-        if proc.wait() != 0:
-            raise RuntimeError(f"warming the compiled kernels failed (exit {proc.returncode})")
+    proc = subprocess.run([sys.executable, "-c", "from wamp_cli import compiled; compiled.load()"], cwd=ROOT)
+    if proc.returncode != 0:
+        raise RuntimeError(f"making the compiled kernels ready failed (exit {proc.returncode})")
 
 
 def pytest_collection_modifyitems(config, items):

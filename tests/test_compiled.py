@@ -1,39 +1,85 @@
 """The compiled kernels' one-time costs stay out of solves."""
 
+import os
 import subprocess
 import sys
 import textwrap
 import time
+
+import numpy as np
 
 from wamp_cli import compiled
 from wamp_cli.generate.planted import planted
 from wamp_cli.planner import SolveParams, solve
 
 
-def test_after_load_a_solve_compiles_nothing_new():
-    # In a fresh process: what `load()` prepared must be exactly the types a solve passes (a
-    # kernel called with other types would compile again, inside the solve's time).
+def test_after_load_a_solve_runs_without_numba():
+    # In a fresh process: the extension built ahead of time holds exactly the types a solve passes
+    # (a kernel called with other types would go to Numba's JIT, and compile inside the solve's
+    # time), so a solve never imports Numba.
     script = textwrap.dedent("""
+        import sys
         from wamp_cli import compiled
         from wamp_cli.generate.planted import planted
         from wamp_cli.planner import SolveParams, solve
         compiled.load()
-        before = {k.py_func.__name__: len(k.signatures) for k in compiled.dispatchers()}
+        assert compiled.mode() == "aot", compiled.mode()
         inst, _ = planted(2, 8, 3)
         assert inst.relative and any(w.window[1] is not None for w in inst.waypoints)
         for surrogate in ("min", "greedy", "lp"):
             plan = solve(inst, SolveParams(surrogate=surrogate, max_iterations=60))
             assert plan.status == "complete", plan.status
-        after = {k.py_func.__name__: len(k.signatures) for k in compiled.dispatchers()}
-        new = {k: after[k] - before[k] for k in after if after[k] != before[k]}
-        assert not new, new
-        # Each kernel the solver calls from Python has exactly one type signature.
-        assert all(before[k] == 1 for k in ("_buckets", "_heap", "_dense", "_words", "_greedy", "_forward", "_check",
-                                        "route_legs", "lp_model", "arrivals")), before
+        assert not compiled.fallbacks, dict(compiled.fallbacks)
+        assert "numba" not in sys.modules and "llvmlite" not in sys.modules
+        # Each kernel the solver calls from Python was built for exactly one type signature.
+        built = {k.__name__: len(k.signatures) for k in compiled.kernels()}
+        assert all(built[k] == 1 for k in ("_buckets", "_heap", "_dense", "_words", "_greedy", "_forward", "_check",
+                                           "route_legs", "lp_model", "arrivals", "_chain_all")), built
         print("ok")
     """)
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr[-2000:]
+
+
+def test_other_types_go_to_numbas_jit():
+    # The extension would misread arguments of other types: the call is checked and handed to
+    # Numba's JIT, which compiles the kernel and those it calls (`_turn`) for those types.
+    from wamp_cli.geometry import dubins
+
+    compiled.load()
+    before = compiled.fallbacks[dubins._words.name]
+    heading0, heading1 = np.array([0.3, 2.0]), np.array([1.0, -2.5])
+    args = [np.array([4.0, -1.0]), np.array([1.5, 3.0]), heading0, heading1, np.sin(heading0), np.cos(heading0),
+            np.sin(heading1), np.cos(heading1)]  # fmt: skip
+    out64 = np.empty((2, 6, 3))
+    dubins._words(*args, out64)
+    assert compiled.fallbacks[dubins._words.name] == before  # the types the extension was built for
+    out32 = np.empty((2, 6, 3), np.float32)
+    dubins._words(*[a.astype(np.float32) for a in args], out32)
+    if compiled.mode() == "aot":
+        assert compiled.fallbacks[dubins._words.name] == before + 1
+    finite = np.isfinite(out64)
+    assert np.array_equal(finite, np.isfinite(out32)) and finite.any()
+    assert np.allclose(out32[finite], out64[finite], atol=1e-4)
+
+
+def test_wamp_kernels_jit_runs_numbas_jit():
+    # WAMP_KERNELS=jit: no extension is opened; the first call decides, and compiles with Numba.
+    script = textwrap.dedent("""
+        import sys
+        import numpy as np
+        from wamp_cli import compiled
+        from wamp_cli.geometry import dubins
+        out = np.empty((1, 6, 3))
+        h = np.array([0.5])
+        dubins._words(np.array([3.0]), np.array([1.0]), h, h, np.sin(h), np.cos(h), np.sin(h), np.cos(h), out)
+        assert compiled.mode() == "jit" and "numba" in sys.modules
+        print(round(float(np.nanmin(out[0, :, 1])), 6))
+    """)
+    env = {**os.environ, "WAMP_KERNELS": "jit"}
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300, env=env)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert float(out.stdout.strip()) > 0.0  # a straight piece of some word between the two poses
 
 
 def test_load_does_its_work_once():

@@ -190,8 +190,8 @@ def solve(
                 compiled.skip_blas_check()
                 loaded = compiled.load()
                 if loaded.compiled:  # the first run on this machine; the time limit starts after it
-                    typer.echo(f"wamp: compiled its Numba kernels in {loaded.seconds:.1f} s "
-                               "(once: they are cached on disk)", err=True)
+                    typer.echo(f"wamp: compiled its kernels in {loaded.seconds:.1f} s "
+                               "(once for this machine: they are kept on disk)", err=True)
                     started = time.perf_counter()
                 if at is not None:
                     from .inflight import solve_in_flight

@@ -1,4 +1,4 @@
-"""The Numba-compiled kernels, made ready up front so that their one-time costs stay out of solves.
+"""The compiled kernels: written for Numba, run as machine code built ahead of time.
 
 Hot loops run compiled where a measurement showed it pays (docs/design.md): the grid searches
 of the pre-computation (`precompute.searches`), the error functions of its line integrals
@@ -8,51 +8,421 @@ STN check, the `greedy` surrogate and the tours' local search of the sequencer
 `sequencer.tour`, `sequencer.turn_polish`),
 and the timetable's legs, LP and turn allowances (`timetable.legs`, `timetable.lp`,
 `timetable.turns`). Each of those modules
-lists its kernels (`KERNELS`) and warms them (`warm()`: one call on tiny inputs of exactly the
-types the solver passes). They cost twice, once each, apart from any solve:
+marks its kernels with `@kernel` (Numba's nopython functions), lists those it calls from
+Python in `KERNELS`, and warms them (`warm()`: one call on tiny inputs of exactly the types
+the solver passes).
 
-- **compiling**, on the first run on a machine (or after an upgrade). Numba keeps the machine
-  code on disk, in `__pycache__` beside the modules (or in the user's cache directory when that
-  is read-only), so later processes only load it.
-- **setting Numba up** in each process: its imports and the loading of the cached code. A
-  long-lived process using the Python API pays it once; every `wamp solve` pays it at start-up.
+How they run, decided once per process by `load()` (or a kernel's first call):
 
-`load()` warms every module before the pre-computation forks, so the children inherit the
-compiled code. The planner calls it first and, when it had to compile, starts the solve's
-clock afterwards: the time limit is never spent on compiling.
+- **Ahead of time** (the default): one extension module holds every kernel, built by Numba's
+  `numba.pycc` for this machine's CPU from the types `warm()` passes (`build()`), and kept in
+  `__pycache__` beside this module, or in the user's cache directory when that is read-only,
+  under a name made of the kernels' sources and the versions of Python, NumPy and Numba.
+  Loading it takes a millisecond and does not import Numba at all: Numba's import and set-up
+  were most of a short solve's start-up (docs/design.md, "Kernels built ahead of time"). A
+  call checks its arguments' types against the signatures built (the extension would
+  misread others) and hands any other types to Numba's JIT (`fallbacks` counts them).
+- **Just in time**, with Numba's disk cache, where the extension cannot be built (no C
+  compiler: a failed build is remembered beside where the extension would be, and not tried
+  again) or where `WAMP_KERNELS=jit` asks for it.
+
+Either way the first run on a machine compiles (once; `Load.compiled` says so), and the planner
+starts the solve's clock afterwards: the time limit is never spent on compiling. `load()` runs
+before the pre-computation forks, so the children inherit the kernels.
 
 `skip_blas_check()`, which `wamp solve` calls first, keeps Numba's set-up from importing
-scipy.linalg (docs/design.md, "Start-up").
+scipy.linalg where Numba is used (docs/design.md, "Start-up").
 """
 
 from __future__ import annotations
 
+import hashlib
+import importlib.machinery
+import importlib.util
+import json
+import os
+import re
+import shutil
 import sys
+import tempfile
 import time
+import types
+from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from types import ModuleType
+from typing import Any
+
+import numpy as np
+
+# The modules that hold kernels, in pipeline order (under wamp_cli).
+KERNEL_MODULES = ("precompute.searches", "geometry.normal", "geometry.dubins", "sequencer.segments",
+                  "sequencer.grids", "sequencer.stn", "sequencer.surrogates", "sequencer.tour", "timetable.legs",
+                  "timetable.lp", "timetable.turns", "sequencer.turn_polish")  # fmt: skip
+PACKAGE = Path(__file__).resolve().parent
+MODE_VARIABLE = "WAMP_KERNELS"  # "jit": Numba's JIT instead of the extension built ahead of time
 
 
 @dataclass(frozen=True)
 class Load:
     seconds: float  # what `load()` took in this process
-    compiled: bool  # whether some kernel had to be compiled (no usable disk cache)
+    compiled: bool  # whether some kernel had to be compiled (no usable extension or disk cache)
+
+
+class Kernel:
+    """A function written for Numba's nopython mode (`@kernel`), run compiled: by the extension
+    built ahead of time where its types match one of the signatures built, else by Numba's JIT.
+
+    Calls from Python go through `__call__`; calls between kernels are compiled into each other
+    (in either mode), so helpers called only by other kernels are never run from Python.
+    """
+
+    def __init__(self, function: Callable, options: dict[str, Any]):
+        self.py_func = function
+        self.options = options
+        self.name = f"{function.__module__.removeprefix('wamp_cli.').replace('.', '_')}__{function.__name__}"
+        self.__name__, self.__qualname__, self.__doc__ = function.__name__, function.__qualname__, function.__doc__
+        self.__module__ = function.__module__
+        self._dispatcher: Any = None
+        self._native: list[tuple[Callable, Callable[[tuple], bool]]] = []  # (built function, accepts args)
+        self._run: Callable = self._first_call
+        self.recorded: list[tuple] = []  # record mode (`build()`): the argument types of calls from Python
+        _KERNELS.append(self)
+        if _state.mode is not None:
+            self._bind()
+
+    def __call__(self, *args: Any) -> Any:
+        return self._run(*args)
+
+    def __repr__(self) -> str:
+        return f"<kernel {self.__module__}.{self.__name__}>"
+
+    @property
+    def signatures(self) -> list[tuple]:
+        """The argument types this kernel runs compiled for without compiling again."""
+        if _state.mode == "aot" and self._native:
+            return list(_state.signatures.get(self.name, []))
+        return list(self._dispatcher.signatures) if self._dispatcher is not None else []
+
+    def dispatcher(self) -> Any:
+        """Numba's JIT dispatcher of this kernel (made on first use; compiles on its first call
+        with new types, or loads from Numba's disk cache). Kernels it calls are those kernels'
+        dispatchers, so that Numba compiles them into it."""
+        if self._dispatcher is None:
+            _import_numba()
+            import numba
+
+            scope = dict(self.py_func.__globals__)
+            f = types.FunctionType(self.py_func.__code__, scope, self.py_func.__name__, self.py_func.__defaults__,
+                                   self.py_func.__closure__)  # fmt: skip
+            f.__qualname__, f.__doc__ = self.py_func.__qualname__, self.py_func.__doc__
+            self._dispatcher = numba.njit(cache=True, **self.options)(f)
+            # Numba reads the globals when it compiles: by then they are dispatchers (the kernels
+            # call each other in cycles, so each dispatcher exists before its scope is filled).
+            for key, value in list(scope.items()):
+                if isinstance(value, Kernel):
+                    scope[key] = value.dispatcher()
+        return self._dispatcher
+
+    def _first_call(self, *args: Any) -> Any:
+        _choose_mode()
+        return self._run(*args)
+
+    def _bind(self) -> None:
+        """Route calls as the process's mode says (after `_choose_mode`)."""
+        if _state.mode == "record":
+            self._run = self._record
+            return
+        self._native = [(getattr(_state.extension, f"{self.name}__{i}"), _accepts(signature))
+                        for i, signature in enumerate(_state.specs.get(self.name, []))] if _state.mode == "aot" else []  # fmt: skip
+        if not self._native:
+            self._run = self._jit
+        elif len(self._native) == 1:
+            native, accepts = self._native[0]
+
+            def run(*args: Any) -> Any:
+                return native(*args) if accepts(args) else self._fallback(args)
+
+            self._run = run
+        else:
+            self._run = self._checked
+
+    def _checked(self, *args: Any) -> Any:
+        for native, accepts in self._native:
+            if accepts(args):
+                return native(*args)
+        return self._fallback(args)
+
+    def _fallback(self, args: tuple) -> Any:
+        fallbacks[self.name] += 1
+        return self.dispatcher()(*args)
+
+    def _jit(self, *args: Any) -> Any:
+        self._run = self.dispatcher()
+        return self._run(*args)
+
+    def _record(self, *args: Any) -> Any:
+        """Record mode (`build()`): the types of calls from Python, then the function itself run
+        as Python (kernels it calls run as Python too, unrecorded)."""
+        if _state.depth == 0:
+            import numba
+
+            signature = tuple(numba.typeof(a) for a in args)
+            if signature not in self.recorded:
+                self.recorded.append(signature)
+        _state.depth += 1
+        try:
+            return self.py_func(*args)
+        finally:
+            _state.depth -= 1
+
+
+def kernel(function: Callable | None = None, **options: Any) -> Any:
+    """Mark a function as a compiled kernel: `@kernel`, or `@kernel(inline="always")` with
+    Numba's options (`cache=True` is always on)."""
+    if function is None:
+        return lambda f: kernel(f, **options)
+    return Kernel(function, options)
+
+
+class _State:
+    mode: str | None = None  # None (not chosen yet), "aot", "jit" or "record"
+    extension: ModuleType | None = None
+    specs: dict[str, list[list]] = {}  # kernel name -> the argument specs of each signature built
+    signatures: dict[str, list[str]] = {}  # kernel name -> the signatures built, as Numba prints them
+    depth = 0  # record mode: calls between kernels
+    skip_blas = False  # `skip_blas_check()` was called
+
+
+_state = _State()
+_KERNELS: list[Kernel] = []
+fallbacks: Counter[str] = Counter()  # calls with types the extension was not built for, per kernel
 
 
 def modules() -> list[ModuleType]:
     """The modules that hold compiled kernels, in pipeline order (imported here, not at the top:
     `wamp_cli.compiled` stays cheap to import)."""
-    from .geometry import dubins, normal
-    from .precompute import searches
-    from .sequencer import grids, segments, stn, surrogates, tour, turn_polish
-    from .timetable import legs, lp, turns
+    from importlib import import_module
 
-    return [searches, normal, dubins, segments, grids, stn, surrogates, tour, legs, lp, turns, turn_polish]
+    return [import_module(f"wamp_cli.{name}") for name in KERNEL_MODULES]
 
 
-def dispatchers() -> list:
-    """Every compiled kernel (Numba dispatchers)."""
-    return [kernel for module in modules() for kernel in module.KERNELS]
+def kernels() -> list[Kernel]:
+    """Every kernel that Python calls (each module's `KERNELS`)."""
+    return [k for module in modules() for k in module.KERNELS]
+
+
+# --- the extension built ahead of time -------------------------------------------------------
+
+
+def _digest() -> str:
+    """What the extension depends on: the sources of the kernels' modules, of the package modules
+    they import from (whose constants a kernel may read: Numba freezes globals into the machine
+    code) and of this one, and the versions of Python, NumPy and Numba (Numba's read from its files:
+    importing it is what is avoided)."""
+    files = {PACKAGE / "compiled.py"}
+    for name in KERNEL_MODULES:
+        path = PACKAGE / (name.replace(".", "/") + ".py")
+        files.add(path)
+        for dots, module in re.findall(r"^from (\.+)([\w.]*) import", path.read_text(), re.MULTILINE):
+            base = path.parent
+            for _ in range(len(dots) - 1):
+                base = base.parent
+            target = base.joinpath(*module.split(".")) if module else base
+            files.update(p for p in (target.with_suffix(".py"), target / "__init__.py") if p.is_file())
+    h = hashlib.sha256()
+    for path in sorted(files):
+        h.update(path.relative_to(PACKAGE).as_posix().encode() + b"\0" + path.read_bytes())
+    numba = importlib.util.find_spec("numba")  # found, not imported
+    if numba is not None and numba.origin:
+        version_file = Path(numba.origin).parent / "_version.py"
+        h.update(version_file.read_bytes() if version_file.is_file() else numba.origin.encode())
+    h.update(f"{sys.version}|{np.__version__}|{sys.platform}".encode())
+    return h.hexdigest()[:16]
+
+
+def _folders() -> list[Path]:
+    """Where the extension is looked for, and built into (the first writable one)."""
+    cache = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "wamp"
+    return [PACKAGE / "__pycache__", cache]
+
+
+def _writable(folder: Path) -> bool:
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return False
+    return os.access(folder, os.W_OK)
+
+
+def _extension_path(folder: Path, name: str) -> Path:
+    return folder / (name + importlib.machinery.EXTENSION_SUFFIXES[0])
+
+
+def _open_extension(name: str) -> bool:
+    """Load the extension `name` with its signatures, if it is there; whether it was."""
+    for folder in _folders():
+        path, specs = _extension_path(folder, name), folder / f"{name}.json"
+        if path.exists() and specs.exists():
+            spec = importlib.util.spec_from_file_location(name, path)
+            module = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(module)
+            described = json.loads(specs.read_text())
+            _state.extension, _state.specs, _state.signatures = module, described["specs"], described["signatures"]
+            return True
+    return False
+
+
+def _failed_marker(name: str) -> Path | None:
+    for folder in _folders():
+        marker = folder / f"{name}.failed"
+        if marker.exists():
+            return marker
+    return None
+
+
+def can_build() -> bool:
+    """A C compiler and Python's headers are there (numba.pycc compiles and links the extension
+    with them)."""
+    import sysconfig
+
+    compiler = shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
+    return compiler is not None and Path(sysconfig.get_paths()["include"], "Python.h").is_file()
+
+
+def build(name: str | None = None) -> Path:
+    """Build the extension for this machine (about a minute of one core): the kernels' argument
+    types recorded while every module's `warm()` runs them as Python, then each kernel compiled
+    by numba.pycc for each recorded signature, written to a temporary folder and moved into
+    place (another process building at the same time only replaces it with the same)."""
+    import numba
+    from numba.pycc import CC
+
+    _import_numba()
+    name = name or f"kernels_{_digest()}"
+    folder = next((f for f in _folders() if _writable(f)), None)
+    if folder is None:
+        raise OSError("no writable folder for the compiled kernels: " + ", ".join(map(str, _folders())))
+    previous = _state.mode
+    _state.mode = "record"
+    for k in _KERNELS:
+        k._bind()
+    try:
+        for module in modules():
+            module.warm()
+    finally:
+        _state.mode = previous
+        for k in _KERNELS:
+            if previous is None:
+                k._run = k._first_call
+            else:
+                k._bind()
+    cc = CC(name)
+    cc.target_cpu = "host"
+    cc.verbose = False
+    specs: dict[str, list[list]] = {}
+    printed: dict[str, list[str]] = {}
+    for k in kernels():
+        for i, signature in enumerate(k.recorded):
+            cc.export(f"{k.name}__{i}", signature)(k.dispatcher().py_func)
+            specs.setdefault(k.name, []).append([_spec(t) for t in signature])
+            printed.setdefault(k.name, []).append(str(signature))
+    with tempfile.TemporaryDirectory(dir=folder) as scratch:
+        cc.output_dir = scratch
+        cc.compile()
+        built = _extension_path(Path(scratch), name)
+        (Path(scratch) / f"{name}.json").write_text(json.dumps({"numba": numba.__version__, "specs": specs,
+                                                                 "signatures": printed}))  # fmt: skip
+        os.replace(Path(scratch) / f"{name}.json", folder / f"{name}.json")
+        os.replace(built, _extension_path(folder, name))
+    for old in folder.glob("kernels_*"):  # extensions of other sources or versions
+        if not old.name.startswith(name):
+            old.unlink(missing_ok=True)
+    return _extension_path(folder, name)
+
+
+def _spec(t: Any) -> list:
+    """A Numba type as the extension's argument check reads it (no Numba needed then)."""
+    from numba.core import types as nt
+
+    if isinstance(t, nt.Array):
+        return ["array", str(np.dtype(str(t.dtype))), t.ndim, t.layout, bool(t.mutable)]
+    if isinstance(t, nt.BaseTuple):
+        return ["tuple", [_spec(e) for e in t.types]]
+    if isinstance(t, nt.Boolean):
+        return ["bool"]
+    if isinstance(t, nt.Integer) and t.bitwidth == 64 and t.signed:
+        return ["int64"]
+    if isinstance(t, nt.Float) and t.bitwidth == 64:
+        return ["float64"]
+    raise TypeError(f"no argument check for kernel argument type {t}")
+
+
+_SCALARS = {"bool": (bool, np.bool_), "int64": (int, np.int64), "float64": (float, np.float64)}
+
+
+def _accepts(signature: list[list]) -> Callable[[tuple], bool]:
+    """A check that a call's arguments have exactly the types of `signature` (what Numba's
+    `typeof` would say), so that the extension reads them right."""
+
+    def one(spec: list) -> Callable[[Any], bool]:
+        kind = spec[0]
+        if kind == "array":
+            dtype, ndim, contiguous, mutable = np.dtype(spec[1]), spec[2], spec[3] == "C", spec[4]
+
+            def array(a: Any) -> bool:
+                return (type(a) is np.ndarray and a.dtype == dtype and a.ndim == ndim
+                        and (not contiguous or a.flags.c_contiguous) and (not mutable or a.flags.writeable))  # fmt: skip
+
+            return array
+        if kind == "tuple":
+            parts = [one(s) for s in spec[1]]
+            return lambda t: type(t) is tuple and len(t) == len(parts) and all(p(e) for p, e in zip(parts, t, strict=True))
+        allowed = _SCALARS[kind]
+        return lambda x: type(x) in allowed
+
+    checks = [one(s) for s in signature]
+    n = len(checks)
+
+    def accepts(args: tuple) -> bool:
+        if len(args) != n:
+            return False
+        for check, a in zip(checks, args, strict=True):
+            if not check(a):
+                return False
+        return True
+
+    return accepts
+
+
+def _choose_mode() -> bool:
+    """Decide how the kernels run in this process (once) and bind them; whether it compiled."""
+    if _state.mode is not None:
+        return False
+    compiled = False
+    if os.environ.get(MODE_VARIABLE, "").strip().lower() == "jit":
+        _state.mode = "jit"
+    else:
+        name = f"kernels_{_digest()}"
+        if _open_extension(name):
+            _state.mode = "aot"
+        elif _failed_marker(name) is None and can_build():
+            try:
+                build(name)
+                compiled = _open_extension(name)
+            except Exception as exc:  # noqa: BLE001 - any failure leaves the JIT, which always works
+                folder = next((f for f in _folders() if _writable(f)), None)
+                if folder is not None:
+                    (folder / f"{name}.failed").write_text(f"{type(exc).__name__}: {exc}\n")
+                print(f"wamp: building the compiled kernels failed ({type(exc).__name__}: {exc}); "
+                      f"Numba's JIT runs them instead", file=sys.stderr)  # fmt: skip
+            _state.mode = "aot" if compiled else "jit"
+        else:
+            _state.mode = "jit"
+    for k in _KERNELS:
+        k._bind()
+    return compiled
 
 
 _loaded: list[Load] = []
@@ -61,13 +431,23 @@ BLAS = "scipy.linalg.cython_blas"
 
 
 def skip_blas_check() -> None:
-    """Import Numba's array maths with its BLAS check failing, once, in a process that has not
-    imported them yet: the check imports scipy.linalg (a quarter of a second of start-up) only
-    to offer np.dot and np.linalg to compiled code, and no kernel here calls them. The import
-    is blocked for that moment only, so a later `import scipy.linalg` works as ever; Numba code
-    of this process's own that calls np.dot would need scipy.linalg imported first. For `wamp
-    solve`'s own process, not for the Python API (whose caller's process it is)."""
-    if "numba.np.arraymath" in sys.modules or "scipy.linalg" in sys.modules:
+    """In this process, import Numba's array maths (if Numba is used at all) with its BLAS check
+    failing: the check imports scipy.linalg (a quarter of a second of start-up) only to offer
+    np.dot and np.linalg to compiled code, and no kernel here calls them. For `wamp solve`'s own
+    process, not for the Python API (whose caller's process it is)."""
+    _state.skip_blas = True
+    if "numba" in sys.modules:
+        _import_numba()
+
+
+def _import_numba() -> None:
+    """Import Numba, skipping its BLAS check when `skip_blas_check()` asked. The import of
+    scipy.linalg's BLAS is blocked for that moment only, so a later `import scipy.linalg` works
+    as ever; Numba code of this process's own that calls np.dot would need scipy.linalg
+    imported first."""
+    if not _state.skip_blas or "numba.np.arraymath" in sys.modules or "scipy.linalg" in sys.modules:
+        import numba  # noqa: F401
+
         return
     sys.modules[BLAS] = None  # makes `import scipy.linalg.cython_blas` raise ImportError
     try:
@@ -78,15 +458,27 @@ def skip_blas_check() -> None:
 
 
 def load() -> Load:
-    """Compile or load every kernel in this process. The first call does the work and says what
-    it took; later calls do nothing and return Load(0.0, False)."""
+    """Make every kernel ready in this process: choose how they run (building the extension on
+    the first run on a machine), then warm each module. The first call does the work and says
+    what it took; later calls do nothing and return Load(0.0, False)."""
     if _loaded:
         return Load(0.0, False)
     t0 = time.perf_counter()
-    kernels = dispatchers()
-    misses = sum(sum(k.stats.cache_misses.values()) for k in kernels)
+    built = _choose_mode()
+    every = kernels()
+    jit = [k for k in every if k._dispatcher is not None or not k._native]
+
+    def misses() -> int:
+        return sum(sum(k.dispatcher().stats.cache_misses.values()) for k in jit)
+
+    before = misses() if _state.mode == "jit" else 0
     for module in modules():
         module.warm()
-    compiled = sum(sum(k.stats.cache_misses.values()) for k in kernels) > misses
+    compiled = built or (_state.mode == "jit" and misses() > before)
     _loaded.append(Load(time.perf_counter() - t0, compiled))
     return _loaded[0]
+
+
+def mode() -> str | None:
+    """How the kernels run in this process: "aot", "jit", or None before the first."""
+    return _state.mode

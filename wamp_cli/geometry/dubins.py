@@ -19,9 +19,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike
 
+from ..compiled import kernel
 from .segments import Pose, Seg, chain
 
 WORDS: tuple[str, ...] = ("LSL", "RSR", "LSR", "RSL", "RLR", "LRL")
@@ -104,14 +104,14 @@ def _all_words_normalised(
     return out
 
 
-@njit(cache=True)
+@kernel
 def _turn(a: float) -> float:
     """A turn angle folded into [0, 2 pi); within _ANG_EPS of a full turn is rounding: 0."""
     a = a - TWO_PI * math.floor(a / TWO_PI)
     return 0.0 if (a >= TWO_PI - _ANG_EPS or a < 0.0) else a
 
 
-@njit(cache=True)
+@kernel
 def _words(dx, dy, t0, t1, s0, c0, s1, c1, out):
     """All six words of each pair k (arrays of one length; out (n, 6, 3)), as documented above.
 

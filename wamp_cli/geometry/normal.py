@@ -12,10 +12,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+
+from ..compiled import kernel
 
 
-@njit(cache=True)
+@kernel
 def _erf_difference(z0, z1, out):
     # erf(z1) - erf(z0), taken where it loses no digits: on the far side of 0 through erfc,
     # whose small values keep their precision where erf's differences of values near 1 would not.

@@ -27,7 +27,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+
+from ..compiled import kernel
 
 SQRT2 = math.sqrt(2.0)
 # Ring of buckets at most this long, else the heap: a search scans max distance / bucket width
@@ -91,7 +92,7 @@ def grid_search(
         _heap(*args)
 
 
-@njit(cache=True)
+@kernel
 def _offsets(nx: int):
     """Flat steps of the 8 moves on the padded grid, the two orthogonal cells a diagonal needs
     free (0: none), and the move lengths per unit cell."""
@@ -103,7 +104,7 @@ def _offsets(nx: int):
     return step, side_a, side_b, unit
 
 
-@njit(cache=True)
+@kernel
 def _unpad(nx, ny, dist, pred, other, d_out, p_out, o_out):
     w = nx + 2
     for y in range(ny):
@@ -116,7 +117,7 @@ def _unpad(nx, ny, dist, pred, other, d_out, p_out, o_out):
             p_out[f] = -1 if q < 0 else (q // w - 1) * nx + (q % w - 1)
 
 
-@njit(cache=True)
+@kernel
 def _buckets(free, cost, nx, ny, cell, ptr, idx, ks, by_cost, d_out, p_out, o_out, inv_width, ring):
     """Dinitz's bucket Dijkstra: nodes in the lowest non-empty bucket are final, in any order."""
     w = nx + 2
@@ -195,7 +196,7 @@ def _buckets(free, cost, nx, ny, cell, ptr, idx, ks, by_cost, d_out, p_out, o_ou
         _unpad(nx, ny, dist, pred, other, d_out[r], p_out[r], o_out[r])
 
 
-@njit(cache=True)
+@kernel
 def _heap(free, cost, nx, ny, cell, ptr, idx, ks, by_cost, d_out, p_out, o_out):
     """The same search with a binary heap (decrease-key through each node's heap position).
 
@@ -293,7 +294,7 @@ def graph_search(weights: np.ndarray, sources: np.ndarray) -> tuple[np.ndarray, 
     return _dense(w, src)
 
 
-@njit(cache=True)
+@kernel
 def _dense(weights, sources):
     m = weights.shape[0]
     dist = np.full((sources.size, m), np.inf)

@@ -19,8 +19,8 @@ loops always (docs/design.md, "Compiled route grids").
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from .problem import TIME_TOL
 from .segments import RouteTable
 
@@ -29,7 +29,7 @@ _UNUSED_1D = np.zeros(1)
 _UNUSED_BOOL = np.zeros((1, 1), dtype=np.bool_)
 
 
-@njit(cache=True)
+@kernel
 def _insertion(Cp, P, Pc, A, L, OK, Ac, nodes, X, s_x, e_x, pinned_x, tm, tc, cc, use_time, use_end, finite,
                wait_rate, tol, pin, cost_out, end_out, ok_out):  # fmt: skip
     """Waypoint X[i] inserted before position q = c + 1 of the route (c = 0..m): the route's
@@ -89,7 +89,7 @@ def _insertion(Cp, P, Pc, A, L, OK, Ac, nodes, X, s_x, e_x, pinned_x, tm, tc, cc
 # `tab` is `_arrays(t)`: (Cp, P, Pc, A, L, OK, Ac, Cq, Q, Qc, Ar, Lr, OKr, Acr, rinf, s, e, Tm, Tc, Cc).
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _fwd(tab, i, j, use_time, use_end):
     """RouteTable.fwd(i, j): positions i..j flown forward."""
     Cp, P, Pc, A, L, OK, Ac = tab[0], tab[1], tab[2], tab[3], tab[4], tab[5], tab[6]
@@ -103,7 +103,7 @@ def _fwd(tab, i, j, use_time, use_end):
     return (Cp[j] - Cp[i], ok, D, AA, LL, Dc, Acc)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _rev(tab, i, j, use_time, use_end):
     """RouteTable.rev(i, j): positions i..j flown backwards."""
     Cq, Q, Qc, Ar, Lr, OKr, Acr, rinf = tab[7], tab[8], tab[9], tab[10], tab[11], tab[12], tab[13], tab[14]
@@ -117,14 +117,14 @@ def _rev(tab, i, j, use_time, use_end):
     return (Cq[j] - Cq[i], ok, D, AA, LL, Dc, Acc)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _node(tab, k):
     """RouteTable.node(k): the single waypoint at position k."""
     s, e = tab[15], tab[16]
     return (0.0, True, 0.0, s[k], e[k], 0.0, s[k])
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _cat(a, tab, i, j, b, use_time, use_end, finite, tol):
     """segments.cat(a, leg, b) with the route's leg from position i to position j."""
     lt, ltc, lc = tab[17][i, j], tab[18][i, j], tab[19][i, j]
@@ -147,7 +147,7 @@ def _cat(a, tab, i, j, b, use_time, use_end, finite, tol):
     return (C, ok, D, AA, LL, Dc, Acc)
 
 
-@njit(cache=True, inline="always")
+@kernel(inline="always")
 def _put(w, use_end, wait_rate, valid, r, c, cost_out, end_out, ok_out):
     """segments.finish and route_grid for one cell."""
     cost, end = w[0], 0.0
@@ -161,7 +161,7 @@ def _put(w, use_end, wait_rate, valid, r, c, cost_out, end_out, ok_out):
     ok_out[r, c] = np.isfinite(cost) and valid
 
 
-@njit(cache=True)
+@kernel
 def _removal(tab, m, use_time, use_end, finite, wait_rate, tol, cost_out, end_out, ok_out):
     """Remove the waypoint at position k = r + 1: see `removal`."""
     for r in range(m):
@@ -172,7 +172,7 @@ def _removal(tab, m, use_time, use_end, finite, wait_rate, tol, cost_out, end_ou
     return 0
 
 
-@njit(cache=True)
+@kernel
 def _two_opt(tab, mov, m, use_time, use_end, finite, wait_rate, tol, cost_out, end_out, ok_out):
     """Reverse positions a..b (a = r + 1, b = c + 1, b >= a + 2): see `two_opt`."""
     for r in range(mov):
@@ -184,7 +184,7 @@ def _two_opt(tab, mov, m, use_time, use_end, finite, wait_rate, tol, cost_out, e
     return 0
 
 
-@njit(cache=True)
+@kernel
 def _exchange(tab, mov, m, use_time, use_end, finite, wait_rate, tol, adj_cost, adj_end, adj_ok, cost_out,
               end_out, ok_out):  # fmt: skip
     """Swap the waypoints at positions a and b: adjacent (b = a + 1, a = r + 1) into the adj_
@@ -210,7 +210,7 @@ def _exchange(tab, mov, m, use_time, use_end, finite, wait_rate, tol, adj_cost, 
     return 0
 
 
-@njit(cache=True)
+@kernel
 def _or_opt(tab, mov, m, n, flip, use_time, use_end, finite, wait_rate, tol, cost_out, end_out, ok_out):
     """Move the piece at positions a..b = a+n-1 (a = r + 1; reversed if `flip`) to after gap
     position c: see `or_opt`."""

@@ -22,8 +22,8 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from .problem import TIME_TOL, Problem
 
 
@@ -85,7 +85,7 @@ class Legs:
         return self.map(lambda x: x.T)
 
 
-@njit(cache=True)
+@kernel
 def _matrices(s, e, P, Q, Pc, Qc, use_time, use_end, tol, A, L, OK, Ar, Lr, OKr, Ac, Acr):
     """The summaries of every forward and reversed piece i..j of a route, written into the
     (M, M) matrices (see RouteTable): with x_k = s_k - P_k, A[i, j] = max(x_i..x_j) + P_j, and

@@ -30,8 +30,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from .problem import TIME_TOL, Problem
 from .state import State
 
@@ -89,7 +89,7 @@ def consistent(problem: Problem, state: State) -> bool:
     return _run(problem, state)[0]
 
 
-@njit(cache=True)
+@kernel
 def _forward(nodes, v, tmin, s, e, tol, t_out, p_out) -> int:
     """Forward pass t_k = max(t_{k-1} + d_k, s_k) of one route (nodes: node indices), written
     as prefix_k + max(0, max_{i<=k}(s_i - prefix_i)); the index of the first missed window, or
@@ -111,7 +111,7 @@ def _forward(nodes, v, tmin, s, e, tol, t_out, p_out) -> int:
     return -1
 
 
-@njit(cache=True)
+@kernel
 def _check(flat, starts, V, W, tmin, s, e, ra, rb, lo, hi, tol, times):
     """The check of `check`, compiled: (consistent, culprit waypoint or -1); `times` (aligned
     with the flattened routes `flat`, route v at starts[v]:starts[v+1]) gets the earliest times.

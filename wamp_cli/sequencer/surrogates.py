@@ -31,8 +31,8 @@ import math
 from collections.abc import Callable
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from ..errors import ParamError
 from ..model import Instance
 from ..options import Surrogate, one_of
@@ -74,17 +74,17 @@ def greedy_route(problem: Problem, v: int, route: tuple[int, ...]) -> RouteValue
                    p.t_min_est, p.t_cheap_est, p.c_fast, p.makespan_weight, p.free_rate, p.loiter, TIME_TOL)
 
 
-@njit(cache=True)
+@kernel
 def _max(a: float, b: float) -> float:
     return b if b > a else a  # as Python's max(a, b)
 
 
-@njit(cache=True)
+@kernel
 def _min(a: float, b: float) -> float:
     return b if b < a else a  # as Python's min(a, b)
 
 
-@njit(cache=True)
+@kernel
 def _greedy(nodes, v, s_all, e_all, tmin, tcheap, slope, tmin_est, tcheap_est, cfast, mw, rate, loiter, tol):
     """The greedy allocation of one route (nodes: its waypoints' node indices), compiled: a loop
     over legs that the sequencer runs for thousands of candidate routes. Position 0 is the
@@ -144,7 +144,7 @@ def _greedy(nodes, v, s_all, e_all, tmin, tcheap, slope, tmin_est, tcheap_est, c
     return cost, E[m]
 
 
-@njit(cache=True)
+@kernel
 def _push_earliest(k, m, s, d, E):
     while k <= m:
         t = _max(E[k - 1] + d[k], s[k])
@@ -154,7 +154,7 @@ def _push_earliest(k, m, s, d, E):
         k += 1
 
 
-@njit(cache=True)
+@kernel
 def _pull_latest(k, e, d, Lt):
     while k >= 1:
         t = _min(e[k], Lt[k + 1] - d[k + 1])

@@ -26,8 +26,8 @@ import math
 import time
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from .problem import Problem
 from .state import State
 
@@ -38,7 +38,7 @@ MAX_OR = 3  # longest stretch Or-opt moves
 EPS = 1e-9
 
 
-@njit(cache=True)
+@kernel
 def _edge(p: np.ndarray, d: np.ndarray, k: int) -> float:
     """Cost of the edge from position k to k + 1 (0 past the end of an open path)."""
     if k + 1 >= p.shape[0]:
@@ -46,7 +46,7 @@ def _edge(p: np.ndarray, d: np.ndarray, k: int) -> float:
     return d[p[k], p[k + 1]]
 
 
-@njit(cache=True)
+@kernel
 def _reverse(p: np.ndarray, pos: np.ndarray, i: int, j: int) -> None:
     while i < j:
         a, b = p[i], p[j]
@@ -56,7 +56,7 @@ def _reverse(p: np.ndarray, pos: np.ndarray, i: int, j: int) -> None:
         j -= 1
 
 
-@njit(cache=True)
+@kernel
 def _move(p: np.ndarray, pos: np.ndarray, i: int, length: int, q: int, flip: bool) -> None:
     """Move the stretch p[i : i + length] to between positions q and q + 1 (q outside it and
     not i - 1), reversed when `flip`."""
@@ -78,7 +78,7 @@ def _move(p: np.ndarray, pos: np.ndarray, i: int, length: int, q: int, flip: boo
         pos[p[k]] = k
 
 
-@njit(cache=True)
+@kernel
 def _push(stack: np.ndarray, top: int, active: np.ndarray, node: int) -> int:
     if not active[node]:
         active[node] = True
@@ -87,7 +87,7 @@ def _push(stack: np.ndarray, top: int, active: np.ndarray, node: int) -> int:
     return top
 
 
-@njit(cache=True)
+@kernel
 def _local_search(p: np.ndarray, pos: np.ndarray, d: np.ndarray, nbr: np.ndarray, hi: int,
                   stack: np.ndarray, top: int, active: np.ndarray) -> float:
     """2-opt and Or-opt from the active nodes until none improves; returns the cost change.
@@ -182,7 +182,7 @@ def _local_search(p: np.ndarray, pos: np.ndarray, d: np.ndarray, nbr: np.ndarray
     return change
 
 
-@njit(cache=True)
+@kernel
 def _path_cost(p: np.ndarray, d: np.ndarray) -> float:
     total = 0.0
     for k in range(p.shape[0] - 1):
@@ -190,7 +190,7 @@ def _path_cost(p: np.ndarray, d: np.ndarray) -> float:
     return total
 
 
-@njit(cache=True)
+@kernel
 def _improve(path: np.ndarray, d: np.ndarray, nbr: np.ndarray, fixed_end: bool, kicks: int, seed: int) -> np.ndarray:
     """`path` (nodes; path[0] the start) improved: local search, then `kicks` kicks."""
     np.random.seed(seed)

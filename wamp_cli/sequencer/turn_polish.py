@@ -32,8 +32,8 @@ import math
 import time
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from ..model import Instance
 from ..timetable.turns import ARRIVAL_OFFSETS, Circles, chain_route
 from .problem import Problem
@@ -135,7 +135,7 @@ def polish_turns(instance: Instance, problem: Problem, state: State, effort: flo
     return best, runners_up, scored, cut
 
 
-@njit(cache=True)
+@kernel
 def _suffix(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, cost, shortest, rate, prev, V, order,
             begin, flown, poses):  # fmt: skip
     """The estimate of positions begin.. of `order`, chained from pose (x, y, heading) after
@@ -151,7 +151,7 @@ def _suffix(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, 
     return total
 
 
-@njit(cache=True)
+@kernel
 def _chain_all(x0, y0, h0, cx, cy, radius, lo, hi, width, offsets, turn_radius, cost, shortest, rate, node, V, order,
                flown, poses, part):  # fmt: skip
     """The whole route chained: flown, poses, and part[k], the estimate of positions < k."""
@@ -165,7 +165,7 @@ def _chain_all(x0, y0, h0, cx, cy, radius, lo, hi, width, offsets, turn_radius, 
         prev = V + j
 
 
-@njit(cache=True)
+@kernel
 def _keep(order, value, kept, values):
     """Put an order among the lowest distinct ones scored (`kept` rows, `values` ascending, inf
     where empty). An order already kept stays as it is: the same order summed from another
@@ -194,7 +194,7 @@ def _keep(order, value, kept, values):
         kept[r, k] = order[k]
 
 
-@njit(cache=True)
+@kernel
 def _improve(order, fixed_end, budget, seed, kept, values, near, x0, y0, h0, cx, cy, radius, lo, hi, width, offsets,
              turn_radius, cost, shortest, rate, node, V):  # fmt: skip
     """An iterated local search on `order` (in place; see the module doc): `_descend` to a
@@ -241,7 +241,7 @@ def _improve(order, fixed_end, budget, seed, kept, values, near, x0, y0, h0, cx,
     return scored
 
 
-@njit(cache=True)
+@kernel
 def _descend(order, fixed_end, budget, kept, values, near, x0, y0, h0, cx, cy, radius, lo, hi, width, offsets, turn_radius,
              cost, shortest, rate, node, V):  # fmt: skip
     """First-improvement 2-opt and Or-opt on `order` (in place) under the chained estimate,
@@ -331,3 +331,6 @@ def warm() -> None:
     _improve(np.array([0, 1], np.int64), False, 10, 0, np.zeros((2, 2), np.int64), np.full(2, np.inf),
              np.ones((2, 2), np.bool_), 0.0, 0.0, 0.0, two, two, two * 0.1, two * 0.0, two * 0.0,
              two * 0.0 + 360.0, ARRIVAL_OFFSETS, 1.0, legs, legs, 1.0, 0, 1)  # fmt: skip
+    # `turn_share` chains a whole route from Python.
+    _chain_all(0.0, 0.0, 0.0, two, two, two * 0.1, two * 0.0, two * 0.0, two * 0.0 + 360.0, ARRIVAL_OFFSETS, 1.0, legs,
+               legs, 1.0, 0, 1, np.array([0, 1], np.int64), np.empty(2), np.empty((2, 3)), np.empty(3))  # fmt: skip

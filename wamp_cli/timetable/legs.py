@@ -15,8 +15,8 @@ from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from ..model import Instance
 from ..stages import Assignment, Bounds, Estimates, LegEstimate, Timetable, TimetableStatus
 
@@ -117,7 +117,7 @@ def leg_arrays(legs: Sequence[TimetableLeg]) -> LegArrays:
                      *(np.ascontiguousarray(floats[:, k]) for k in range(10)))  # fmt: skip
 
 
-@njit(cache=True)
+@kernel
 def route_legs(flat, starts, V, fast_len, fast_int, cheap_len, cheap_int, speeds, t_bound, loiter):
     """`legs_of` and `leg_arrays` of the routes flat[starts[v]:starts[v + 1]], compiled: the
     thirteen arrays of a `LegArrays`, each value computed as `Estimates.leg` and `LegEstimate`
@@ -178,7 +178,7 @@ def timetable_from(
     return Timetable(TimetableStatus.OPTIMAL, tuple(tuple(t) for t in times), objective, message)
 
 
-@njit(cache=True)
+@kernel
 def arrivals(veh, t_min, c_fast, t_cheap, slope, wait, durations, rate, weight):
     """Arrival times (the running sum of each vehicle's durations) and the estimated objective:
     the sum of `LegEstimate.cost_at(duration, rate)` (`wait` the legs' wait factors) in leg order plus weight times the latest

@@ -16,8 +16,8 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from ..model import Instance
 from ..numeric import InstanceArrays
 from ..stages import Assignment, Timetable, TimetableStatus
@@ -87,7 +87,7 @@ def durations(x: np.ndarray, arr: LegArrays) -> np.ndarray:
     return np.clip(x[0 : 2 * n : 2], arr.red_lo, arr.red_hi) + np.maximum(x[1 : 2 * n : 2], arr.free_lo)
 
 
-@njit(cache=True)
+@kernel
 def lp_model(veh, idx, wp, slope, red_lo, red_hi, free_lo, wait, t_bound, want, w_start, w_end, rel_a, rel_b,
              rel_lo, rel_hi, scale, rate, weight):  # fmt: skip
     """The timetable LP of legs given as arrays (a vehicle's legs consecutive, in route order),

@@ -16,8 +16,8 @@ import math
 from collections.abc import Mapping, Sequence
 
 import numpy as np
-from numba import njit
 
+from ..compiled import kernel
 from ..geometry.angles import range_width_deg
 from ..geometry.dubins import dubins_shortest, words_into
 from ..geometry.segments import Pose
@@ -94,7 +94,7 @@ def turn_allowances(
     return tuple(out)
 
 
-@njit(cache=True)
+@kernel
 def chain_route(x, y, heading, cx, cy, radius, lo, hi, width, offsets, turn_radius, flown, poses):
     """Into flown[k]: the Dubins curve of leg k of one route (see `turn_allowances`) less the
     circle's radius, starting from pose (x, y, heading); into poses[k]: the pose leg k + 1
