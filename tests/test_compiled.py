@@ -44,20 +44,19 @@ def test_after_load_a_solve_runs_without_numba():
 def test_other_types_go_to_numbas_jit():
     # The extension would misread arguments of other types: the call is checked and handed to
     # Numba's JIT, which compiles the kernel and those it calls (`_turn`) for those types.
-    from wamp_cli.geometry import dubins
-
     compiled.load()
-    before = compiled.fallbacks[dubins._words.name]
+    words = next(k for k in compiled.kernels() if k.__module__ == "wamp_cli.geometry.dubins" and k.__name__ == "_words")
+    before = compiled.fallbacks[words.name]
     heading0, heading1 = np.array([0.3, 2.0]), np.array([1.0, -2.5])
     args = [np.array([4.0, -1.0]), np.array([1.5, 3.0]), heading0, heading1, np.sin(heading0), np.cos(heading0),
             np.sin(heading1), np.cos(heading1)]  # fmt: skip
     out64 = np.empty((2, 6, 3))
-    dubins._words(*args, out64)
-    assert compiled.fallbacks[dubins._words.name] == before  # the types the extension was built for
+    words(*args, out64)
+    assert compiled.fallbacks[words.name] == before  # the types the extension was built for
     out32 = np.empty((2, 6, 3), np.float32)
-    dubins._words(*[a.astype(np.float32) for a in args], out32)
+    words(*[a.astype(np.float32) for a in args], out32)
     if compiled.mode() == "aot":
-        assert compiled.fallbacks[dubins._words.name] == before + 1
+        assert compiled.fallbacks[words.name] == before + 1
     finite = np.isfinite(out64)
     assert np.array_equal(finite, np.isfinite(out32)) and finite.any()
     assert np.allclose(out32[finite], out64[finite], atol=1e-4)
@@ -69,10 +68,10 @@ def test_wamp_kernels_jit_runs_numbas_jit():
         import sys
         import numpy as np
         from wamp_cli import compiled
-        from wamp_cli.geometry import dubins
+        words = next(k for k in compiled.kernels() if k.__name__ == "_words")
         out = np.empty((1, 6, 3))
         h = np.array([0.5])
-        dubins._words(np.array([3.0]), np.array([1.0]), h, h, np.sin(h), np.cos(h), np.sin(h), np.cos(h), out)
+        words(np.array([3.0]), np.array([1.0]), h, h, np.sin(h), np.cos(h), np.sin(h), np.cos(h), out)
         assert compiled.mode() == "jit" and "numba" in sys.modules
         print(round(float(np.nanmin(out[0, :, 1])), 6))
     """)
