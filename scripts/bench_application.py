@@ -35,11 +35,11 @@ def main() -> None:
     args = ap.parse_args()
 
     sets = [(d, [(p.stem, load_instance(p)) for p in _instance_files(Path(d))]) for d in args.dir]
-    # One-time set-up, reported apart from solve times: Numba's compiled searches (compiled on
-    # the first run on a machine, then loaded from its disk cache), then a first solve.
+    # One-time set-up, reported apart from solve times: the compiled kernels (built on the first
+    # run on a machine, then loaded from disk), then a first solve.
     t0 = time.perf_counter()
-    how = "compiled" if compiled.load().compiled else "loaded from disk cache"
-    print(f"one-time Numba set-up ({how}): {time.perf_counter() - t0:.2f} s")
+    how = "compiled" if compiled.load().compiled else "loaded from disk"
+    print(f"one-time kernel set-up ({how}, {compiled.mode()}): {time.perf_counter() - t0:.2f} s")
     t0 = time.perf_counter()
     solve(sets[0][1][0][1], SolveParams(max_iterations=5))
     print(f"one-time warm-up (first solve): {time.perf_counter() - t0:.2f} s")

@@ -2,8 +2,8 @@
 
 On each application grid (35,000 cells, 41 waypoints) both run every waypoint's search over
 length and over cost; prints the median time per search over --runs runs and checks that the
-distances agree. The one-time cost of Numba (compiling, or loading its disk cache, and setting
-up its compiler in this process) is printed apart.
+distances agree. The one-time cost of the compiled kernels (building them, or loading them from
+disk, in this process) is printed apart.
 
     python scripts/bench_dijkstra.py [--dir instances/application] [--runs 5]
 """
@@ -62,8 +62,8 @@ def main() -> None:
     args = ap.parse_args()
 
     t0 = time.perf_counter()
-    loaded = "compiled" if compiled.load().compiled else "loaded from Numba's disk cache"
-    print(f"one-time Numba set-up in this process ({loaded}): {time.perf_counter() - t0:.2f} s\n")
+    loaded = "compiled" if compiled.load().compiled else "loaded from disk"
+    print(f"one-time kernel set-up in this process ({loaded}, {compiled.mode()}): {time.perf_counter() - t0:.2f} s\n")
     print(f"{'instance':18} {'cells':>6} {'searches':>8}  {'scipy ms/search (len, cost)':>28}  {'wamp ms/search (len, cost)':>27}  speed-up")
     ratios = []
     for path in sorted(Path(args.dir).glob("*.yaml")):
