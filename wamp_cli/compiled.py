@@ -296,10 +296,14 @@ def build(name: str | None = None) -> Path:
     types recorded while every module's `warm()` runs them as Python, then each kernel compiled
     by numba.pycc for each recorded signature, written to a temporary folder and moved into
     place (another process building at the same time only replaces it with the same)."""
-    import numba
-    from numba.pycc import CC
+    import warnings
 
     _import_numba()
+    import numba
+
+    with warnings.catch_warnings():  # pycc is "pending deprecation", its successor unreleased (docs/design.md)
+        warnings.simplefilter("ignore", PendingDeprecationWarning)
+        from numba.pycc import CC
     name = name or f"kernels_{_digest()}"
     folder = next((f for f in _folders() if _writable(f)), None)
     if folder is None:
