@@ -368,36 +368,36 @@ _SCALARS = {"bool": (bool, np.bool_), "int64": (int, np.int64), "float64": (floa
 
 def _accepts(signature: list[list]) -> Callable[[tuple], bool]:
     """A check that a call's arguments have exactly the types of `signature` (what Numba's
-    `typeof` would say), so that the extension reads them right."""
+    `typeof` would say), so that the extension reads them right. It runs on every call, so it
+    is written out for the signature as one expression (a loop over the arguments cost twice as
+    much) and compiled once."""
+    scope: dict[str, Any] = {"ndarray": np.ndarray}
+    n = len(signature)
+    args = ", ".join(f"a{i}" for i in range(n)) + ("," if n == 1 else "")
+    tests = [_test(f"a{i}", spec, scope, f"t{i}") for i, spec in enumerate(signature)]
+    source = (f"def accepts(args):\n    if len(args) != {n}:\n        return False\n"
+              + (f"    {args} = args\n" if n else "") + f"    return {' and '.join(tests) or 'True'}\n")  # fmt: skip
+    exec(source, scope)  # noqa: S102 - the source is made here, from the build's own signatures
+    return scope["accepts"]
 
-    def one(spec: list) -> Callable[[Any], bool]:
-        kind = spec[0]
-        if kind == "array":
-            dtype, ndim, contiguous, mutable = np.dtype(spec[1]), spec[2], spec[3] == "C", spec[4]
 
-            def array(a: Any) -> bool:
-                return (type(a) is np.ndarray and a.dtype == dtype and a.ndim == ndim
-                        and (not contiguous or a.flags.c_contiguous) and (not mutable or a.flags.writeable))  # fmt: skip
-
-            return array
-        if kind == "tuple":
-            parts = [one(s) for s in spec[1]]
-            return lambda t: type(t) is tuple and len(t) == len(parts) and all(p(e) for p, e in zip(parts, t, strict=True))
-        allowed = _SCALARS[kind]
-        return lambda x: type(x) in allowed
-
-    checks = [one(s) for s in signature]
-    n = len(checks)
-
-    def accepts(args: tuple) -> bool:
-        if len(args) != n:
-            return False
-        for check, a in zip(checks, args, strict=True):
-            if not check(a):
-                return False
-        return True
-
-    return accepts
+def _test(name: str, spec: list, scope: dict[str, Any], key: str) -> str:
+    """The Python expression that `name` has the type `spec` describes (constants in `scope`)."""
+    kind = spec[0]
+    if kind == "array":
+        scope[key] = np.dtype(spec[1])
+        parts = [f"type({name}) is ndarray", f"{name}.ndim == {spec[2]}",
+                 f"({name}.dtype is {key} or {name}.dtype == {key})"]  # fmt: skip
+        if spec[3] == "C":
+            parts.append(f"{name}.flags.c_contiguous")
+        if spec[4]:
+            parts.append(f"{name}.flags.writeable")
+        return "(" + " and ".join(parts) + ")"
+    if kind == "tuple":
+        items = [_test(f"{name}[{i}]", s, scope, f"{key}_{i}") for i, s in enumerate(spec[1])]
+        return f"(type({name}) is tuple and len({name}) == {len(items)}" + "".join(f" and {t}" for t in items) + ")"
+    scope[key] = _SCALARS[kind]
+    return f"type({name}) in {key}"
 
 
 def _choose_mode() -> bool:
