@@ -18,8 +18,8 @@ buckets as wide as the lightest edge: a bucket's nodes cannot improve each other
 priority queue at all. When the heaviest edge outweighs the lightest by more than
 `MAX_BUCKETS` (a field of tall Gaussians on a tiny base rate) a binary heap is used instead.
 
-The kernels compile on their first call (a few seconds, once: Numba caches them on disk);
-`warm()` makes them ready (`wamp_cli.compiled.load()` calls it before a solve).
+The kernels are compiled once per machine (`wamp_cli.compiled`); `warm()` runs each on tiny
+inputs of the solver's types (`wamp_cli.compiled.load()` calls it before a solve).
 """
 
 from __future__ import annotations
@@ -324,7 +324,7 @@ KERNELS = (_buckets, _heap, _unpad, _offsets, _dense)
 
 
 def warm() -> None:
-    """Compile (or load from Numba's cache) every search, on tiny inputs of the solver's types."""
+    """Run every search on tiny inputs of the solver's types (the types the kernels are built for)."""
     i8 = np.int64
     out = (np.empty((1, 2)), np.empty((1, 2), np.int32), np.empty((1, 2)))
     for queue in ("auto", "heap"):  # the bucket queue, and the heap one for extreme cost fields
