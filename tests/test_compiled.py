@@ -60,6 +60,14 @@ def test_other_types_go_to_numbas_jit():
     finite = np.isfinite(out64)
     assert np.array_equal(finite, np.isfinite(out32)) and finite.any()
     assert np.allclose(out32[finite], out64[finite], atol=1e-4)
+    # A strided view (what the extension would read as contiguous): the JIT too, the same numbers.
+    strided = np.empty((2, 2))
+    strided[:, 0] = args[0]
+    out = np.empty((2, 6, 3))
+    words(strided[:, 0], *args[1:], out)
+    if compiled.mode() == "aot":
+        assert compiled.fallbacks[words.name] == before + 2
+    assert np.array_equal(np.isfinite(out), finite) and np.array_equal(out[finite], out64[finite])
 
 
 def test_wamp_kernels_jit_runs_numbas_jit():
@@ -79,6 +87,30 @@ def test_wamp_kernels_jit_runs_numbas_jit():
     out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300, env=env)
     assert out.returncode == 0, out.stderr[-2000:]
     assert float(out.stdout.strip()) > 0.0  # a straight piece of some word between the two poses
+
+
+def test_without_a_compiler_numbas_jit_runs_and_says_so_once(tmp_path):
+    # No compiler: the kernels run under Numba's JIT; one line on standard error says so, the
+    # first time only (the reason is kept beside where the extension would be).
+    script = textwrap.dedent("""
+        import numpy as np
+        from wamp_cli import compiled
+        words = next(k for k in compiled.kernels() if k.__name__ == "_words")
+        out = np.empty((1, 6, 3))
+        h = np.array([0.5])
+        words(np.array([3.0]), np.array([1.0]), h, h, np.sin(h), np.cos(h), np.sin(h), np.cos(h), out)
+        print(compiled.mode())
+    """)
+    env = {**os.environ, "WAMP_KERNELS_DIR": str(tmp_path), "CC": "/nonexistent/cc", "CXX": "/nonexistent/c++",
+           "PATH": str(tmp_path)}  # fmt: skip
+    env.pop("WAMP_KERNELS", None)
+    first = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300, env=env)
+    assert first.returncode == 0 and first.stdout.strip() == "jit", first.stderr[-2000:]
+    lines = first.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Numba's JIT runs them instead" in lines[0] and "compiler" in lines[0], lines
+    assert list(tmp_path.glob("kernels_*.failed"))
+    again = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300, env=env)
+    assert again.returncode == 0 and again.stdout.strip() == "jit" and again.stderr.strip() == "", again.stderr
 
 
 def test_load_does_its_work_once():

@@ -62,6 +62,8 @@ KERNEL_MODULES = ("precompute.searches", "geometry.normal", "geometry.dubins", "
                   "timetable.lp", "timetable.turns", "sequencer.turn_polish")  # fmt: skip
 PACKAGE = Path(__file__).resolve().parent
 MODE_VARIABLE = "WAMP_KERNELS"  # "jit": Numba's JIT instead of the extension built ahead of time
+FOLDER_VARIABLE = "WAMP_KERNELS_DIR"  # where the extension is kept, instead of the default folders
+KEEP_BUILDS = 3  # extensions of other digests kept in a folder (other checkouts or environments sharing it)
 
 
 @dataclass(frozen=True)
@@ -238,12 +240,34 @@ def _digest() -> str:
     if numba is not None and numba.origin:
         version_file = Path(numba.origin).parent / "_version.py"
         h.update(version_file.read_bytes() if version_file.is_file() else numba.origin.encode())
-    h.update(f"{sys.version}|{np.__version__}|{sys.platform}".encode())
+    h.update(f"{sys.version}|{np.__version__}|{sys.platform}|{_cpu()}".encode())
     return h.hexdigest()[:16]
 
 
+def _cpu() -> str:
+    """The CPU the extension is built for (`target_cpu = "host"`: its instruction set), so that a
+    folder shared between machines does not hand one machine another's code."""
+    import platform
+
+    described = [os.environ.get("NUMBA_CPU_NAME", ""), os.environ.get("NUMBA_CPU_FEATURES", ""),
+                 platform.machine()]  # fmt: skip
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith(("model name", "flags", "Features", "CPU part")):
+                    described.append(line.strip())
+                elif not line.strip():  # the first processor's block is enough
+                    break
+    except OSError:
+        pass
+    return "|".join(described)
+
+
 def _folders() -> list[Path]:
-    """Where the extension is looked for, and built into (the first writable one)."""
+    """Where the extension is looked for, and built into (the first writable one): the folder
+    `WAMP_KERNELS_DIR` names, else `__pycache__` beside this module, then the user's cache."""
+    if os.environ.get(FOLDER_VARIABLE):
+        return [Path(os.environ[FOLDER_VARIABLE])]
     cache = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "wamp"
     return [PACKAGE / "__pycache__", cache]
 
@@ -275,20 +299,32 @@ def _open_extension(name: str) -> bool:
 
 
 def _failed_marker(name: str) -> Path | None:
+    """The record of a failed build of `name` with the tools this machine has now (installing a
+    compiler makes the next solve try again)."""
     for folder in _folders():
         marker = folder / f"{name}.failed"
-        if marker.exists():
-            return marker
+        try:
+            if marker.exists() and marker.read_text().splitlines()[:1] == [_tools()]:
+                return marker
+        except (OSError, UnicodeDecodeError):
+            continue
     return None
 
 
-def can_build() -> bool:
-    """A C compiler and Python's headers are there (numba.pycc compiles and links the extension
-    with them)."""
+def _tools() -> str:
+    """The compilers and headers a build would use, as one line."""
     import sysconfig
 
-    compiler = shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
-    return compiler is not None and Path(sysconfig.get_paths()["include"], "Python.h").is_file()
+    c = shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
+    cxx = shutil.which(os.environ.get("CXX", "c++")) or shutil.which("g++")
+    headers = Path(sysconfig.get_paths()["include"], "Python.h")
+    return f"tools: cc={c} c++={cxx} Python.h={headers if headers.is_file() else None}"
+
+
+def can_build() -> bool:
+    """A C and a C++ compiler and Python's headers are there (numba.pycc compiles Numba's runtime,
+    which is C++, and links the extension with them)."""
+    return "=None" not in _tools()
 
 
 def build(name: str | None = None) -> Path:
@@ -312,10 +348,12 @@ def build(name: str | None = None) -> Path:
     _state.mode = "record"
     for k in _KERNELS:
         k._bind()
+    random_state = np.random.get_state()  # the warm-ups run as Python: NumPy's generator, not Numba's
     try:
         for module in modules():
             module.warm()
     finally:
+        np.random.set_state(random_state)
         _state.mode = previous
         for k in _KERNELS:
             if previous is None:
@@ -327,7 +365,9 @@ def build(name: str | None = None) -> Path:
     cc.verbose = False
     specs: dict[str, list[list]] = {}
     printed: dict[str, list[str]] = {}
-    for k in kernels():
+    for k in _KERNELS:
+        if k.recorded and set(k.options) - {"inline"}:
+            raise ValueError(f"{k.name}: Numba options {sorted(k.options)} cannot be built ahead of time")
         for i, signature in enumerate(k.recorded):
             cc.export(f"{k.name}__{i}", signature)(k.dispatcher().py_func)
             specs.setdefault(k.name, []).append([_spec(t) for t in signature])
@@ -340,8 +380,12 @@ def build(name: str | None = None) -> Path:
                                                                  "signatures": printed}))  # fmt: skip
         os.replace(Path(scratch) / f"{name}.json", folder / f"{name}.json")
         os.replace(built, _extension_path(folder, name))
-    for old in folder.glob("kernels_*"):  # extensions of other sources or versions
-        if not old.name.startswith(name):
+    # Extensions of other sources or versions: the newest few stay (other checkouts or
+    # environments may share the folder), the rest go. A process that has one loaded keeps it.
+    others = sorted({p.name.split(".")[0] for p in folder.glob("kernels_*.json")} - {name},
+                    key=lambda n: (folder / f"{n}.json").stat().st_mtime, reverse=True)  # fmt: skip
+    for stale in others[KEEP_BUILDS:]:
+        for old in folder.glob(f"{stale}.*"):
             old.unlink(missing_ok=True)
     return _extension_path(folder, name)
 
@@ -388,8 +432,8 @@ def _test(name: str, spec: list, scope: dict[str, Any], key: str) -> str:
         scope[key] = np.dtype(spec[1])
         parts = [f"type({name}) is ndarray", f"{name}.ndim == {spec[2]}",
                  f"({name}.dtype is {key} or {name}.dtype == {key})"]  # fmt: skip
-        if spec[3] == "C":
-            parts.append(f"{name}.flags.c_contiguous")
+        if spec[3] in ("C", "F"):
+            parts.append(f"{name}.flags.{'c' if spec[3] == 'C' else 'f'}_contiguous")
         if spec[4]:
             parts.append(f"{name}.flags.writeable")
         return "(" + " and ".join(parts) + ")"
@@ -401,32 +445,61 @@ def _test(name: str, spec: list, scope: dict[str, Any], key: str) -> str:
 
 
 def _choose_mode() -> bool:
-    """Decide how the kernels run in this process (once) and bind them; whether it compiled."""
+    """Decide how the kernels run in this process (once) and bind them; whether it compiled.
+    Whatever goes wrong on the way to the extension, the JIT runs the kernels (one line says
+    why, once per machine: the reason is kept in a `.failed` file beside the extension)."""
     if _state.mode is not None:
         return False
     compiled = False
-    if os.environ.get(MODE_VARIABLE, "").strip().lower() == "jit":
-        _state.mode = "jit"
-    else:
-        name = f"kernels_{_digest()}"
-        if _open_extension(name):
-            _state.mode = "aot"
-        elif _failed_marker(name) is None and can_build():
-            try:
-                build(name)
-                compiled = _open_extension(name)
-            except Exception as exc:  # noqa: BLE001 - any failure leaves the JIT, which always works
-                folder = next((f for f in _folders() if _writable(f)), None)
-                if folder is not None:
-                    (folder / f"{name}.failed").write_text(f"{type(exc).__name__}: {exc}\n")
-                print(f"wamp: building the compiled kernels failed ({type(exc).__name__}: {exc}); "
-                      f"Numba's JIT runs them instead", file=sys.stderr)  # fmt: skip
-            _state.mode = "aot" if compiled else "jit"
-        else:
-            _state.mode = "jit"
+    _state.mode = "jit"
+    if os.environ.get(MODE_VARIABLE, "").strip().lower() != "jit" and not os.environ.get("NUMBA_DISABLE_JIT"):
+        name = "kernels_unknown"
+        try:
+            name = f"kernels_{_digest()}"
+            if _open_extension(name):
+                _state.mode = "aot"
+            elif _failed_marker(name) is None:
+                if not can_build():
+                    raise OSError(f"no C and C++ compiler or no Python headers ({_tools()})")
+                with _build_lock():
+                    if not _open_extension(name):  # another process may have built it meanwhile
+                        build(name)
+                        compiled = _open_extension(name)
+                _state.mode = "aot" if _state.extension is not None else "jit"
+        except Exception as exc:  # noqa: BLE001 - any failure leaves the JIT, which always works
+            _state.extension, _state.specs, _state.signatures = None, {}, {}
+            reason = (str(exc).strip().splitlines() or [""])[0][:300]
+            folder = next((f for f in _folders() if _writable(f)), None)
+            if folder is not None:
+                try:
+                    (folder / f"{name}.failed").write_text(f"{_tools()}\n{type(exc).__name__}: {exc}\n")
+                except Exception:  # noqa: BLE001 - the note is a courtesy
+                    pass
+            print(f"wamp: the compiled kernels could not be built or loaded ({type(exc).__name__}: {reason}); "
+                  "Numba's JIT runs them instead (slower start-up)", file=sys.stderr)  # fmt: skip
     for k in _KERNELS:
         k._bind()
     return compiled
+
+
+class _build_lock:  # noqa: N801 - used as a context manager, like a function
+    """An exclusive lock on the folder the extension is built into, where the platform has one
+    (fcntl): two processes starting at once on a fresh machine build it once."""
+
+    def __enter__(self) -> None:
+        self.handle = None
+        folder = next((f for f in _folders() if _writable(f)), None)
+        try:
+            import fcntl
+        except ImportError:
+            return
+        if folder is not None:
+            self.handle = open(folder / "kernels.lock", "w")  # noqa: SIM115 - held until __exit__
+            fcntl.flock(self.handle, fcntl.LOCK_EX)
+
+    def __exit__(self, *exc: object) -> None:
+        if self.handle is not None:
+            self.handle.close()  # releases the lock
 
 
 _loaded: list[Load] = []
