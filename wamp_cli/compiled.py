@@ -161,6 +161,8 @@ class Kernel:
         return self.dispatcher()(*args)
 
     def _jit(self, *args: Any) -> Any:
+        if _state.mode == "aot":  # called from Python, but no warm-up passed it: not in the extension
+            fallbacks[self.name] += 1
         self._run = self.dispatcher()
         return self._run(*args)
 
