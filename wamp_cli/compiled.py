@@ -59,7 +59,7 @@ import numpy as np
 # The modules that hold kernels, in pipeline order (under wamp_cli).
 KERNEL_MODULES = ("precompute.searches", "geometry.normal", "geometry.dubins", "sequencer.segments",
                   "sequencer.grids", "sequencer.stn", "sequencer.surrogates", "sequencer.tour", "timetable.legs",
-                  "timetable.lp", "timetable.turns", "sequencer.turn_polish")  # fmt: skip
+                  "timetable.lp", "timetable.turns", "sequencer.turn_polish", "router.pieces")  # fmt: skip
 PACKAGE = Path(__file__).resolve().parent
 MODE_VARIABLE = "WAMP_KERNELS"  # "jit": Numba's JIT instead of the extension built ahead of time
 FOLDER_VARIABLE = "WAMP_KERNELS_DIR"  # where the extension is kept, instead of the default folders

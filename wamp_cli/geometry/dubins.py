@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..compiled import kernel
+from .arrays import flat_contiguous
 from .segments import Pose, Seg, chain
 
 WORDS: tuple[str, ...] = ("LSL", "RSR", "LSR", "RSL", "RLR", "LRL")
@@ -95,9 +96,9 @@ def _all_words_normalised(
         shape = np.broadcast_shapes(np.shape(dx), np.shape(dy), np.shape(t0), np.shape(t1))
     t0 = np.asarray(t0, dtype=float)
     t1 = np.asarray(t1, dtype=float)
-    # Contiguous and writeable copies where needed (broadcast views are read-only, and Numba
-    # compiles a read-only array as another type).
-    flat = [np.require(np.broadcast_to(a, shape), float, ("C", "W")).reshape(-1)
+    # Contiguous and writeable, copied only where needed (broadcast views are read-only, and
+    # Numba compiles a read-only array as another type).
+    flat = [flat_contiguous(np.asarray(a, dtype=float), shape)
             for a in (dx, dy, t0, t1, np.sin(t0), np.cos(t0), np.sin(t1), np.cos(t1))]
     out = np.empty(shape + (6, 3))
     _words(*flat, out.reshape(-1, 6, 3))

@@ -14,6 +14,8 @@ from typing import Protocol
 
 import numpy as np
 
+from ..compiled import kernel
+from ..geometry.arrays import flat_contiguous
 from ..geometry.keepout import box_in_map, segment_bbox, segment_hits_triangle, triangle_bbox
 from ..geometry.segments import Pose, Seg
 from ..model import Instance
@@ -258,23 +260,46 @@ class GridRate:
     def rate(self, x, y) -> np.ndarray:
         x = np.asarray(x, dtype=float)
         y = np.asarray(y, dtype=float)
-        fx = x / self.cell - 0.5
-        fy = y / self.cell - 0.5
         if self.nx == 1 or self.ny == 1:
+            fx = x / self.cell - 0.5
+            fy = y / self.cell - 0.5
             ix = np.clip(np.rint(fx), 0, self.nx - 1).astype(np.intp)
             iy = np.clip(np.rint(fy), 0, self.ny - 1).astype(np.intp)
             return self.c[iy, ix]
-        # np.minimum / np.maximum rather than np.clip, and one flat gather per corner: this
-        # runs for every scored chord (the same values, a third of the time).
-        ix = np.minimum(np.maximum(np.floor(fx), 0.0), self.nx - 2).astype(np.intp)
-        iy = np.minimum(np.maximum(np.floor(fy), 0.0), self.ny - 2).astype(np.intp)
-        tx = np.minimum(np.maximum(fx - ix, 0.0), 1.0)
-        ty = np.minimum(np.maximum(fy - iy, 0.0), 1.0)
-        flat = self.flat
-        k = iy * self.nx + ix
+        # Compiled (`_bilinear`): this runs for every scored chord and arc, thousands of times
+        # per solve, on a few dozen points each, where NumPy's twenty-odd array operations cost
+        # more than the arithmetic.
+        shape = np.broadcast_shapes(x.shape, y.shape)
+        xs, ys = flat_contiguous(x, shape), flat_contiguous(y, shape)
+        out = np.empty(xs.size)
+        _bilinear(xs, ys, self.flat, self.nx, self.ny, self.cell, out)
+        return out.reshape(shape)
+
+
+@kernel
+def _bilinear(x, y, flat, nx, ny, cell, out):
+    """Bilinear interpolation of the grid `flat` (ny x nx, cell centres at (i + 0.5) * cell) at
+    each (x[i], y[i]), into out[i]; points beyond the centres take the edge's values. The
+    operations, in their order, are those of the NumPy expression it replaced (the same bits)."""
+    for i in range(x.size):
+        fx = x[i] / cell - 0.5
+        fy = y[i] / cell - 0.5
+        ix = int(min(max(math.floor(fx), 0.0), nx - 2))
+        iy = int(min(max(math.floor(fy), 0.0), ny - 2))
+        tx = min(max(fx - ix, 0.0), 1.0)
+        ty = min(max(fy - iy, 0.0), 1.0)
+        k = iy * nx + ix
         c00, c01 = flat[k], flat[k + 1]
-        k += self.nx
+        k += nx
         c10, c11 = flat[k], flat[k + 1]
         top = c10 * (1.0 - tx) + c11 * tx
         bot = c00 * (1.0 - tx) + c01 * tx
-        return bot * (1.0 - ty) + top * ty
+        out[i] = bot * (1.0 - ty) + top * ty
+
+
+KERNELS = (_bilinear,)
+
+
+def warm() -> None:
+    """Run the kernel on a 2 x 2 grid (the solver's types)."""
+    GridRate(np.ones((2, 2)), 1.0, 1.0).rate(np.array([0.5, 1.2]), np.array([0.7, 1.9]))
