@@ -10,7 +10,9 @@ def flat_contiguous(a: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
     are built for (a read-only or strided array is another type to Numba). No copy where `a` is
     already so."""
     if a.shape != shape:
-        a = np.broadcast_to(a, shape)  # a read-only view: copied below
+        out = np.empty(shape)
+        np.copyto(out, a)  # broadcasts in C (np.broadcast_to and a copy took five times as long)
+        return out.reshape(-1)
     if not (a.dtype == np.float64 and a.flags.c_contiguous and a.flags.writeable):
         a = np.array(a, dtype=np.float64, order="C")
     return a.reshape(-1)
