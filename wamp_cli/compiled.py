@@ -6,8 +6,8 @@ of the pre-computation (`precompute.searches`), the error functions of its line 
 STN check, the `greedy` surrogate and the tours' local search of the sequencer
 (`sequencer.segments`, `sequencer.grids`, `sequencer.stn`, `sequencer.surrogates`,
 `sequencer.tour`, `sequencer.turn_polish`),
-and the timetable's legs, LP and turn allowances (`timetable.legs`, `timetable.lp`,
-`timetable.turns`). Each of those modules
+the timetable's legs, LP and turn allowances (`timetable.legs`, `timetable.lp`,
+`timetable.turns`), and the router's cost rates (`router.pieces`). Each of those modules
 marks its kernels with `@kernel` (Numba's nopython functions), lists those it calls from
 Python in `KERNELS`, and warms them (`warm()`: one call on tiny inputs of exactly the types
 the solver passes).
@@ -16,15 +16,16 @@ How they run, decided once per process by `load()` (or a kernel's first call):
 
 - **Ahead of time** (the default): one extension module holds every kernel, built by Numba's
   `numba.pycc` for this machine's CPU from the types `warm()` passes (`build()`), and kept in
-  `__pycache__` beside this module, or in the user's cache directory when that is read-only,
-  under a name made of the kernels' sources and the versions of Python, NumPy and Numba.
+  `__pycache__` beside this module, or in the user's cache directory when that is read-only
+  (or in `WAMP_KERNELS_DIR`), under a name made of the kernels' sources, the CPU and the
+  versions of Python, NumPy and Numba.
   Loading it takes a millisecond and does not import Numba at all: Numba's import and set-up
   were most of a short solve's start-up (docs/design.md, "Kernels built ahead of time"). A
   call checks its arguments' types against the signatures built (the extension would
   misread others) and hands any other types to Numba's JIT (`fallbacks` counts them).
-- **Just in time**, with Numba's disk cache, where the extension cannot be built (no C
-  compiler: a failed build is remembered beside where the extension would be, and not tried
-  again) or where `WAMP_KERNELS=jit` asks for it.
+- **Just in time**, with Numba's disk cache, where the extension cannot be built or loaded (no
+  C and C++ compiler, say: the failure is remembered beside where the extension would be, with
+  the tools found, and tried again when they change) or where `WAMP_KERNELS=jit` asks for it.
 
 Either way the first run on a machine compiles (once; `Load.compiled` says so), and the planner
 starts the solve's clock afterwards: the time limit is never spent on compiling. `load()` runs
