@@ -7,7 +7,8 @@ STN check, the `greedy` surrogate and the tours' local search of the sequencer
 (`sequencer.segments`, `sequencer.grids`, `sequencer.stn`, `sequencer.surrogates`,
 `sequencer.tour`, `sequencer.turn_polish`),
 the timetable's legs, LP and turn allowances (`timetable.legs`, `timetable.lp`,
-`timetable.turns`), and the router's cost rates (`router.pieces`). Each of those modules
+`timetable.turns`), and the router's cost rates and grid descent (`router.pieces`,
+`router.grid_astar`). Each of those modules
 marks its kernels with `@kernel` (Numba's nopython functions), lists those it calls from
 Python in `KERNELS`, and warms them (`warm()`: one call on tiny inputs of exactly the types
 the solver passes).
@@ -60,7 +61,7 @@ import numpy as np
 # The modules that hold kernels, in pipeline order (under wamp_cli).
 KERNEL_MODULES = ("precompute.searches", "geometry.normal", "geometry.dubins", "sequencer.segments",
                   "sequencer.grids", "sequencer.stn", "sequencer.surrogates", "sequencer.tour", "timetable.legs",
-                  "timetable.lp", "timetable.turns", "sequencer.turn_polish", "router.pieces")  # fmt: skip
+                  "timetable.lp", "timetable.turns", "sequencer.turn_polish", "router.pieces", "router.grid_astar")  # fmt: skip
 PACKAGE = Path(__file__).resolve().parent
 MODE_VARIABLE = "WAMP_KERNELS"  # "jit": Numba's JIT instead of the extension built ahead of time
 FOLDER_VARIABLE = "WAMP_KERNELS_DIR"  # where the extension is kept, instead of the default folders

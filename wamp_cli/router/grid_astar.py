@@ -28,6 +28,8 @@ from itertools import count
 
 import numpy as np
 
+from ..compiled import kernel
+from ..geometry.arrays import flat_contiguous
 from ..stages import Grid
 
 SQRT2 = math.sqrt(2.0)
@@ -64,6 +66,9 @@ class GridSearch:
         self.n = grid.nx * grid.ny
         self.rate: list[float] = np.asarray(grid.cost, dtype=float).ravel().tolist()
         self.blocked: list[bool] = np.asarray(grid.blocked, dtype=bool).ravel().tolist()
+        # The same as arrays, for the compiled descent.
+        self.rate_array = np.array(grid.cost, dtype=np.float64).ravel()
+        self.blocked_array = np.array(grid.blocked, dtype=np.bool_).ravel()
         c, d = self.cell, self.cell * SQRT2
         # (dx, dy, length); the first four are the straight moves.
         self.moves = ((1, 0, c), (-1, 0, c), (0, 1, c), (0, -1, c),
@@ -198,35 +203,76 @@ class GridSearch:
             return GridPath(AStarStatus.NO_GOAL)
         if start in goal_set:
             return GridPath(AStarStatus.START_IS_GOAL, (start,), 0.0, 0.0, 0)
-        blocked = self.blocked
-
-        def passable(c: int) -> bool:
-            return not blocked[c] or c in goal_set
-
-        path = [start]
-        seen = {start}
-        length = cost = 0.0
-        a = start
-        for _ in range(self.n):
-            best = None
-            best_v = math.inf
-            for b, ln in self.neighbours(a, passable):
-                step = self.edge_cost(a, b, ln) if by_cost else ln
-                v = step + float(to_go[b])
-                if v < best_v and b not in seen:
-                    best, best_v = b, v
-            if best is None:
-                return GridPath(AStarStatus.NO_PATH, expanded=len(path))
-            length += self._len(a, best)
-            cost += self.edge_cost(a, best, self._len(a, best))
-            a = best
-            path.append(a)
-            seen.add(a)
-            if a in goal_set:
-                return GridPath(AStarStatus.FOUND, tuple(path), length, cost, len(path))
-        return GridPath(AStarStatus.NO_PATH, expanded=len(path))
+        goal = np.zeros(self.n, dtype=np.bool_)
+        goal[np.fromiter(goal_set, dtype=np.intp, count=len(goal_set))] = True
+        path = np.empty(self.n + 1, dtype=np.int64)
+        to_go = flat_contiguous(np.asarray(to_go, dtype=float), (self.n,))
+        found, steps, length, cost = _descend(int(start), goal, to_go, bool(by_cost), self.rate_array,
+                                              self.blocked_array, self.nx, self.ny, self.cell, path)  # fmt: skip
+        if not found:
+            return GridPath(AStarStatus.NO_PATH, expanded=steps)
+        return GridPath(AStarStatus.FOUND, tuple(path[:steps].tolist()), length, cost, steps)
 
     def _len(self, a: int, b: int) -> float:
         ay, ax = divmod(a, self.nx)
         by, bx = divmod(b, self.nx)
         return self.cell * (SQRT2 if (ax != bx and ay != by) else 1.0)
+
+
+@kernel
+def _descend(start, goal, to_go, by_cost, rate, blocked, nx, ny, cell, path):
+    """`GridSearch.descend`'s walk, compiled: from `start`, the unvisited neighbour (straight
+    moves first, then diagonals, in `GridSearch.moves` order; blocked cells only where they are
+    goals; no corner cutting) minimising step + to_go, until a goal. Writes the cells into
+    `path`; returns (found, cells in path, length, cost)."""
+    n = nx * ny
+    seen = np.zeros(n, dtype=np.bool_)
+    seen[start] = True
+    path[0] = start
+    steps = 1
+    length = 0.0
+    cost = 0.0
+    diagonal = cell * SQRT2
+    a = start
+    for _ in range(n):
+        iy, ix = divmod(a, nx)
+        best = -1
+        best_v = math.inf
+        for m in range(8):
+            dx = (1, -1, 0, 0, 1, -1, 1, -1)[m]
+            dy = (0, 0, 1, -1, 1, 1, -1, -1)[m]
+            jx, jy = ix + dx, iy + dy
+            if not (0 <= jx < nx and 0 <= jy < ny):
+                continue
+            b = jy * nx + jx
+            if blocked[b] and not goal[b]:
+                continue
+            if m >= 4 and (blocked[iy * nx + jx] or blocked[jy * nx + ix]):
+                continue
+            ln = cell if m < 4 else diagonal
+            step = ln * 0.5 * (rate[a] + rate[b]) if by_cost else ln
+            v = step + to_go[b]
+            if v < best_v and not seen[b]:
+                best, best_v = b, v
+        if best < 0:
+            return False, steps, math.inf, math.inf
+        by, bx = divmod(best, nx)
+        ln = cell * (SQRT2 if (ix != bx and iy != by) else 1.0)
+        length += ln
+        cost += ln * 0.5 * (rate[a] + rate[best])
+        a = best
+        path[steps] = a
+        steps += 1
+        seen[a] = True
+        if goal[a]:
+            return True, steps, length, cost
+    return False, steps, math.inf, math.inf
+
+
+KERNELS = (_descend,)
+
+
+def warm() -> None:
+    """Run the descent on a 3 x 1 grid (the solver's types)."""
+    grid = Grid(nx=3, ny=1, cell=1.0, blocked=np.zeros((1, 3), dtype=bool), cost=np.ones((1, 3)))
+    GridSearch(grid).descend(0, {2}, np.array([2.0, 1.0, 0.0]))
