@@ -284,6 +284,11 @@ def _writable(folder: Path) -> bool:
     return os.access(folder, os.W_OK)
 
 
+def _build_folder() -> Path | None:
+    """The first writable folder of `_folders()`: where a build, its lock and its failure go."""
+    return next((f for f in _folders() if _writable(f)), None)
+
+
 def _extension_path(folder: Path, name: str) -> Path:
     return folder / (name + importlib.machinery.EXTENSION_SUFFIXES[0])
 
@@ -345,7 +350,7 @@ def build(name: str | None = None) -> Path:
         warnings.simplefilter("ignore", PendingDeprecationWarning)
         from numba.pycc import CC
     name = name or f"kernels_{_digest()}"
-    folder = next((f for f in _folders() if _writable(f)), None)
+    folder = _build_folder()
     if folder is None:
         raise OSError("no writable folder for the compiled kernels: " + ", ".join(map(str, _folders())))
     previous = _state.mode
@@ -473,7 +478,7 @@ def _choose_mode() -> bool:
         except Exception as exc:  # noqa: BLE001 - any failure leaves the JIT, which always works
             _state.extension, _state.specs, _state.signatures = None, {}, {}
             reason = (str(exc).strip().splitlines() or [""])[0][:300]
-            folder = next((f for f in _folders() if _writable(f)), None)
+            folder = _build_folder()
             if folder is not None:
                 try:
                     (folder / f"{name}.failed").write_text(f"{_tools()}\n{type(exc).__name__}: {exc}\n")
@@ -492,7 +497,7 @@ class _build_lock:  # noqa: N801 - used as a context manager, like a function
 
     def __enter__(self) -> None:
         self.handle = None
-        folder = next((f for f in _folders() if _writable(f)), None)
+        folder = _build_folder()
         try:
             import fcntl
         except ImportError:
@@ -546,16 +551,15 @@ def load() -> Load:
         return Load(0.0, False)
     t0 = time.perf_counter()
     built = _choose_mode()
-    every = kernels()
-    jit = [k for k in every if k._dispatcher is not None or not k._native]
+    jit = kernels() if _state.mode == "jit" else []
 
-    def misses() -> int:
+    def misses() -> int:  # Numba's compiles (disk-cache misses) so far
         return sum(sum(k.dispatcher().stats.cache_misses.values()) for k in jit)
 
-    before = misses() if _state.mode == "jit" else 0
+    before = misses()
     for module in modules():
         module.warm()
-    compiled = built or (_state.mode == "jit" and misses() > before)
+    compiled = built or misses() > before
     _loaded.append(Load(time.perf_counter() - t0, compiled))
     return _loaded[0]
 
