@@ -422,8 +422,8 @@ _SCALARS = {"bool": (bool, np.bool_), "int64": (int, np.int64), "float64": (floa
 def _accepts(signature: list[list]) -> Callable[[tuple], bool]:
     """A check that a call's arguments have exactly the types of `signature` (what Numba's
     `typeof` would say), so that the extension reads them right. It runs on every call, so it
-    is written out for the signature as one expression (a loop over the arguments cost twice as
-    much) and compiled once."""
+    is written out for the signature as one expression, with no loop over the arguments, and
+    compiled once."""
     scope: dict[str, Any] = {"ndarray": np.ndarray}
     n = len(signature)
     args = ", ".join(f"a{i}" for i in range(n)) + ("," if n == 1 else "")

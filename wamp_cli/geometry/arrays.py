@@ -11,7 +11,7 @@ def flat_contiguous(a: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
     already so."""
     if a.shape != shape:
         out = np.empty(shape)
-        np.copyto(out, a)  # broadcasts in C (np.broadcast_to and a copy took five times as long)
+        np.copyto(out, a)  # broadcasts in C: no read-only view to copy again
         return out.reshape(-1)
     if not (a.dtype == np.float64 and a.flags.c_contiguous and a.flags.writeable):
         a = np.array(a, dtype=np.float64, order="C")
